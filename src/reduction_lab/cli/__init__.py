@@ -1,0 +1,52 @@
+"""The ``reduction-lab`` command line.
+
+Each family of commands lives in its own module and registers itself on
+:data:`main_group`; :func:`main` turns every user error into one line on stderr
+and exit code 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import sys
+
+import click
+
+from reduction_lab.errors import ReductionLabError
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="reduction-lab")
+def main_group() -> None:
+    """Grounding reductions in ASP: theory engine, reduction checker and CLMASP planner."""
+
+
+def _register_commands() -> None:
+    # Imported for their side effect of adding commands to main_group.
+    from reduction_lab.cli import engine  # noqa: F401
+
+    for optional in ("reductions", "theory", "vh", "planning", "evaluation"):
+        try:
+            __import__(f"reduction_lab.cli.{optional}")
+        except ModuleNotFoundError as error:
+            if error.name != f"reduction_lab.cli.{optional}":
+                raise
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Entry point of the console script."""
+    _register_commands()
+    try:
+        exit_code = main_group.main(args=argv, prog_name="reduction-lab", standalone_mode=False)
+    except click.exceptions.Abort:
+        click.echo("reduction-lab: interrupted", err=True)
+        sys.exit(130)
+    except click.ClickException as error:
+        error.show()
+        sys.exit(2)
+    except ReductionLabError as error:
+        click.echo(f"reduction-lab: error: {error}", err=True)
+        sys.exit(2)
+    except KeyboardInterrupt:
+        click.echo("reduction-lab: interrupted", err=True)
+        sys.exit(130)
+    sys.exit(exit_code if isinstance(exit_code, int) else 0)

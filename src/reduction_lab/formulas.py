@@ -1,0 +1,186 @@
+"""Loop formulas and Clark's completion, as sympy expressions and as CNF.
+
+The loop formula of a loop L (Section "Loops and Loop Formulas") is
+
+    LF(L, Π) = ⋀_{A∈L} A  ⊃  ⋁_{r∈R⁻(L,Π)} body(r).
+
+:class:`Encoding` fixes one numbering of a ground program for python-sat:
+atom ``k`` of ``program.atoms`` is variable ``k+1``, and every rule gets a
+*body variable* ``β_r`` defined by ``β_r ↔ body(r)`` (Tseitin). Loop formulas
+and the completion are clauses over these variables; the sympy versions are the
+same formulas over sympy symbols named after the atoms.
+
+Choice rules ``l {H} u :- B`` contribute, as in clingo: their atoms may be true
+only with support (``h → ⋁ β``), and ``β_r → l ≤ |H ∩ I| ≤ u`` (cardinality
+constraints from ``pysat.card``).
+
+>>> from reduction_lab.syntax import parse_program
+>>> from reduction_lab.grounding import ground
+>>> program = ground(parse_program("p :- q. q :- p. p :- not r."))
+>>> from clingo import Function
+>>> loop_formula_sympy([Function("p"), Function("q")], program)
+Implies(p & q, ~r)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Collection, Iterable
+from functools import cached_property
+
+import sympy
+from clingo import Symbol
+from pysat.card import CardEnc, EncType
+from pysat.formula import CNF, IDPool
+
+from reduction_lab.ground_program import GroundProgram, GroundRule
+from reduction_lab.loops import external_supports
+
+Clause = list[int]
+
+
+def atom_symbol(atom: Symbol) -> sympy.Symbol:
+    """The sympy symbol of a ground atom (named by its clingo text)."""
+    return sympy.Symbol(str(atom))
+
+
+def body_sympy(rule: GroundRule) -> sympy.Basic:
+    """body(r) as a sympy conjunction (``true`` for an empty body)."""
+    literals = [atom_symbol(a) for a in rule.positive]
+    literals += [sympy.Not(atom_symbol(a)) for a in rule.negative]
+    return sympy.And(*literals)
+
+
+def loop_formula_sympy(loop: Collection[Symbol], program: GroundProgram) -> sympy.Basic:
+    """LF(L, Π) as a sympy expression."""
+    premise = sympy.And(*(atom_symbol(a) for a in sorted(loop)))
+    supports = sympy.Or(*(body_sympy(r) for r in external_supports(loop, program)))
+    return sympy.Implies(premise, supports, evaluate=False)
+
+
+class Encoding:
+    """A shared numbering of a ground program's atoms and rule bodies for SAT."""
+
+    def __init__(self, program: GroundProgram) -> None:
+        self.program = program
+        self.atom_ids: dict[Symbol, int] = {a: k + 1 for k, a in enumerate(program.atoms)}
+        self.atoms_by_id: dict[int, Symbol] = {k: a for a, k in self.atom_ids.items()}
+        self.pool = IDPool(start_from=len(self.atom_ids) + len(program.rules) + 1)
+        self.rule_ids: dict[GroundRule, int] = {
+            rule: len(self.atom_ids) + k + 1 for k, rule in enumerate(program.rules)
+        }
+
+    @property
+    def atom_count(self) -> int:
+        return len(self.atom_ids)
+
+    def atom(self, atom: Symbol) -> int:
+        """The variable of an atom."""
+        return self.atom_ids[atom]
+
+    def body(self, rule: GroundRule) -> int:
+        """The body variable β_r of a rule."""
+        return self.rule_ids[rule]
+
+    def new_variable(self) -> int:
+        """A fresh auxiliary variable."""
+        return self.pool.id()
+
+    def body_definition(self, rule: GroundRule) -> list[Clause]:
+        """Clauses for β_r ↔ body(r)."""
+        beta = self.body(rule)
+        literals = [self.atom(a) for a in rule.positive] + [-self.atom(a) for a in rule.negative]
+        clauses = [[-beta, literal] for literal in literals]
+        clauses.append([beta] + [-literal for literal in literals])
+        return clauses
+
+    @cached_property
+    def body_definitions(self) -> list[Clause]:
+        """β_r ↔ body(r) for every rule."""
+        return [clause for rule in self.program.rules for clause in self.body_definition(rule)]
+
+    def loop_formula_clause(self, loop: Collection[Symbol]) -> Clause:
+        """LF(L, Π) as one clause over atom and body variables."""
+        clause = [-self.atom(a) for a in sorted(loop)]
+        clause += [self.body(rule) for rule in external_supports(loop, self.program)]
+        return clause
+
+    def loop_formula_cnf(self, loop: Collection[Symbol]) -> CNF:
+        """LF(L, Π) as a CNF: the clause plus the definitions of the bodies it uses."""
+        supports = external_supports(loop, self.program)
+        clauses = [c for rule in supports for c in self.body_definition(rule)]
+        clauses.append(self.loop_formula_clause(loop))
+        return CNF(from_clauses=clauses)
+
+    def rule_clauses(self, rule: GroundRule) -> list[Clause]:
+        """The rule as clauses: β_r → head, ¬β_r, or β_r → bounds for a choice."""
+        beta = self.body(rule)
+        if rule.choice:
+            return self._bound_clauses(rule, beta)
+        if not rule.head:
+            return [[-beta]]
+        return [[-beta, self.atom(rule.head[0])]]
+
+    def _bound_clauses(self, rule: GroundRule, beta: int) -> list[Clause]:
+        literals = [self.atom(a) for a in rule.head]
+        clauses: list[Clause] = []
+        for bound, encode in ((rule.lower, CardEnc.atleast), (rule.upper, CardEnc.atmost)):
+            if bound is None:
+                continue
+            cnf = encode(lits=literals, bound=bound, vpool=self.pool, encoding=EncType.seqcounter)
+            # Appending ¬β_r to every clause of a fresh encoding makes it conditional.
+            clauses += [[*clause, -beta] for clause in cnf.clauses]
+        return clauses
+
+    def support_clauses(self) -> list[Clause]:
+        """Completion's support part: an atom is true only if some rule with it in the head fires."""
+        clauses = []
+        for atom, variable in self.atom_ids.items():
+            rules = self.program.rules_with_head(atom)
+            clauses.append([-variable] + [self.body(rule) for rule in rules])
+        return clauses
+
+    def completion(self) -> CNF:
+        """Clark's completion of the program as a CNF (with body definitions)."""
+        clauses = list(self.body_definitions)
+        for rule in self.program.rules:
+            clauses += self.rule_clauses(rule)
+        clauses += self.support_clauses()
+        return CNF(from_clauses=clauses)
+
+    def interpretation(self, model: Iterable[int]) -> frozenset[Symbol]:
+        """The atoms true in a SAT model."""
+        return frozenset(
+            self.atoms_by_id[v] for v in model if 0 < v <= self.atom_count
+        )
+
+
+def completion_sympy(program: GroundProgram) -> sympy.Basic:
+    """Clark's completion as a sympy formula (for small programs and tests)."""
+    conjuncts: list[sympy.Basic] = []
+    for rule in program.rules:
+        body = body_sympy(rule)
+        if rule.choice:
+            count = [atom_symbol(a) for a in rule.head]
+            if rule.lower is not None or rule.upper is not None:
+                conjuncts.append(sympy.Implies(body, _cardinality(count, rule.lower, rule.upper)))
+        elif rule.head:
+            conjuncts.append(sympy.Implies(body, atom_symbol(rule.head[0])))
+        else:
+            conjuncts.append(sympy.Not(body))
+    for atom in program.atoms:
+        bodies = [body_sympy(r) for r in program.rules_with_head(atom)]
+        conjuncts.append(sympy.Implies(atom_symbol(atom), sympy.Or(*bodies)))
+    return sympy.And(*conjuncts)
+
+
+def _cardinality(atoms: list[sympy.Symbol], lower: int | None, upper: int | None) -> sympy.Basic:
+    from itertools import combinations
+
+    options = []
+    for size in range(len(atoms) + 1):
+        if (lower is None or size >= lower) and (upper is None or size <= upper):
+            for chosen in combinations(atoms, size):
+                options.append(
+                    sympy.And(*(a if a in chosen else sympy.Not(a) for a in atoms))
+                )
+    return sympy.Or(*options)

@@ -1,0 +1,192 @@
+"""Ground programs: the paper's Π|_D as an immutable value.
+
+Modelled on clingox's ground-program representation: a rule has a head, a
+positive body and a negative body over ground atoms (``clingo.Symbol``). The
+head is one atom (a normal rule), nothing (an integrity constraint) or, for a
+choice rule, a set of atoms with optional lower and upper bounds.
+
+>>> from clingo import Function
+>>> a, b, c = Function("a"), Function("b"), Function("c")
+>>> str(GroundRule.normal(a, positive=[b], negative=[c]))
+'a :- b, not c.'
+>>> str(GroundRule.choice_rule([a, b], lower=1, upper=1))
+'1 { a; b } 1.'
+>>> str(GroundRule.constraint(positive=[a, b]))
+':- a, b.'
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Literal
+
+from clingo import Symbol
+
+GroundingMode = Literal["exact", "clingo"]
+
+
+def _sorted_unique(atoms: Iterable[Symbol]) -> tuple[Symbol, ...]:
+    return tuple(sorted(set(atoms)))
+
+
+@dataclass(frozen=True, order=True)
+class GroundRule:
+    """A ground rule ``head :- positive, not negative``.
+
+    ``head`` holds the head atoms: exactly one for a normal rule, none for a
+    constraint, any number for a choice rule (``choice=True``), whose bounds
+    ``lower``/``upper`` are ``None`` when absent. Bodies are sorted and free of
+    duplicates, so equal rules compare equal.
+    """
+
+    head: tuple[Symbol, ...]
+    positive: tuple[Symbol, ...] = ()
+    negative: tuple[Symbol, ...] = ()
+    choice: bool = False
+    lower: int | None = None
+    upper: int | None = None
+
+    @staticmethod
+    def normal(
+        head: Symbol, positive: Iterable[Symbol] = (), negative: Iterable[Symbol] = ()
+    ) -> GroundRule:
+        """A normal rule (a fact when both bodies are empty)."""
+        return GroundRule((head,), _sorted_unique(positive), _sorted_unique(negative))
+
+    @staticmethod
+    def constraint(
+        positive: Iterable[Symbol] = (), negative: Iterable[Symbol] = ()
+    ) -> GroundRule:
+        """An integrity constraint ``:- body.``."""
+        return GroundRule((), _sorted_unique(positive), _sorted_unique(negative))
+
+    @staticmethod
+    def choice_rule(
+        head: Iterable[Symbol],
+        positive: Iterable[Symbol] = (),
+        negative: Iterable[Symbol] = (),
+        lower: int | None = None,
+        upper: int | None = None,
+    ) -> GroundRule:
+        """A choice rule ``lower { head } upper :- body.``, normalised.
+
+        Bounds that cannot bind are dropped (``lower <= 0``, ``upper >= |head|``);
+        a choice that can never be met becomes the constraint ``:- body.``; a
+        choice without atoms and bounds is kept as a (trivially satisfied) choice.
+        """
+        atoms = _sorted_unique(head)
+        pos, neg = _sorted_unique(positive), _sorted_unique(negative)
+        low = lower if lower is not None and lower > 0 else None
+        up = upper if upper is not None and upper < len(atoms) else None
+        if (low is not None and low > len(atoms)) or (up is not None and up < (low or 0)):
+            return GroundRule((), pos, neg)
+        return GroundRule(atoms, pos, neg, True, low, up)
+
+    @property
+    def is_constraint(self) -> bool:
+        return not self.head and not self.choice
+
+    @property
+    def is_fact(self) -> bool:
+        return not self.choice and len(self.head) == 1 and not self.positive and not self.negative
+
+    @property
+    def atoms(self) -> frozenset[Symbol]:
+        """Every atom the rule mentions."""
+        return frozenset((*self.head, *self.positive, *self.negative))
+
+    def body_text(self) -> str:
+        parts = [str(atom) for atom in self.positive]
+        parts += [f"not {atom}" for atom in self.negative]
+        return ", ".join(parts)
+
+    def __str__(self) -> str:
+        body = self.body_text()
+        if self.choice:
+            elements = "; ".join(str(atom) for atom in self.head)
+            head = "{ " + elements + " }" if elements else "{ }"
+            if self.lower is not None:
+                head = f"{self.lower} {head}"
+            if self.upper is not None:
+                head = f"{head} {self.upper}"
+        elif self.head:
+            head = str(self.head[0])
+        else:
+            return f":- {body}." if body else "#false."
+        return f"{head} :- {body}." if body else f"{head}."
+
+
+@dataclass(frozen=True)
+class GroundProgram:
+    """A ground program Π|_D: rules in a fixed order, without duplicates.
+
+    ``domain`` is the set D of constants it was grounded over and ``mode`` the
+    grounding mode (``exact`` or ``clingo``, see :mod:`reduction_lab.grounding`).
+    """
+
+    rules: tuple[GroundRule, ...]
+    domain: frozenset[Symbol] = field(default_factory=frozenset)
+    mode: GroundingMode = "exact"
+
+    @staticmethod
+    def from_rules(
+        rules: Iterable[GroundRule],
+        domain: Iterable[Symbol] = (),
+        mode: GroundingMode = "exact",
+    ) -> GroundProgram:
+        """Build a program, dropping duplicate rules but keeping first-seen order."""
+        return GroundProgram(tuple(dict.fromkeys(rules)), frozenset(domain), mode)
+
+    def __iter__(self) -> Iterator[GroundRule]:
+        return iter(self.rules)
+
+    def __len__(self) -> int:
+        return len(self.rules)
+
+    @cached_property
+    def atoms(self) -> tuple[Symbol, ...]:
+        """Every atom of the program (in heads or bodies), sorted."""
+        seen: set[Symbol] = set()
+        for rule in self.rules:
+            seen.update(rule.head)
+            seen.update(rule.positive)
+            seen.update(rule.negative)
+        return tuple(sorted(seen))
+
+    @cached_property
+    def head_atoms(self) -> frozenset[Symbol]:
+        """Atoms that occur in some head: the only ones that can be true."""
+        return frozenset(atom for rule in self.rules for atom in rule.head)
+
+    @cached_property
+    def _rules_by_head(self) -> dict[Symbol, tuple[GroundRule, ...]]:
+        index: dict[Symbol, list[GroundRule]] = {}
+        for rule in self.rules:
+            for atom in rule.head:
+                index.setdefault(atom, []).append(rule)
+        return {atom: tuple(rules) for atom, rules in index.items()}
+
+    def rules_with_head(self, atom: Symbol) -> tuple[GroundRule, ...]:
+        """The rules with ``atom`` in their head."""
+        return self._rules_by_head.get(atom, ())
+
+    @cached_property
+    def rule_set(self) -> frozenset[GroundRule]:
+        return frozenset(self.rules)
+
+    def is_subprogram_of(self, other: GroundProgram) -> bool:
+        """Whether every rule of this program is a rule of ``other``."""
+        return self.rule_set <= other.rule_set
+
+    def sorted_rules(self) -> list[GroundRule]:
+        """Rules sorted by their clingo text (a stable order for output)."""
+        return sorted(self.rules, key=str)
+
+    def text(self) -> str:
+        """The program in clingo syntax; clingo grounds it to the same answer sets."""
+        return "\n".join(str(rule) for rule in self.rules) + ("\n" if self.rules else "")
+
+    def __str__(self) -> str:
+        return self.text()

@@ -1,0 +1,221 @@
+"""Adapter to VirtualHome's evolving-graph executor (PyPI wheel ``virtualhome==2.3.0``).
+
+The CLMASP paper (Section "Evaluation") judges plans by executing them in VirtualHome
+v2.3.0. This module is the only place that touches the wheel. It works around three
+defects of the wheel (each marked ``WORKAROUND``) and otherwise uses the simulator as
+it is: :func:`prepare` is VirtualHome's own ``check_script`` and :func:`execute` its
+``ScriptExecutor.execute``.
+"""
+
+from __future__ import annotations
+
+import copy
+import importlib
+import importlib.util
+import random
+import sys
+import types
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from reduction_lab.errors import ReductionLabError
+
+_RESOURCE_FILES = {
+    "load_name_equivalence": "class_name_equivalence.json",
+    "load_object_states": "object_states.json",
+    "load_object_placing": "object_script_placing.json",
+    "load_properties_data": "properties_data.json",
+}
+
+
+@dataclass(frozen=True)
+class Execution:
+    """The outcome of executing a script (node-id form) on a graph.
+
+    ``failed_line`` is the 0-based index of the first line the executor rejected,
+    ``None`` when the whole script executed; ``final_graph`` is the state after the
+    last successful line (VirtualHome's own ``to_dict`` form).
+    """
+
+    executable: bool
+    failed_line: int | None
+    message: str
+    final_graph: dict[str, Any]
+
+
+@dataclass(frozen=True)
+class Preparation:
+    """The outcome of VirtualHome's ``check_script`` for one program on one scene."""
+
+    status: str  # "executable", "unparsable", "not_executable" or "error"
+    message: str
+    init_graph: dict[str, Any] | None
+    final_graph: dict[str, Any] | None
+    script_lines: tuple[str, ...]
+    id_mapping: tuple[tuple[str, int, int], ...]
+
+
+_modules: dict[str, types.ModuleType] = {}
+_configured_resources: Path | None = None
+
+
+def _import_evolving_graph() -> dict[str, types.ModuleType]:
+    if _modules:
+        return _modules
+    spec = importlib.util.find_spec("virtualhome")
+    if spec is None or not spec.submodule_search_locations:
+        raise ReductionLabError(
+            "the reference simulator is not installed: run "
+            "`pip install --no-deps virtualhome==2.3.0` (and numpy, termcolor, tqdm)"
+        )
+    root = Path(next(iter(spec.submodule_search_locations)))
+    # WORKAROUND 1: virtualhome/__init__.py reads sys.path[5] and imports the Unity
+    # client, so `import virtualhome` fails. Register the two parent packages as empty
+    # packages with the real __path__, so that the subpackage evolving_graph (which
+    # needs only numpy, termcolor and tqdm) imports without running those __init__s.
+    for name, path in (("virtualhome", root), ("virtualhome.simulation", root / "simulation")):
+        if name not in sys.modules:
+            package = types.ModuleType(name)
+            package.__path__ = [str(path)]
+            sys.modules[name] = package
+    try:
+        for short in ("utils", "scripts", "environment", "execution", "check_programs"):
+            _modules[short] = importlib.import_module(
+                f"virtualhome.simulation.evolving_graph.{short}"
+            )
+    except ModuleNotFoundError as error:
+        _modules.clear()
+        raise ReductionLabError(
+            f"the reference simulator cannot be imported: missing module {error.name!r} "
+            "(install the `vh` extra: numpy, termcolor, tqdm)"
+        ) from error
+    _fix_joined_executor(_modules["execution"])
+    return _modules
+
+
+def _fix_joined_executor(execution: types.ModuleType) -> None:
+    # WORKAROUND 2: JoinedExecutor.execute(script, state, info, char_index) lacks the
+    # `modify` and `in_place` parameters that FindExecutor passes to it, so every
+    # [Find] of an object the character is not close to raises TypeError. Same body,
+    # with the two parameters passed on to the joined executors.
+    def execute(self, script, state, info, char_index, modify=True, in_place=False):  # type: ignore[no-untyped-def]
+        for executor in self.executors:
+            yield from executor.execute(script, state, info, char_index, modify, in_place)
+
+    execution.JoinedExecutor.execute = execute
+
+
+def configure(resources_dir: Path) -> dict[str, types.ModuleType]:
+    """Import the executor and point its resource loaders at ``resources_dir``."""
+    global _configured_resources
+    modules = _import_evolving_graph()
+    resources_dir = resources_dir.resolve()
+    if _configured_resources == resources_dir:
+        return modules
+    for loader, file_name in _RESOURCE_FILES.items():
+        path = resources_dir / file_name
+        if not path.is_file():
+            raise ReductionLabError(f"{path}: resource file of the simulator not found")
+        # WORKAROUND 3: the wheel does not ship virtualhome/resources/, and the
+        # loaders join their default `file_name` to the package directory. An
+        # absolute default makes os.path.join return it unchanged.
+        getattr(modules["utils"], loader).__defaults__ = (str(path),)
+    _configured_resources = resources_dir
+    return modules
+
+
+def available() -> str | None:
+    """``None`` when the simulator can be imported, otherwise the reason it cannot."""
+    try:
+        _import_evolving_graph()
+    except ReductionLabError as error:
+        return str(error)
+    return None
+
+
+def name_equivalence() -> dict[str, list[str]]:
+    """VirtualHome's class-name equivalence table (needs :func:`configure` first)."""
+    return _modules["utils"].load_name_equivalence()
+
+
+def prepare(
+    program_lines: list[str], precond: list[dict[str, Any]], scene: dict[str, Any], seed: int
+) -> Preparation:
+    """Map a crowd-sourced program onto a scene with VirtualHome's ``check_script``.
+
+    ``random`` is seeded with ``seed`` first: the preparation places random objects.
+    """
+    modules = _modules
+    if not modules or _configured_resources is None:
+        raise ReductionLabError("internal: simulator.configure() was not called")
+    check_programs = modules["check_programs"]
+    random.seed(seed)
+    try:
+        message, final_state, graph_states, _graph, id_mapping, _info, _helper, script = (
+            check_programs.check_script(
+                list(program_lines),
+                copy.deepcopy(precond),
+                None,
+                inp_graph_dict=copy.deepcopy(scene),
+                id_mapping={},
+                info={},
+            )
+        )
+    except Exception as error:  # the preparation's own asserts and KeyErrors
+        return Preparation("error", f"{type(error).__name__}: {error}", None, None, (), ())
+    if message is None:
+        return Preparation("unparsable", "script cannot be parsed by VirtualHome", None, None,
+                           (), ())
+    lines = tuple(_format_line(line) for line in script)
+    mapping = tuple(sorted((name, int(inst), int(node)) for (name, inst), node
+                           in id_mapping.items()))
+    if final_state is None or not graph_states or "is not executable" in message:
+        return Preparation("not_executable", message, graph_states[0] if graph_states else None,
+                           None, lines, mapping)
+    return Preparation("executable", message, graph_states[0], graph_states[-1], lines, mapping)
+
+
+def _format_line(script_line: Any) -> str:
+    text = f"[{script_line.action.name}]"
+    for parameter in script_line.parameters:
+        text += f" <{parameter.name}> ({parameter.instance})"
+    return text
+
+
+def execute(lines: list[str], graph: dict[str, Any]) -> Execution:
+    """Execute a node-id script with VirtualHome's ``ScriptExecutor.execute``.
+
+    An exception raised by an executor (VirtualHome's [PutOff] and [LookAt_short]
+    crash) counts as a rejection of that line, with the exception as the reason.
+    """
+    modules = _modules
+    if not modules or _configured_resources is None:
+        raise ReductionLabError("internal: simulator.configure() was not called")
+    scripts = modules["scripts"]
+    try:
+        script = scripts.read_script_from_list_string(list(lines))
+    except scripts.ScriptParseException as error:
+        raise ReductionLabError(f"VirtualHome cannot parse the script: {error}") from error
+    environment_graph = modules["environment"].EnvironmentGraph(copy.deepcopy(graph))
+    executor = modules["execution"].ScriptExecutor(environment_graph, name_equivalence())
+    try:
+        executable, state, states = executor.execute(script, w_graph_list=True)
+    except Exception as error:  # an executor's own crash on this line
+        failed = _crashed_line(modules, environment_graph, script)
+        return Execution(False, failed, f"simulator raised {type(error).__name__}: {error}",
+                         {})
+    if executable:
+        return Execution(True, None, "executable", state.to_dict())
+    return Execution(False, len(states) - 1, executor.info.get_error_string(), state.to_dict())
+
+
+def _crashed_line(modules: dict[str, types.ModuleType], graph: Any, script: Any) -> int:
+    # The executor does not say which line crashed; the shortest crashing prefix does.
+    for end in range(1, len(script) + 1):
+        executor = modules["execution"].ScriptExecutor(graph, name_equivalence())
+        try:
+            executor.execute(modules["scripts"].Script(script[:end]), w_graph_list=False)
+        except Exception:
+            return end - 1
+    return len(script) - 1

@@ -1,0 +1,60 @@
+"""Answer sets, three independent ways.
+
+* ``clingo``: clingo on the ground program (fed through its backend);
+* ``sat``: Clark's completion plus loop formulas with python-sat (ASSAT);
+* ``reduct``: the Gelfond-Lifschitz definition, by testing candidates.
+
+All three must agree on every program (the paper's Theorem 1, due to Lin and Zhao).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Literal
+
+from clingo import Symbol
+
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.ground_program import GroundProgram
+from reduction_lab.semantics.clingo_oracle import clingo_answer_sets
+from reduction_lab.semantics.reduct import answer_sets_by_definition, is_answer_set, is_model
+from reduction_lab.semantics.sat_oracle import AnswerSetSolver, sat_answer_sets
+
+Oracle = Literal["clingo", "sat", "reduct"]
+ORACLES: tuple[str, ...] = ("clingo", "sat", "reduct")
+
+__all__ = [
+    "ORACLES",
+    "AnswerSetSolver",
+    "Oracle",
+    "answer_sets",
+    "answer_sets_by_definition",
+    "clingo_answer_sets",
+    "is_answer_set",
+    "is_model",
+    "sat_answer_sets",
+    "sorted_answer_sets",
+]
+
+
+def answer_sets(
+    program: GroundProgram, oracle: Oracle = "clingo", limit: int | None = None
+) -> Iterator[frozenset[Symbol]]:
+    """The answer sets of a ground program from the chosen oracle (at most ``limit``)."""
+    if oracle == "clingo":
+        return clingo_answer_sets(program, limit)
+    if oracle == "sat":
+        return sat_answer_sets(program, limit)
+    if oracle == "reduct":
+        generator = answer_sets_by_definition(program)
+        if limit is None:
+            return generator
+        return (answer for _, answer in zip(range(limit), generator, strict=False))
+    raise ReductionLabError(f"--oracle: unknown oracle '{oracle}' (clingo, sat or reduct)")
+
+
+def sorted_answer_sets(
+    program: GroundProgram, oracle: Oracle = "clingo", limit: int | None = None
+) -> list[list[Symbol]]:
+    """Answer sets as sorted lists of atoms, in a canonical order (for output and comparison)."""
+    return sorted(sorted(answer) for answer in answer_sets(program, oracle, limit))

@@ -1,0 +1,266 @@
+"""Programs with variables: parsing clingo syntax and checking the supported fragment.
+
+A :class:`Program` is the paper's Π (Section "Answer Set Programming with
+Variables"): a set of rules with variables, read from one or more files in
+clingo syntax. The fragment is
+
+* facts, normal rules and integrity constraints, with default negation ``not``;
+* built-in comparisons (``X != Y``, ``X < Y``, ``Y = X+1``) and arithmetic terms;
+* intervals (``0..tmax``) and pools (``p(a;b)``), ``#const`` definitions;
+* choice rules ``l { a(X) : d(X); b } u :- body.`` with optional bounds;
+* classical negation ``-p(X)`` (an atom of its own, with the implicit
+  constraint ``:- p(X), -p(X).``);
+* ``#show`` (accepted and ignored: the engine always works on all atoms).
+
+Everything else (disjunction, body aggregates, conditional literals in bodies,
+double negation, ``#external``, theory atoms, ``#script``, ``#program`` parts
+other than ``base``, optimisation statements, ``@``-functions) is refused with
+an :class:`~reduction_lab.errors.UnsupportedConstructError` naming the construct
+and its ``file:line:column``.
+
+>>> program = parse_program("f(a). f(b). g(a,b). :- g(X,Y), f(X), f(Y).")
+>>> [str(rule) for rule in program.rules]
+['f(a).', 'f(b).', 'g(a,b).', '#false :- g(X,Y); f(X); f(Y).']
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+from clingo import ast
+
+from reduction_lab.errors import (
+    ProgramSyntaxError,
+    ReductionLabError,
+    SourceLocation,
+    UnsupportedConstructError,
+)
+
+_T = ast.ASTType
+
+# clingo's messages look like "<file>:3:5-7: error: syntax error, unexpected ..."
+_CLINGO_MESSAGE = re.compile(
+    r"^(?P<file>.*?):(?P<line>\d+):(?P<column>\d+)(?:-\d+(?::\d+)?)?:\s*"
+    r"(?P<kind>error|warning|info):\s*(?P<text>.*)$",
+    re.DOTALL,
+)
+
+
+@dataclass(frozen=True)
+class Program:
+    """A program with variables: its rules and ``#const`` definitions.
+
+    ``rules`` holds clingo AST ``Rule`` nodes with pools already expanded
+    (``p(a;b).`` becomes two rules), in source order. ``definitions`` holds the
+    ``#const`` statements; clingo applies them when it grounds.
+    """
+
+    rules: tuple[ast.AST, ...]
+    definitions: tuple[ast.AST, ...]
+    sources: tuple[str, ...]
+
+    def text(self) -> str:
+        """The program in clingo syntax (definitions first)."""
+        return "\n".join(str(statement) for statement in (*self.definitions, *self.rules))
+
+    def __str__(self) -> str:
+        return self.text()
+
+
+def location_of(node: ast.AST) -> SourceLocation:
+    """The begin position of an AST node."""
+    begin = node.location.begin
+    return SourceLocation(begin.filename, begin.line, begin.column)
+
+
+def parse_program(text: str, name: str = "<string>") -> Program:
+    """Parse a program given as text; ``name`` is used in error locations."""
+    return _parse([(name, text)])
+
+
+def load_program(paths: Sequence[str | Path]) -> Program:
+    """Read one or more files as one program (clingo's ``#include`` is honoured)."""
+    if not paths:
+        raise ReductionLabError("no program file given")
+    for path in paths:
+        if not Path(path).is_file():
+            raise ReductionLabError(f"{path}: no such file")
+    statements: list[ast.AST] = []
+    messages: list[str] = []
+    try:
+        ast.parse_files(
+            [str(path) for path in paths],
+            statements.append,
+            logger=lambda _code, message: messages.append(message),
+            message_limit=1,
+        )
+    except RuntimeError:
+        raise _syntax_error(messages, str(paths[0])) from None
+    return _build(statements, tuple(str(path) for path in paths))
+
+
+def _parse(sources: Iterable[tuple[str, str]]) -> Program:
+    statements: list[ast.AST] = []
+    names = []
+    for name, text in sources:
+        names.append(name)
+        messages: list[str] = []
+        collected: list[ast.AST] = []
+        try:
+            ast.parse_string(
+                text,
+                collected.append,
+                logger=lambda _code, message, messages=messages: messages.append(message),
+                message_limit=1,
+            )
+        except RuntimeError:
+            raise _syntax_error(messages, name) from None
+        statements.extend(_rename_locations(statement, name) for statement in collected)
+    return _build(statements, tuple(names))
+
+
+def _rename_locations(node: ast.AST, name: str) -> ast.AST:
+    """clingo reports text input as "<string>"; put the caller's name in every location."""
+    if name == "<string>":
+        return node
+    changes = {}
+    for key in node.keys():
+        value = getattr(node, key)
+        if key == "location":
+            changes[key] = ast.Location(
+                ast.Position(name, value.begin.line, value.begin.column),
+                ast.Position(name, value.end.line, value.end.column),
+            )
+        elif isinstance(value, ast.AST):
+            changes[key] = _rename_locations(value, name)
+        elif isinstance(value, ast.ASTSequence):
+            changes[key] = [_rename_locations(item, name) for item in value]
+    return node.update(**changes)
+
+
+def _build(statements: list[ast.AST], names: tuple[str, ...]) -> Program:
+    rules: list[ast.AST] = []
+    definitions: list[ast.AST] = []
+    for statement in statements:
+        kind = statement.ast_type
+        if kind == _T.Rule:
+            _check_rule(statement)
+            rules.extend(statement.unpool())
+        elif kind == _T.Definition:
+            definitions.append(statement)
+        elif kind == _T.Program:
+            if statement.name != "base" or len(statement.parameters) > 0:
+                raise UnsupportedConstructError(
+                    f"program part '#program {statement.name}' (only the base part is supported)",
+                    location_of(statement),
+                )
+        elif kind in (_T.ShowSignature, _T.ShowTerm):
+            continue
+        elif kind == getattr(_T, "Comment", None):
+            continue
+        else:
+            raise UnsupportedConstructError(
+                f"{_construct_name(statement)} is not supported", location_of(statement)
+            )
+    return Program(tuple(rules), tuple(definitions), names)
+
+
+def _syntax_error(messages: list[str], name: str) -> ProgramSyntaxError:
+    for message in messages:
+        match = _CLINGO_MESSAGE.match(message.strip())
+        if match:
+            filename = name if match["file"] == "<string>" else match["file"]
+            location = SourceLocation(filename, int(match["line"]), int(match["column"]))
+            return ProgramSyntaxError(match["text"].strip(), location)
+    detail = messages[0].strip() if messages else "syntax error"
+    return ProgramSyntaxError(f"{name}: {detail}")
+
+
+_CONSTRUCT_NAMES = {
+    "External": "#external",
+    "Script": "#script",
+    "Minimize": "optimisation statement (#minimize or weak constraint)",
+    "Heuristic": "#heuristic",
+    "Edge": "#edge",
+    "ProjectAtom": "#project",
+    "ProjectSignature": "#project",
+    "Defined": "#defined",
+    "TheoryDefinition": "#theory",
+    "Disjunction": "disjunctive head",
+    "HeadAggregate": "head aggregate (other than a choice)",
+    "BodyAggregate": "body aggregate",
+    "ConditionalLiteral": "conditional literal in a rule body",
+    "TheoryAtom": "theory atom",
+}
+
+
+def _construct_name(node: ast.AST) -> str:
+    name = str(node.ast_type).split(".")[-1]
+    return _CONSTRUCT_NAMES.get(name, name)
+
+
+def _check_rule(rule: ast.AST) -> None:
+    head = rule.head
+    if head.ast_type == _T.Literal:
+        if head.sign != ast.Sign.NoSign:
+            raise UnsupportedConstructError("default negation in a rule head", location_of(head))
+        if head.atom.ast_type not in (_T.SymbolicAtom, _T.BooleanConstant):
+            raise UnsupportedConstructError(
+                f"{_construct_name(head.atom)} in a rule head", location_of(head)
+            )
+        if head.atom.ast_type == _T.BooleanConstant and head.atom.value:
+            raise UnsupportedConstructError("#true in a rule head", location_of(head))
+        if head.atom.ast_type == _T.SymbolicAtom:
+            _check_terms(head.atom)
+    elif head.ast_type == _T.Aggregate:
+        for guard in (head.left_guard, head.right_guard):
+            if guard is not None:
+                if guard.comparison == ast.ComparisonOperator.NotEqual:
+                    raise UnsupportedConstructError(
+                        "choice bound with '!='", location_of(head)
+                    )
+                _check_terms(guard.term)
+        for element in head.elements:
+            literal = element.literal
+            if literal.sign != ast.Sign.NoSign or literal.atom.ast_type != _T.SymbolicAtom:
+                raise UnsupportedConstructError(
+                    "a choice element must be an atom", location_of(literal)
+                )
+            _check_terms(literal.atom)
+            for condition in element.condition:
+                _check_body_literal(condition)
+    else:
+        raise UnsupportedConstructError(_construct_name(head), location_of(head))
+    for literal in rule.body:
+        _check_body_literal(literal)
+
+
+def _check_body_literal(literal: ast.AST) -> None:
+    if literal.ast_type != _T.Literal:
+        raise UnsupportedConstructError(_construct_name(literal), location_of(literal))
+    atom = literal.atom
+    if literal.sign == ast.Sign.DoubleNegation:
+        raise UnsupportedConstructError("double negation 'not not'", location_of(literal))
+    if atom.ast_type == _T.SymbolicAtom:
+        _check_terms(atom)
+    elif atom.ast_type == _T.Comparison:
+        _check_terms(atom)
+    elif atom.ast_type == _T.BooleanConstant:
+        return
+    else:
+        raise UnsupportedConstructError(_construct_name(atom), location_of(literal))
+
+
+def _check_terms(node: ast.AST) -> None:
+    class Checker(ast.Transformer):
+        def visit_Function(self, term: ast.AST) -> ast.AST:  # noqa: N802 (clingo's visitor names)
+            if term.external:
+                raise UnsupportedConstructError(
+                    f"script function call '@{term.name}'", location_of(term)
+                )
+            return term.update(**self.visit_children(term))
+
+    Checker()(node)
