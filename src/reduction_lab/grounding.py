@@ -255,22 +255,20 @@ def _split_body(
     return positive, negative, builtins
 
 
-def _check_no_anonymous_in_negative(negative: Iterable[ast.AST]) -> None:
-    for atom in negative:
-        if "_" in _variables([atom]):
+def _check_no_anonymous_in_negative(literals: Iterable[ast.AST]) -> None:
+    for literal in literals:
+        if literal.sign != ast.Sign.NoSign and "_" in _variables([literal.atom]):
             raise UnsupportedConstructError(
                 "anonymous variable '_' in a negative literal (clingo projects it away, "
                 "which is not an instantiation over D); name the variable and bind it",
-                location_of(atom),
+                location_of(literal),
             )
 
 
 def _plan(index: int, rule: ast.AST) -> _RulePlan:
     fresh = _Fresh(f"RL__{index}_")
     head = rule.head
-    for literal in rule.body:
-        if literal.atom.ast_type == _T.SymbolicAtom and literal.sign != ast.Sign.NoSign:
-            _check_no_anonymous_in_negative([literal.atom])
+    _check_no_anonymous_in_negative(rule.body)
     bindings: list[str] = []
     anonymous: list[str] = []
     body = [_replace_terms(literal, fresh, bindings, anonymous) for literal in rule.body]
@@ -284,9 +282,7 @@ def _plan(index: int, rule: ast.AST) -> _RulePlan:
         global_nodes = [*body, *(term for term in (left, right) if term is not None)]
         global_variables = _variables(global_nodes)
         for element in head.elements:
-            for condition in element.condition:
-                if condition.atom.ast_type == _T.SymbolicAtom and condition.sign != ast.Sign.NoSign:
-                    _check_no_anonymous_in_negative([condition.atom])
+            _check_no_anonymous_in_negative(element.condition)
             local_bindings: list[str] = []
             local_anonymous: list[str] = []
             atom = _replace_terms(element.literal.atom, fresh, local_bindings, local_anonymous)

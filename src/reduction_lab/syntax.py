@@ -89,16 +89,17 @@ def load_program(paths: Sequence[str | Path]) -> Program:
         if not Path(path).is_file():
             raise ReductionLabError(f"{path}: no such file")
     statements: list[ast.AST] = []
-    messages: list[str] = []
-    try:
-        ast.parse_files(
-            [str(path) for path in paths],
-            statements.append,
-            logger=lambda _code, message: messages.append(message),
-            message_limit=1,
-        )
-    except RuntimeError:
-        raise _syntax_error(messages, str(paths[0])) from None
+    for path in paths:  # one at a time: clingo would not keep the files' order
+        messages: list[str] = []
+        try:
+            ast.parse_files(
+                [str(path)],
+                statements.append,
+                logger=lambda _code, message, messages=messages: messages.append(message),
+                message_limit=1,
+            )
+        except RuntimeError:
+            raise _syntax_error(messages, str(path)) from None
     return _build(statements, tuple(str(path) for path in paths))
 
 

@@ -40,8 +40,16 @@ def main(argv: list[str] | None = None) -> None:
     except click.exceptions.Abort:
         click.echo("reduction-lab: interrupted", err=True)
         sys.exit(130)
+    except click.exceptions.NoArgsIsHelpError as error:
+        click.echo(error.ctx.get_help() if error.ctx else str(error))
+        sys.exit(0)
+    except click.UsageError as error:
+        # One line, like every other error (click's default adds usage lines).
+        command = error.ctx.command_path if error.ctx else "reduction-lab"
+        click.echo(f"{command}: error: {error.format_message()}", err=True)
+        sys.exit(2)
     except click.ClickException as error:
-        error.show()
+        click.echo(f"reduction-lab: error: {error.format_message()}", err=True)
         sys.exit(2)
     except ReductionLabError as error:
         click.echo(f"reduction-lab: error: {error}", err=True)

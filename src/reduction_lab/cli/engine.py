@@ -1,0 +1,185 @@
+"""Commands of the theory engine: ground, graph, loops, models and the demo."""
+
+from __future__ import annotations
+
+import click
+
+from reduction_lab import demo as demo_module
+from reduction_lab.cli import main_group
+from reduction_lab.cli.options import (
+    domain_option,
+    emit_json,
+    format_option,
+    ground_from_options,
+    max_rules_option,
+    mode_option,
+    program_arguments,
+    symbols,
+)
+from reduction_lab.dependency_graph import (
+    dependency_graph,
+    is_nontrivial,
+    strongly_connected_components,
+)
+from reduction_lab.formulas import loop_formula_sympy
+from reduction_lab.loops import enumerate_loops, external_supports
+from reduction_lab.semantics import ORACLES, sorted_answer_sets
+
+
+@main_group.command("ground")
+@program_arguments
+@domain_option
+@mode_option
+@max_rules_option
+@format_option("text", "json")
+def ground_command(
+    files: tuple[str, ...], domain_text: str | None, mode: str, max_rules: int, output_format: str
+) -> None:
+    """Print Π|_D, the ground program of PROG.lp over D."""
+    _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
+    if output_format == "json":
+        emit_json(
+            {
+                "domain": symbols(ground_program.domain),
+                "mode": mode,
+                "atoms": symbols(ground_program.atoms),
+                "rules": [str(rule) for rule in ground_program.sorted_rules()],
+            }
+        )
+        return
+    click.echo(f"% Π|_D over D = {{{', '.join(symbols(ground_program.domain))}}} ({mode} mode)")
+    click.echo(f"% {len(ground_program)} rules, {len(ground_program.atoms)} atoms")
+    click.echo(ground_program.text(), nl=False)
+
+
+@main_group.command("graph")
+@program_arguments
+@domain_option
+@mode_option
+@max_rules_option
+@format_option("text", "json", "dot")
+def graph_command(
+    files: tuple[str, ...], domain_text: str | None, mode: str, max_rules: int, output_format: str
+) -> None:
+    """Print the positive dependency graph G_Π of Π|_D: atoms, arcs and SCCs."""
+    _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
+    graph = dependency_graph(ground_program)
+    components = strongly_connected_components(graph)
+    arcs = sorted(graph.edges)
+    if output_format == "json":
+        emit_json(
+            {
+                "atoms": symbols(graph.nodes),
+                "arcs": [[str(head), str(body)] for head, body in arcs],
+                "sccs": [symbols(component) for component in components],
+            }
+        )
+    elif output_format == "dot":
+        click.echo(_dot(graph, components), nl=False)
+    else:
+        click.echo(f"% {graph.number_of_nodes()} atoms, {graph.number_of_edges()} arcs")
+        for head, body in arcs:
+            click.echo(f"{head} -> {body}")
+        nontrivial = [c for c in components if is_nontrivial(graph, c)]
+        click.echo(f"% {len(components)} SCCs, {len(nontrivial)} with a cycle:")
+        for component in nontrivial:
+            click.echo("{" + ", ".join(symbols(component)) + "}")
+
+
+def _dot(graph: object, components: list[frozenset]) -> str:
+    def quote(atom: object) -> str:
+        return '"' + str(atom).replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+    lines = ["digraph G_Pi {", "  node [shape=box, fontname=monospace];"]
+    for index, component in enumerate(c for c in components if is_nontrivial(graph, c)):
+        lines.append(f"  subgraph cluster_{index} {{")
+        lines.append('    style=filled; color="#fde7c2"; label="SCC";')
+        lines += [f"    {quote(atom)} [style=filled, fillcolor=\"#f5a623\"];" for atom in sorted(component)]
+        lines.append("  }")
+    for atom in sorted(graph.nodes):  # type: ignore[attr-defined]
+        lines.append(f"  {quote(atom)};")
+    for head, body in sorted(graph.edges):  # type: ignore[attr-defined]
+        lines.append(f"  {quote(head)} -> {quote(body)};")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+@main_group.command("loops")
+@program_arguments
+@domain_option
+@mode_option
+@max_rules_option
+@click.option("--limit", type=click.IntRange(min=1), default=None, help="Stop after N loops.")
+@click.option("--formulas", is_flag=True, help="Print each loop's external supports and LF(L, Π).")
+@format_option("text", "json")
+def loops_command(
+    files: tuple[str, ...],
+    domain_text: str | None,
+    mode: str,
+    max_rules: int,
+    limit: int | None,
+    formulas: bool,
+    output_format: str,
+) -> None:
+    """Enumerate the loops of Π|_D (singletons included), SCC by SCC."""
+    _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
+    graph = dependency_graph(ground_program)
+    loops = list(enumerate_loops(graph, limit=None if limit is None else limit + 1))
+    complete = limit is None or len(loops) <= limit
+    loops = loops[:limit] if limit is not None else loops
+    entries = []
+    for loop in loops:
+        entry: dict[str, object] = {"atoms": symbols(loop)}
+        if formulas or output_format == "json":
+            entry["external_supports"] = [str(r) for r in external_supports(loop, ground_program)]
+            entry["formula"] = str(loop_formula_sympy(loop, ground_program))
+        entries.append(entry)
+    if output_format == "json":
+        emit_json({"loops": entries, "complete": complete})
+        return
+    for entry in entries:
+        click.echo("{" + ", ".join(entry["atoms"]) + "}")  # type: ignore[arg-type]
+        if formulas:
+            for rule in entry["external_supports"]:  # type: ignore[union-attr]
+                click.echo(f"    support: {rule}")
+            click.echo(f"    LF: {entry['formula']}")
+    suffix = "" if complete else f" (stopped at --limit {limit}; there are more)"
+    click.echo(f"% {len(entries)} loops{suffix}")
+
+
+@main_group.command("models")
+@program_arguments
+@domain_option
+@mode_option
+@max_rules_option
+@click.option(
+    "--oracle", type=click.Choice(list(ORACLES)), default="clingo", show_default=True,
+    help="clingo; sat (completion + loop formulas); reduct (the Gelfond-Lifschitz definition).",
+)
+@click.option("-n", "number", type=click.IntRange(min=0), default=0, show_default=True,
+              help="At most N answer sets (0: all).")
+@format_option("text", "json")
+def models_command(
+    files: tuple[str, ...],
+    domain_text: str | None,
+    mode: str,
+    max_rules: int,
+    oracle: str,
+    number: int,
+    output_format: str,
+) -> None:
+    """Compute the answer sets of Π|_D with one of the three oracles."""
+    _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
+    answers = sorted_answer_sets(ground_program, oracle, number or None)  # type: ignore[arg-type]
+    if output_format == "json":
+        emit_json({"oracle": oracle, "answer_sets": [[str(a) for a in s] for s in answers]})
+        return
+    for index, answer in enumerate(answers, start=1):
+        click.echo(f"Answer {index}: {{{', '.join(str(a) for a in answer)}}}")
+    click.echo(f"% {len(answers)} answer set{'s' if len(answers) != 1 else ''} ({oracle})")
+
+
+@main_group.command("demo")
+def demo_command() -> None:
+    """Run the main job on the built-in examples (no data needed)."""
+    demo_module.run(click.echo)

@@ -1,0 +1,88 @@
+"""Parsing the supported fragment and refusing the rest, with file:line:column."""
+
+from __future__ import annotations
+
+import pytest
+
+from reduction_lab.errors import ProgramSyntaxError, ReductionLabError, UnsupportedConstructError
+from reduction_lab.syntax import load_program, parse_program
+
+
+def test_accepts_the_fragment() -> None:
+    text = """
+    #const tmax = 2.
+    num(0..tmax). f(a;b).
+    p(X) :- f(X), not q(X), X != b.
+    q(Y) :- num(X), Y = X+1, Y < 3.
+    :- p(a), q(1).
+    {a}. 1 {occ(X,T) : f(X)} 1 :- num(T).
+    -s(a) :- p(a).
+    #show p/1.
+    """
+    program = parse_program(text)
+    # The pool f(a;b) is expanded into two rules; #show is ignored; #const is kept apart.
+    assert len(program.rules) == 9
+    assert len(program.definitions) == 1
+
+
+@pytest.mark.parametrize(
+    ("text", "construct", "column"),
+    [
+        ("p.\na ; b.", "disjunctive head", 1),
+        ("p :- #count { X : q(X) } > 1.", "body aggregate", 6),
+        ("#external e.", "#external", 1),
+        ("p :- q : r.", "conditional literal", 6),
+        ("p :- not not q.", "double negation", 6),
+        ("p :- @f(1) = 1.", "script function call", 6),
+        ("#program step(t).", "#program step", 1),
+        ("#minimize { 1,X : p(X) }.", "optimisation", 13),
+        ("a :- &diff { x } <= 1.", "theory atom", 6),
+        ("{ a } != 1.", "!=", 1),
+    ],
+)
+def test_refuses_constructs_outside_the_fragment(text: str, construct: str, column: int) -> None:
+    with pytest.raises(UnsupportedConstructError) as caught:
+        parse_program(text, "prog.lp")
+    message = str(caught.value)
+    assert construct in message
+    line = 2 if text.startswith("p.\n") else 1
+    assert message.startswith(f"prog.lp:{line}:{column}:")
+
+
+def test_script_is_refused(tmp_path) -> None:
+    path = tmp_path / "s.lp"
+    path.write_text('#script (python)\ndef f(): pass\n#end.\n')
+    with pytest.raises(ReductionLabError) as caught:
+        load_program([path])
+    assert str(path) in str(caught.value)
+    assert "#script" in str(caught.value)
+
+
+def test_parse_error_names_file_line_and_column(tmp_path) -> None:
+    path = tmp_path / "bad.lp"
+    path.write_text("ok.\n\np(X :- q.\n")
+    with pytest.raises(ProgramSyntaxError) as caught:
+        load_program([path])
+    assert str(caught.value).startswith(f"{path}:3:5: syntax error")
+    assert "\n" not in str(caught.value)
+
+
+def test_several_files_are_one_program(tmp_path) -> None:
+    first, second = tmp_path / "a.lp", tmp_path / "b.lp"
+    first.write_text("p(1).\n")
+    second.write_text("q(X) :- p(X).\n")
+    program = load_program([first, second])
+    assert [str(rule) for rule in program.rules] == ["p(1).", "q(X) :- p(X)."]
+
+
+def test_error_in_second_file_names_that_file(tmp_path) -> None:
+    first, second = tmp_path / "a.lp", tmp_path / "b.lp"
+    first.write_text("p(1).\n")
+    second.write_text("q.\na ; b.\n")
+    with pytest.raises(UnsupportedConstructError, match="b.lp:2:1: disjunctive head"):
+        load_program([first, second])
+
+
+def test_missing_file() -> None:
+    with pytest.raises(ReductionLabError, match="nope.lp: no such file"):
+        load_program(["nope.lp"])
