@@ -1,0 +1,116 @@
+"""The engine's commands: output shapes, exit codes and one-line errors."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+LOOP_PROGRAM = "p :- q.\nq :- p.\np :- not r.\nr :- not p.\n"
+PI_PRIME = "f(a). f(b). g(a,b).\n:- g(X,Y), f(X), f(Y).\n"
+
+
+def test_ground_json(run_cli, write_program) -> None:
+    result = run_cli("ground", write_program(PI_PRIME), "--domain", "a", "--format", "json")
+    assert result.exit_code == 0, result.stderr
+    data = json.loads(result.stdout)
+    assert data == {
+        "domain": ["a"],
+        "mode": "exact",
+        "atoms": ["f(a)", "f(b)", "g(a,a)", "g(a,b)"],
+        "rules": [":- f(a), g(a,a).", "f(a).", "f(b).", "g(a,b)."],
+    }
+
+
+def test_ground_text_is_valid_clingo(run_cli, write_program) -> None:
+    result = run_cli("ground", write_program(PI_PRIME), "--mode", "clingo")
+    assert result.exit_code == 0
+    assert ":- f(a), f(b), g(a,b)." in result.stdout
+    reground = run_cli("models", write_program(result.stdout, "again.lp"))
+    assert reground.exit_code == 0 and "0 answer sets" in reground.stdout
+
+
+def test_graph_json_and_dot(run_cli, write_program) -> None:
+    path = write_program(LOOP_PROGRAM)
+    data = json.loads(run_cli("graph", path, "--format", "json").stdout)
+    assert data["arcs"] == [["p", "q"], ["q", "p"]]
+    assert data["sccs"] == [["p", "q"], ["r"]]
+    assert sorted(data["atoms"]) == ["p", "q", "r"]
+    dot = run_cli("graph", path, "--format", "dot").stdout
+    assert dot.startswith("digraph") and '"p" -> "q";' in dot and "cluster_0" in dot
+
+
+def test_loops_json_with_limit(run_cli, write_program) -> None:
+    path = write_program(LOOP_PROGRAM)
+    data = json.loads(run_cli("loops", path, "--format", "json").stdout)
+    assert data["complete"] is True
+    assert [loop["atoms"] for loop in data["loops"]] == [["p", "q"], ["p"], ["q"], ["r"]]
+    assert data["loops"][0]["external_supports"] == ["p :- not r."]
+    assert data["loops"][0]["formula"] == "Implies(p & q, ~r)"
+    limited = json.loads(run_cli("loops", path, "--limit", "2", "--format", "json").stdout)
+    assert limited["complete"] is False and len(limited["loops"]) == 2
+
+
+def test_loops_text_with_formulas(run_cli, write_program) -> None:
+    result = run_cli("loops", write_program(LOOP_PROGRAM), "--formulas")
+    assert "LF: Implies(p & q, ~r)" in result.stdout
+    assert result.stdout.strip().endswith("% 4 loops")
+
+
+@pytest.mark.parametrize("oracle", ["clingo", "sat", "reduct"])
+def test_models_json(run_cli, write_program, oracle: str) -> None:
+    result = run_cli("models", write_program(LOOP_PROGRAM), "--oracle", oracle, "--format", "json")
+    assert json.loads(result.stdout) == {"oracle": oracle, "answer_sets": [["p", "q"], ["r"]]}
+
+
+def test_models_limit(run_cli, write_program) -> None:
+    result = run_cli("models", write_program("{a;b;c}."), "-n", "3", "--format", "json")
+    assert len(json.loads(result.stdout)["answer_sets"]) == 3
+
+
+def test_demo_runs_without_data(run_cli) -> None:
+    result = run_cli("demo")
+    assert result.exit_code == 0
+    assert "answer sets (clingo): {f(a), f(b), g(a,b)}" in result.stdout
+    assert "answer sets (reduct): none" in result.stdout
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["ground", "missing.lp"], "missing.lp: no such file"),
+        (["ground", "{prog}", "--domain", "z"], "--domain: z not in HU(Π) = {a, b}"),
+        (["ground", "{prog}", "--domain", ""], "--domain: the domain is empty"),
+        (["ground", "{prog}", "--mode", "fast"], "Invalid value for '--mode'"),
+        (["models", "{prog}", "-n", "x"], "Invalid value for '-n'"),
+        (["ground", "{bad}"], "bad.lp:2:5: syntax error"),
+        (["ground", "{unsupported}"], "unsupported.lp:1:1: disjunctive head"),
+        (["ground", "{prog}", "--max-ground-rules", "2"], "--max-ground-rules"),
+    ],
+)
+def test_bad_input_is_one_line_and_exit_2(run_cli, write_program, args, message) -> None:
+    files = {
+        "{prog}": write_program(PI_PRIME),
+        "{bad}": write_program("ok.\np(X :- q.\n", "bad.lp"),
+        "{unsupported}": write_program("a ; b.\n", "unsupported.lp"),
+    }
+    result = run_cli(*(files.get(arg, arg) for arg in args))
+    assert result.exit_code == 2
+    assert message in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1
+    assert "Traceback" not in result.stderr
+
+
+@given(st.text(alphabet="pqab(),.:-_ Xnot{}=<!1;#", max_size=40))
+def test_arbitrary_text_never_gives_a_traceback(tmp_path_factory, text: str) -> None:
+    from reduction_lab.cli import main
+
+    path = tmp_path_factory.mktemp("fuzz") / "fuzz.lp"
+    path.write_text(text)
+    for command in (["ground", str(path)], ["models", str(path), "--oracle", "sat"]):
+        try:
+            main(command)
+        except SystemExit as exit_:
+            assert exit_.code in (0, 2)
