@@ -26,7 +26,13 @@ def test_herbrand_universe_counts_constants_after_const_and_intervals() -> None:
         '#const tmax = 2. num(0..tmax). p(X) :- num(X), X != z, q(f(b), "s"), r(X-1). t :- 7 = 3+4.'
     )
     assert herbrand_universe(program) == {
-        Number(0), Number(1), Number(2), Function("z"), b, String("s"), Number(7)
+        Number(0),
+        Number(1),
+        Number(2),
+        Function("z"),
+        b,
+        String("s"),
+        Number(7),
     }
 
 
@@ -46,8 +52,13 @@ def test_pi_prime_over_a_is_the_papers_ground_program() -> None:
 def test_pi_prime_over_hu_has_all_four_instances() -> None:
     program = ground(parse_program(PI_PRIME))
     assert texts(program) == {
-        "f(a).", "f(b).", "g(a,b).",
-        ":- f(a), g(a,a).", ":- f(a), f(b), g(a,b).", ":- f(a), f(b), g(b,a).", ":- f(b), g(b,b).",
+        "f(a).",
+        "f(b).",
+        "g(a,b).",
+        ":- f(a), g(a,a).",
+        ":- f(a), f(b), g(a,b).",
+        ":- f(a), f(b), g(b,a).",
+        ":- f(b), g(b,b).",
     }
     assert sorted_answer_sets(program) == []
 
@@ -105,7 +116,7 @@ def test_classical_negation_gets_its_consistency_constraint() -> None:
 
 
 def test_anonymous_variable_in_negative_literal_is_refused() -> None:
-    with pytest.raises(UnsupportedConstructError, match="prog.lp:1:12"):
+    with pytest.raises(UnsupportedConstructError, match=r"prog\.lp:1:12"):
         ground(parse_program("d(a). p :- not q(_), d(a).", "prog.lp"))
 
 
@@ -158,3 +169,8 @@ def test_large_universe_is_described_by_its_size() -> None:
     universe = frozenset(Number(i) for i in range(100))
     with pytest.raises(DomainError, match="a set of 100 constants"):
         parse_domain("x", universe)
+
+
+def test_zero_ary_atom_named_like_a_const_is_not_substituted() -> None:
+    program = ground(parse_program("#const n = 3. n :- q. q. p(n)."))
+    assert texts(program) == {"n :- q.", "q.", "p(3)."}

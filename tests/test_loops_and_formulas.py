@@ -99,7 +99,10 @@ def _project_equivalent(formula: sympy.Basic, clauses: list[list[int]], encoding
         for values in product([False, True], repeat=len(atoms)):
             assignment = {atom_symbol(a): v for a, v in zip(atoms, values, strict=True)}
             expected = bool(formula.subs(assignment))
-            assumptions = [encoding.atom(a) if v else -encoding.atom(a) for a, v in zip(atoms, values, strict=True)]
+            assumptions = [
+                encoding.atom(a) if v else -encoding.atom(a)
+                for a, v in zip(atoms, values, strict=True)
+            ]
             if solver.solve(assumptions=assumptions) != expected:
                 return False
     return True

@@ -25,12 +25,20 @@ CLASSIC_CASES = {
     "odd negative cycle": ("a :- not b. b :- not c. c :- not a.", []),
     "self-negation": ("a :- not a.", []),
     "constraint kills one answer set": ("a :- not b. b :- not a. :- a.", [["b"]]),
-    "choice with bounds": ("1 { x; y; z } 2. :- x, y.", [["x"], ["x", "z"], ["y"], ["y", "z"], ["z"]]),
-    "choice inside a loop": ("{ p }. q :- p. p :- q. r :- q, not s. s :- not r.",
-                             [["p", "q", "r"], ["p", "q", "s"], ["s"]]),
+    "choice with bounds": (
+        "1 { x; y; z } 2. :- x, y.",
+        [["x"], ["x", "z"], ["y"], ["y", "z"], ["z"]],
+    ),
+    "choice inside a loop": (
+        "{ p }. q :- p. p :- q. r :- q, not s. s :- not r.",
+        [["p", "q", "r"], ["p", "q", "s"], ["s"]],
+    ),
     "no rules": ("", [[]]),
     "classical negation": ("-p :- not p. p :- q. {q}.", [["p", "q"], ["-p"]]),
-    "loop through two choices": ("{a}. b :- a. c :- b, d. d :- c. d :- b, not a.", [[], ["a", "b"]]),
+    "loop through two choices": (
+        "{a}. b :- a. c :- b, d. d :- c. d :- b, not a.",
+        [[], ["a", "b"]],
+    ),
 }
 
 
@@ -47,7 +55,8 @@ def test_reduct_and_least_model() -> None:
     a, b, c = Function("a"), Function("b"), Function("c")
     rules = reduct(program, {a, c})
     assert sorted((str(h), tuple(map(str, body))) for h, body in rules) == [
-        ("a", ()), ("c", ("a",)),
+        ("a", ()),
+        ("c", ("a",)),
     ]
     assert least_model(rules) == {a, c}
     assert is_answer_set(program, {a, c})

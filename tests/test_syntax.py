@@ -51,7 +51,7 @@ def test_refuses_constructs_outside_the_fragment(text: str, construct: str, colu
 
 def test_script_is_refused(tmp_path) -> None:
     path = tmp_path / "s.lp"
-    path.write_text('#script (python)\ndef f(): pass\n#end.\n')
+    path.write_text("#script (python)\ndef f(): pass\n#end.\n")
     with pytest.raises(ReductionLabError) as caught:
         load_program([path])
     assert str(path) in str(caught.value)
@@ -79,10 +79,10 @@ def test_error_in_second_file_names_that_file(tmp_path) -> None:
     first, second = tmp_path / "a.lp", tmp_path / "b.lp"
     first.write_text("p(1).\n")
     second.write_text("q.\na ; b.\n")
-    with pytest.raises(UnsupportedConstructError, match="b.lp:2:1: disjunctive head"):
+    with pytest.raises(UnsupportedConstructError, match=r"b\.lp:2:1: disjunctive head"):
         load_program([first, second])
 
 
 def test_missing_file() -> None:
-    with pytest.raises(ReductionLabError, match="nope.lp: no such file"):
+    with pytest.raises(ReductionLabError, match=r"nope\.lp: no such file"):
         load_program(["nope.lp"])

@@ -35,7 +35,7 @@ def _format_answers(answers: list[list[object]]) -> str:
 def run(echo: Callable[[str], object]) -> None:
     """Print the demo through ``echo``."""
     program = example_program("pi_prime")
-    echo("== The paper's Π′ (Section \"Reduce Domains of Variables\") ==")
+    echo('== The paper\'s Π′ (Section "Reduce Domains of Variables") ==')
     echo(example_text("pi_prime").rstrip("\n"))
     for domain in ([Function("a")], [Function("a"), Function("b")]):
         ground_program = ground(program, domain)

@@ -132,7 +132,7 @@ class Encoding:
         return clauses
 
     def support_clauses(self) -> list[Clause]:
-        """Completion's support part: an atom is true only if some rule with it in the head fires."""
+        """Completion's support part: an atom is true only if a rule with it in the head fires."""
         clauses = []
         for atom, variable in self.atom_ids.items():
             rules = self.program.rules_with_head(atom)
@@ -149,9 +149,7 @@ class Encoding:
 
     def interpretation(self, model: Iterable[int]) -> frozenset[Symbol]:
         """The atoms true in a SAT model."""
-        return frozenset(
-            self.atoms_by_id[v] for v in model if 0 < v <= self.atom_count
-        )
+        return frozenset(self.atoms_by_id[v] for v in model if 0 < v <= self.atom_count)
 
 
 def completion_sympy(program: GroundProgram) -> sympy.Basic:
@@ -180,7 +178,5 @@ def _cardinality(atoms: list[sympy.Symbol], lower: int | None, upper: int | None
     for size in range(len(atoms) + 1):
         if (lower is None or size >= lower) and (upper is None or size <= upper):
             for chosen in combinations(atoms, size):
-                options.append(
-                    sympy.And(*(a if a in chosen else sympy.Not(a) for a in atoms))
-                )
+                options.append(sympy.And(*(a if a in chosen else sympy.Not(a) for a in atoms)))
     return sympy.Or(*options)

@@ -28,6 +28,9 @@ GroundingMode = Literal["exact", "clingo"]
 
 
 def _sorted_unique(atoms: Iterable[Symbol]) -> tuple[Symbol, ...]:
+    atoms = tuple(atoms)
+    if len(atoms) <= 1:
+        return atoms
     return tuple(sorted(set(atoms)))
 
 
@@ -56,9 +59,7 @@ class GroundRule:
         return GroundRule((head,), _sorted_unique(positive), _sorted_unique(negative))
 
     @staticmethod
-    def constraint(
-        positive: Iterable[Symbol] = (), negative: Iterable[Symbol] = ()
-    ) -> GroundRule:
+    def constraint(positive: Iterable[Symbol] = (), negative: Iterable[Symbol] = ()) -> GroundRule:
         """An integrity constraint ``:- body.``."""
         return GroundRule((), _sorted_unique(positive), _sorted_unique(negative))
 

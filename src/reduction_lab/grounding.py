@@ -53,7 +53,7 @@ g(a,b).
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 import clingo
@@ -131,15 +131,17 @@ def ground(
     guard = _guard_literal if function_free else _callback_guard_literal
     if needs_facts:
         lines += [_guarded_rule(plan, guard) for plan in plans]
+    encode = _atom_record if _const_names_clash(program) else _atom_term
+    decode = _decode_atom if encode is _atom_record else _identity
     for plan in plans:
-        lines += _meta_rules(plan, mode, guard)
+        lines += _meta_rules(plan, mode, guard, encode)
     control = clingo.Control(["--warn=none"])
     try:
         control.add("base", [], "\n".join(lines))
         control.ground([("base", [])], context=_DomainContext(constants))
     except RuntimeError as error:
         raise ReductionLabError(f"clingo could not ground the program: {error}") from None
-    rules = _read_rules(control, plans, needs_facts, max_rules)
+    rules = _read_rules(control, plans, needs_facts, max_rules, decode)
     return GroundProgram.from_rules(rules, constants, mode)
 
 
@@ -167,7 +169,7 @@ def _is_function_free(program: Program) -> bool:
     compound = False
 
     class Finder(ast.Transformer):
-        def visit_SymbolicAtom(self, atom: ast.AST) -> ast.AST:  # noqa: N802
+        def visit_SymbolicAtom(self, atom: ast.AST) -> ast.AST:
             symbol = atom.symbol
             if symbol.ast_type == _T.UnaryOperation:
                 symbol = symbol.argument
@@ -183,7 +185,7 @@ def _is_function_free(program: Program) -> bool:
             elif term.ast_type == _T.SymbolicTerm and term.symbol.type == SymbolType.Function:
                 compound = compound or bool(term.symbol.arguments) or term.symbol.name == ""
             for key in ("argument", "left", "right"):
-                if key in term.keys():
+                if key in term.keys():  # noqa: SIM118 (a clingo AST node, not a dict)
                     self.visit_term(getattr(term, key))
 
     finder = Finder()
@@ -208,16 +210,18 @@ class _Fresh:
         return f"{self._prefix}{next(self._count)}"
 
 
-def _replace_terms(node: ast.AST, fresh: _Fresh, bindings: list[str], anonymous: list[str]) -> ast.AST:
+def _replace_terms(
+    node: ast.AST, fresh: _Fresh, bindings: list[str], anonymous: list[str]
+) -> ast.AST:
     """Replace intervals by fresh variables (recording ``V = l..u``) and ``_`` by fresh names."""
 
     class Replacer(ast.Transformer):
-        def visit_Interval(self, term: ast.AST) -> ast.AST:  # noqa: N802
+        def visit_Interval(self, term: ast.AST) -> ast.AST:
             name = fresh()
             bindings.append(f"{name} = {term}")
             return ast.Variable(term.location, name)
 
-        def visit_Variable(self, term: ast.AST) -> ast.AST:  # noqa: N802
+        def visit_Variable(self, term: ast.AST) -> ast.AST:
             if term.name == "_":
                 name = fresh()
                 anonymous.append(name)
@@ -231,7 +235,7 @@ def _variables(nodes: Iterable[ast.AST]) -> list[str]:
     names: list[str] = []
 
     class Collector(ast.Transformer):
-        def visit_Variable(self, term: ast.AST) -> ast.AST:  # noqa: N802
+        def visit_Variable(self, term: ast.AST) -> ast.AST:
             if term.name not in names:
                 names.append(term.name)
             return term
@@ -277,7 +281,9 @@ def _plan(index: int, rule: ast.AST) -> _RulePlan:
     elements: list[_Element] = []
     if head.ast_type == _T.Aggregate:
         left = head.left_guard and _replace_terms(head.left_guard.term, fresh, bindings, anonymous)
-        right = head.right_guard and _replace_terms(head.right_guard.term, fresh, bindings, anonymous)
+        right = head.right_guard and _replace_terms(
+            head.right_guard.term, fresh, bindings, anonymous
+        )
         lower, upper = _bounds(head, left, right)
         global_nodes = [*body, *(term for term in (left, right) if term is not None)]
         global_variables = _variables(global_nodes)
@@ -390,8 +396,16 @@ def _tuple(items: Iterable[str]) -> str:
     return "(" + ",".join(items) + ")"
 
 
+def _atom_term(atom: ast.AST) -> str:
+    """An atom as a term whose value is the ground atom itself (``-p(X,T-1)`` evaluates to it)."""
+    return str(atom.symbol)
+
+
 def _atom_record(atom: ast.AST) -> str:
-    """An atom as the term ("name", (args), sign): clingo evaluates the arguments."""
+    """An atom as the term ("name", (args), sign): clingo evaluates the arguments.
+
+    Needed only when a 0-ary atom shares its name with a ``#const`` (which clingo would
+    substitute in a term but not in an atom)."""
     symbol = atom.symbol
     sign = 1
     if symbol.ast_type == _T.UnaryOperation:
@@ -449,7 +463,9 @@ def _guarded_rule(plan: _RulePlan, guard: type | object) -> str:
     return (text if text else "#false") + "."
 
 
-def _meta_rules(plan: _RulePlan, mode: GroundingMode, guard: object) -> list[str]:
+def _meta_rules(
+    plan: _RulePlan, mode: GroundingMode, guard: object, encode: Callable[[ast.AST], str]
+) -> list[str]:
     i = plan.index
     sigma = _tuple(plan.variables)
     guards = [
@@ -466,9 +482,10 @@ def _meta_rules(plan: _RulePlan, mode: GroundingMode, guard: object) -> list[str
             *plan.bindings,
             *guards,
         ]
-    head = _atom_record(plan.head) if plan.head is not None else "()"
-    positive = _tuple(map(_atom_record, plan.positive))
-    negative = _tuple(map(_atom_record, plan.negative))
+    # A constraint's head is the empty tuple; a normal head is wrapped in a 1-tuple.
+    head = _tuple([encode(plan.head)]) if plan.head is not None else "()"
+    positive = _tuple(map(encode, plan.positive))
+    negative = _tuple(map(encode, plan.negative))
     bounds = _tuple([plan.lower or "#inf", plan.upper or "#sup"]) if plan.choice else "()"
     lines = [
         f"__rl_i({i},{sigma}){_join_body(body)}.",
@@ -490,9 +507,9 @@ def _meta_rules(plan: _RulePlan, mode: GroundingMode, guard: object) -> list[str
                 str(j),
                 sigma,
                 local,
-                _atom_record(element.atom),
-                _tuple(map(_atom_record, element.positive)),
-                _tuple(map(_atom_record, element.negative)),
+                encode(element.atom),
+                _tuple(map(encode, element.positive)),
+                _tuple(map(encode, element.negative)),
             ]
         )
         lines.append(f"__rl_e({record}){_join_body(body)}.")
@@ -500,6 +517,32 @@ def _meta_rules(plan: _RulePlan, mode: GroundingMode, guard: object) -> list[str
 
 
 # --- reading the instances back -------------------------------------------------------
+
+
+def _const_names_clash(program: Program) -> bool:
+    """Whether some 0-ary atom is named like a ``#const``."""
+    constants = {definition.name for definition in program.definitions}
+    if not constants:
+        return False
+    names: set[str] = set()
+
+    class Collector(ast.Transformer):
+        def visit_SymbolicAtom(self, atom: ast.AST) -> ast.AST:
+            symbol = atom.symbol
+            if symbol.ast_type == _T.UnaryOperation:
+                symbol = symbol.argument
+            if symbol.ast_type == _T.Function and not symbol.arguments:
+                names.add(symbol.name)
+            return atom
+
+    collector = Collector()
+    for rule in program.rules:
+        collector(rule)
+    return bool(names & constants)
+
+
+def _identity(symbol: Symbol) -> Symbol:
+    return symbol
 
 
 def _decode_atom(record: Symbol) -> Symbol:
@@ -512,13 +555,15 @@ def _bound(value: Symbol, plan: _RulePlan) -> int | None:
         return value.number
     if value.type in (SymbolType.Infimum, SymbolType.Supremum):
         return None
-    raise ReductionLabError(
-        f"choice bound '{value}' is not an integer", location_of(plan.source)
-    )
+    raise ReductionLabError(f"choice bound '{value}' is not an integer", location_of(plan.source))
 
 
 def _read_rules(
-    control: clingo.Control, plans: list[_RulePlan], check_facts: bool, max_rules: int
+    control: clingo.Control,
+    plans: list[_RulePlan],
+    check_facts: bool,
+    max_rules: int,
+    decode: Callable[[Symbol], Symbol],
 ) -> list[GroundRule]:
     atoms = control.symbolic_atoms
     elements: dict[tuple[int, Symbol], list[tuple[int, Symbol, Symbol, Symbol]]] = {}
@@ -530,7 +575,7 @@ def _read_rules(
         holds = True
         for record, wanted in ((positive, True), (negative, False)):
             for item in record.arguments:
-                condition_atom = _decode_atom(item)
+                condition_atom = decode(item)
                 entry = atoms[condition_atom] if check_facts else None
                 if entry is not None and not entry.is_fact:
                     raise UnsupportedConstructError(
@@ -547,11 +592,11 @@ def _read_rules(
     for atom in atoms.by_signature("__rl_r", 6):
         i, sigma, head, positive, negative, bounds = atom.symbol.arguments
         plan = plans[i.number]
-        pos = [_decode_atom(a) for a in positive.arguments]
-        neg = [_decode_atom(a) for a in negative.arguments]
+        pos = [decode(a) for a in positive.arguments]
+        neg = [decode(a) for a in negative.arguments]
         if plan.choice:
             chosen = [
-                _decode_atom(element_head)
+                decode(element_head)
                 for _j, element_head, c_pos, c_neg in elements.get((i.number, sigma), [])
                 if condition_holds(plan, c_pos, c_neg)
             ]
@@ -560,14 +605,14 @@ def _read_rules(
         elif not head.arguments:
             rule = GroundRule.constraint(pos, neg)
         else:
-            rule = GroundRule.normal(_decode_atom(head), pos, neg)
+            rule = GroundRule.normal(decode(head.arguments[0]), pos, neg)
         indexed.append((i.number, rule))
         if len(indexed) > max_rules:
             raise GroundingLimitError(
                 f"the ground program has more than {max_rules} rules; raise --max-ground-rules"
             )
-    # Source order of the rules; within a rule, the instances in term order.
-    indexed.sort(key=lambda item: (item[0], item[1]))
+    # Source order of the rules; within a rule, clingo's (deterministic) order of instances.
+    indexed.sort(key=lambda item: item[0])
     rules = [rule for _index, rule in indexed]
     rules.extend(_consistency_constraints(rules))
     return rules

@@ -58,7 +58,7 @@ def _has_variable(term: ast.AST) -> bool:
     found = False
 
     class Finder(ast.Transformer):
-        def visit_Variable(self, node: ast.AST) -> ast.AST:  # noqa: N802
+        def visit_Variable(self, node: ast.AST) -> ast.AST:
             nonlocal found
             found = True
             return node
@@ -78,10 +78,14 @@ def _constant_terms(term: ast.AST) -> Iterable[ast.AST]:
         return
     if kind in (_T.UnaryOperation, _T.BinaryOperation, _T.Interval) and _has_variable(term):
         for key in ("argument", "left", "right"):
-            if key in term.keys():
+            if key in term.keys():  # noqa: SIM118 (a clingo AST node, not a dict)
                 yield from _constant_terms(getattr(term, key))
         return
-    if kind == _T.SymbolicTerm and term.symbol.type == SymbolType.Function and term.symbol.arguments:
+    if (
+        kind == _T.SymbolicTerm
+        and term.symbol.type == SymbolType.Function
+        and term.symbol.arguments
+    ):
         yield from (
             ast.SymbolicTerm(term.location, constant) for constant in constants_of(term.symbol)
         )
@@ -153,7 +157,9 @@ def herbrand_universe(program: Program) -> frozenset[Symbol]:
     return frozenset(universe)
 
 
-def parse_domain(text: str, universe: frozenset[Symbol], flag: str = "--domain") -> frozenset[Symbol]:
+def parse_domain(
+    text: str, universe: frozenset[Symbol], flag: str = "--domain"
+) -> frozenset[Symbol]:
     """Parse a comma-separated list of constants in clingo term syntax, D ⊆ HU(Π).
 
     >>> from clingo import Function, Number

@@ -128,7 +128,7 @@ def _rename_locations(node: ast.AST, name: str) -> ast.AST:
     if name == "<string>":
         return node
     changes = {}
-    for key in node.keys():
+    for key in node.keys():  # noqa: SIM118 (a clingo AST node, not a dict)
         value = getattr(node, key)
         if key == "location":
             changes[key] = ast.Location(
@@ -158,9 +158,7 @@ def _build(statements: list[ast.AST], names: tuple[str, ...]) -> Program:
                     f"program part '#program {statement.name}' (only the base part is supported)",
                     location_of(statement),
                 )
-        elif kind in (_T.ShowSignature, _T.ShowTerm):
-            continue
-        elif kind == getattr(_T, "Comment", None):
+        elif kind in (_T.ShowSignature, _T.ShowTerm) or kind == getattr(_T, "Comment", None):
             continue
         else:
             raise UnsupportedConstructError(
@@ -220,9 +218,7 @@ def _check_rule(rule: ast.AST) -> None:
         for guard in (head.left_guard, head.right_guard):
             if guard is not None:
                 if guard.comparison == ast.ComparisonOperator.NotEqual:
-                    raise UnsupportedConstructError(
-                        "choice bound with '!='", location_of(head)
-                    )
+                    raise UnsupportedConstructError("choice bound with '!='", location_of(head))
                 _check_terms(guard.term)
         for element in head.elements:
             literal = element.literal
@@ -245,9 +241,7 @@ def _check_body_literal(literal: ast.AST) -> None:
     atom = literal.atom
     if literal.sign == ast.Sign.DoubleNegation:
         raise UnsupportedConstructError("double negation 'not not'", location_of(literal))
-    if atom.ast_type == _T.SymbolicAtom:
-        _check_terms(atom)
-    elif atom.ast_type == _T.Comparison:
+    if atom.ast_type == _T.SymbolicAtom or atom.ast_type == _T.Comparison:
         _check_terms(atom)
     elif atom.ast_type == _T.BooleanConstant:
         return
@@ -257,7 +251,7 @@ def _check_body_literal(literal: ast.AST) -> None:
 
 def _check_terms(node: ast.AST) -> None:
     class Checker(ast.Transformer):
-        def visit_Function(self, term: ast.AST) -> ast.AST:  # noqa: N802 (clingo's visitor names)
+        def visit_Function(self, term: ast.AST) -> ast.AST:
             if term.external:
                 raise UnsupportedConstructError(
                     f"script function call '@{term.name}'", location_of(term)

@@ -94,7 +94,9 @@ def _dot(graph: object, components: list[frozenset]) -> str:
     for index, component in enumerate(c for c in components if is_nontrivial(graph, c)):
         lines.append(f"  subgraph cluster_{index} {{")
         lines.append('    style=filled; color="#fde7c2"; label="SCC";')
-        lines += [f"    {quote(atom)} [style=filled, fillcolor=\"#f5a623\"];" for atom in sorted(component)]
+        lines += [
+            f'    {quote(atom)} [style=filled, fillcolor="#f5a623"];' for atom in sorted(component)
+        ]
         lines.append("  }")
     for atom in sorted(graph.nodes):  # type: ignore[attr-defined]
         lines.append(f"  {quote(atom)};")
@@ -153,11 +155,20 @@ def loops_command(
 @mode_option
 @max_rules_option
 @click.option(
-    "--oracle", type=click.Choice(list(ORACLES)), default="clingo", show_default=True,
+    "--oracle",
+    type=click.Choice(list(ORACLES)),
+    default="clingo",
+    show_default=True,
     help="clingo; sat (completion + loop formulas); reduct (the Gelfond-Lifschitz definition).",
 )
-@click.option("-n", "number", type=click.IntRange(min=0), default=0, show_default=True,
-              help="At most N answer sets (0: all).")
+@click.option(
+    "-n",
+    "number",
+    type=click.IntRange(min=0),
+    default=0,
+    show_default=True,
+    help="At most N answer sets (0: all).",
+)
 @format_option("text", "json")
 def models_command(
     files: tuple[str, ...],

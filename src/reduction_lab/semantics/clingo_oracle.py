@@ -40,7 +40,9 @@ def load_into_backend(program: GroundProgram, control: clingo.Control) -> dict[S
     return literals
 
 
-def clingo_answer_sets(program: GroundProgram, limit: int | None = None) -> Iterator[frozenset[Symbol]]:
+def clingo_answer_sets(
+    program: GroundProgram, limit: int | None = None
+) -> Iterator[frozenset[Symbol]]:
     """Every answer set (at most ``limit``) as computed by clingo."""
     control = clingo.Control([str(limit or 0), "--warn=none"])
     literals = load_into_backend(program, control)

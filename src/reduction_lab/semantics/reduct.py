@@ -48,7 +48,9 @@ def is_model(program: GroundProgram, interpretation: Collection[Symbol]) -> bool
     return all(satisfies(interpretation, rule) for rule in program.rules)
 
 
-def reduct(program: GroundProgram, interpretation: Collection[Symbol]) -> list[tuple[Symbol, tuple[Symbol, ...]]]:
+def reduct(
+    program: GroundProgram, interpretation: Collection[Symbol]
+) -> list[tuple[Symbol, tuple[Symbol, ...]]]:
     """Π^I as definite rules ``(head, positive body)`` (constraints are left out)."""
     interpretation = frozenset(interpretation)
     definite = []

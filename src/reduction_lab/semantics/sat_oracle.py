@@ -87,9 +87,7 @@ class AnswerSetSolver:
         groups: dict[int, set[Symbol]] = {}
         for atom, component in members.items():
             groups.setdefault(component, set()).add(atom)
-        return [
-            frozenset(groups[c]) for c in condensation.nodes if condensation.out_degree(c) == 0
-        ]
+        return [frozenset(groups[c]) for c in condensation.nodes if condensation.out_degree(c) == 0]
 
     def answer_sets(self, limit: int | None = None) -> Iterator[frozenset[Symbol]]:
         """Enumerate answer sets by blocking each one found (destructive: adds blocking clauses)."""
@@ -109,7 +107,9 @@ class AnswerSetSolver:
             self.solver.add_clause(block)
 
 
-def sat_answer_sets(program: GroundProgram, limit: int | None = None) -> Iterator[frozenset[Symbol]]:
+def sat_answer_sets(
+    program: GroundProgram, limit: int | None = None
+) -> Iterator[frozenset[Symbol]]:
     """Every answer set (at most ``limit``) by completion and loop formulas."""
     with AnswerSetSolver(program) as solver:
         yield from solver.answer_sets(limit)
