@@ -1,0 +1,106 @@
+"""Budgets for the ∀∃ checks: a deadline and a cap on SAT calls, and interruptible SAT.
+
+A check that runs out of budget answers ``unknown``; it raises
+:class:`BudgetExhausted` internally and the caller turns that into the verdict.
+SAT calls go through :func:`solve_within`, which interrupts the solver when the
+deadline passes (glucose supports interruption; CaDiCaL in python-sat does not,
+which is why the checker's solvers use glucose).
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from collections.abc import Iterable
+
+from clingo import Symbol
+from pysat.solvers import Solver
+
+from reduction_lab.ground_program import GroundProgram
+from reduction_lab.semantics.reduct import least_model, reduct
+from reduction_lab.semantics.sat_oracle import AnswerSetSolver
+
+CHECK_SAT_BACKEND = "glucose4"
+"""python-sat backend used by the checker: one that supports ``interrupt()``."""
+
+
+class BudgetExhausted(Exception):
+    """The time or SAT-call budget ran out before the check was decided."""
+
+    def __init__(self, reason: str) -> None:
+        self.reason = reason
+        super().__init__(reason)
+
+
+class Budget:
+    """A deadline (seconds from now) and a maximum number of SAT calls; counts the calls."""
+
+    def __init__(self, timeout: float | None = None, max_sat_calls: int | None = None) -> None:
+        self.deadline = None if timeout is None else time.monotonic() + timeout
+        self.timeout = timeout
+        self.max_sat_calls = max_sat_calls
+        self.sat_calls = 0
+
+    def remaining(self) -> float | None:
+        if self.deadline is None:
+            return None
+        return self.deadline - time.monotonic()
+
+    def charge(self) -> None:
+        """Account for one SAT call, or raise when the budget is spent."""
+        remaining = self.remaining()
+        if remaining is not None and remaining <= 0:
+            raise BudgetExhausted(f"the timeout of {self.timeout:g} s was reached")
+        if self.max_sat_calls is not None and self.sat_calls >= self.max_sat_calls:
+            raise BudgetExhausted(f"the budget of {self.max_sat_calls} SAT calls was used up")
+        self.sat_calls += 1
+
+
+def solve_within(solver: Solver, assumptions: Iterable[int], budget: Budget) -> bool:
+    """``solver.solve(assumptions)``, interrupted at the budget's deadline."""
+    budget.charge()
+    assumptions = list(assumptions)
+    remaining = budget.remaining()
+    if remaining is None:
+        return bool(solver.solve(assumptions=assumptions))
+    timer = threading.Timer(max(remaining, 0.0), solver.interrupt)
+    timer.start()
+    try:
+        outcome = solver.solve_limited(assumptions=assumptions, expect_interrupt=True)
+    finally:
+        timer.cancel()
+    if outcome is None:
+        solver.clear_interrupt()
+        raise BudgetExhausted(f"the timeout of {budget.timeout:g} s was reached")
+    return bool(outcome)
+
+
+class BudgetedAnswerSetSolver(AnswerSetSolver):
+    """The core engine's incremental ASSAT solver, with every SAT call under a budget."""
+
+    def __init__(self, program: GroundProgram) -> None:
+        super().__init__(program, backend=CHECK_SAT_BACKEND)
+
+    def solve_under(
+        self, budget: Budget, assumptions: Iterable[int] = ()
+    ) -> frozenset[Symbol] | None:
+        """An answer set consistent with the assumptions (``None`` if there is none).
+
+        Raises :class:`BudgetExhausted` when the budget runs out first.
+        """
+        assumptions = list(assumptions)
+        while True:
+            self.sat_calls += 1
+            if not solve_within(self.solver, assumptions, budget):
+                return None
+            candidate = self.encoding.interpretation(self.solver.get_model())
+            founded = least_model(reduct(self.program, candidate))
+            if founded == candidate:
+                return candidate
+            for loop in self._terminating_loops(candidate - founded):
+                self.loops_seen.add(loop)
+                self.solver.add_clause(self.encoding.loop_formula_clause(loop))
+                self.loop_formulas_added += 1
+
+    def has_atom(self, atom: Symbol) -> bool:
+        return atom in self.encoding.atom_ids

@@ -1,0 +1,71 @@
+"""A reduction instance: Π, a set D ⊆ HU(Π), and the two ground programs compared.
+
+Every check compares ``full`` = Π|_HU(Π) with ``reduced`` = Π|_D, both grounded
+in the same mode (see :mod:`reduction_lab.grounding`). In ``exact`` mode
+Π|_D ⊆ Π|_HU(Π) rule by rule, as the paper assumes.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+from functools import cached_property
+
+import networkx as nx
+from clingo import Symbol
+
+from reduction_lab.dependency_graph import dependency_graph
+from reduction_lab.errors import DomainError
+from reduction_lab.ground_program import GroundingMode, GroundProgram
+from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, ground
+from reduction_lab.herbrand import describe_universe, herbrand_universe
+from reduction_lab.syntax import Program
+
+
+@dataclass(frozen=True)
+class ReductionInstance:
+    """Π with D ⊆ HU(Π), and Π|_HU(Π) (``full``) and Π|_D (``reduced``)."""
+
+    program: Program
+    domain: frozenset[Symbol]
+    universe: frozenset[Symbol]
+    mode: GroundingMode
+    full: GroundProgram
+    reduced: GroundProgram
+
+    @cached_property
+    def full_graph(self) -> nx.DiGraph:
+        """G_Π, the positive dependency graph of Π|_HU(Π)."""
+        return dependency_graph(self.full)
+
+    @cached_property
+    def reduced_graph(self) -> nx.DiGraph:
+        """The positive dependency graph of Π|_D."""
+        return dependency_graph(self.reduced)
+
+
+def validate_domain(domain: Iterable[Symbol], universe: frozenset[Symbol]) -> frozenset[Symbol]:
+    """D as a set, after checking it is non-empty and inside HU(Π)."""
+    constants = frozenset(domain)
+    if not constants:
+        raise DomainError("--domain: the domain is empty (give at least one constant)")
+    outside = sorted(constants - universe)
+    if outside:
+        raise DomainError(
+            f"--domain: {', '.join(map(str, outside))} not in HU(Π) = {describe_universe(universe)}"
+        )
+    return constants
+
+
+def prepare_instance(
+    program: Program,
+    domain: Iterable[Symbol],
+    mode: GroundingMode = "exact",
+    max_rules: int = DEFAULT_MAX_GROUND_RULES,
+) -> ReductionInstance:
+    """Ground Π over HU(Π) and over D (raises the engine's errors on bad input)."""
+    universe = herbrand_universe(program)
+    constants = validate_domain(domain, universe)
+    full = ground(program, None, mode, max_rules)
+    reduced = ground(program, constants, mode, max_rules)
+    return ReductionInstance(program, constants, universe, mode, full, reduced)
