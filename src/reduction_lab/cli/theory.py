@@ -1,0 +1,130 @@
+"""``reduction-lab verify``: run the executable theory battery.
+
+Prints one row per claim: its name, the samples tried, the verdict, the
+counterexample (or witness) in clingo syntax and the seconds it took. The
+verdicts are findings, so the exit code is 0 whatever they are (2 on bad usage).
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+
+import click
+
+from reduction_lab.cli import main_group
+from reduction_lab.theory.base import DEFAULT_MAX_RULES
+from reduction_lab.theory.battery import ClaimResult, plan, run_battery
+from reduction_lab.theory.claims import CLAIMS
+
+
+def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -> str | None:
+    if value is None:
+        return None
+    address = value.removeprefix("dask://")
+    host, _, port = address.rpartition(":")
+    if not value.startswith("dask://") or not host or not port.isdigit():
+        raise click.BadParameter("expected dask://HOST:PORT")
+    return value
+
+
+@main_group.command("verify")
+@click.option(
+    "--claim",
+    "claims",
+    multiple=True,
+    type=click.Choice(list(CLAIMS)),
+    help="A claim to run (repeatable); default: all of them.",
+)
+@click.option(
+    "--samples",
+    type=click.IntRange(min=1),
+    default=200,
+    show_default=True,
+    help="Samples per claim (a claim about one fixed input runs once).",
+)
+@click.option("--seed", type=int, default=0, show_default=True, help="Master seed.")
+@click.option(
+    "--max-rules",
+    type=click.IntRange(min=0),
+    default=DEFAULT_MAX_RULES,
+    show_default=True,
+    help="Largest number of (non-fact) rules of a sampled program.",
+)
+@click.option(
+    "--workers",
+    type=click.IntRange(min=1),
+    default=1,
+    show_default=True,
+    help="Parallel worker processes.",
+)
+@click.option(
+    "--executor",
+    default=None,
+    callback=_executor,
+    metavar="dask://HOST:PORT",
+    help="Run on an existing Dask distributed scheduler instead of local processes.",
+)
+@click.option(
+    "--format",
+    "output_format",
+    type=click.Choice(["text", "json"]),
+    default="text",
+    show_default=True,
+)
+def verify_command(
+    claims: tuple[str, ...],
+    samples: int,
+    seed: int,
+    max_rules: int,
+    workers: int,
+    executor: str | None,
+    output_format: str,
+) -> None:
+    """Run the theory battery: every claim of the paper on seeded random samples."""
+    names = list(claims) or list(CLAIMS)
+    total = sum(plan(CLAIMS[n], samples) for n in names)
+    if sys.stderr.isatty() and output_format == "text":
+        from rich.progress import Progress
+
+        with Progress(transient=True) as bar:
+            task = bar.add_task("verifying", total=total)
+            results = run_battery(
+                names,
+                samples,
+                seed,
+                max_rules,
+                workers,
+                executor,
+                progress=lambda name, done: bar.update(task, advance=done, description=name),
+            )
+    else:
+        results = run_battery(names, samples, seed, max_rules, workers, executor)
+    if output_format == "json":
+        click.echo(json.dumps({"claims": [r.to_json() for r in results]}, indent=2))
+    else:
+        click.echo(render_table(results))
+
+
+def render_table(results: list[ClaimResult]) -> str:
+    """The results as a table; the counterexamples follow it in clingo syntax."""
+    rows = [("claim", "samples", "verdict", "failing", "seconds")]
+    for r in results:
+        rows.append((r.name, str(r.samples), r.verdict_text, str(r.failures), f"{r.seconds:.2f}"))
+    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
+    lines = [
+        "  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)).rstrip()
+        for row in rows
+    ]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    for r in results:
+        if r.counterexample is not None:
+            label = "witness" if r.kind == "existential" else "counterexample"
+            lines += [
+                "",
+                f"{r.name}: {label} (clingo syntax)",
+                r.counterexample.clingo_text().rstrip(),
+            ]
+        if r.errors:
+            lines += ["", f"{r.name}: {r.errors} sample(s) raised an error; first: {r.first_error}"]
+    return "\n".join(lines)

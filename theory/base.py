@@ -1,0 +1,112 @@
+"""The shape of an executable claim: a sampler, a check and a counterexample.
+
+A :class:`Claim` quotes the paper, draws its input from a seed
+(:attr:`Claim.sample`) and decides it (:attr:`Claim.check`), returning a
+:class:`Counterexample` or ``None``. A *universal* claim holds on a sample when
+the check returns ``None``; an *existential* claim (the remark "a
+loop-admissible reduction need not be safe") is witnessed by a sample on which
+the check returns a :class:`Counterexample` — there it is the witness.
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Callable, Iterable, Mapping
+from dataclasses import dataclass, field
+from typing import Any, Literal
+
+from clingo import Symbol
+
+Kind = Literal["universal", "existential"]
+
+DEFAULT_MAX_RULES = 4
+"""The default bound on the number of (non-fact) rules of a generated program."""
+
+
+def atoms_text(atoms: Iterable[Symbol]) -> str:
+    """A set of atoms or constants as ``{a, b}`` (sorted)."""
+    return "{" + ", ".join(str(a) for a in sorted(atoms)) + "}"
+
+
+@dataclass(frozen=True)
+class Counterexample:
+    """An input on which a claim fails (or, for an existential claim, its witness).
+
+    ``program`` is the program in clingo syntax; ``details`` holds the rest of
+    the input and what went wrong (a domain, an answer set, a formula, ...), as
+    text; ``size`` orders counterexamples (smaller is simpler).
+    """
+
+    program: str
+    details: Mapping[str, str] = field(default_factory=dict)
+    size: int = 0
+
+    def to_json(self) -> dict[str, object]:
+        return {"program": self.program, **dict(self.details), "size": self.size}
+
+    def clingo_text(self) -> str:
+        """The program with the details as ``%`` comments: loadable by clingo as it is."""
+        lines = [f"% {key}: {value}" for key, value in self.details.items()]
+        return "\n".join([*lines, self.program.rstrip()]) + "\n"
+
+
+def program_size(text: str) -> int:
+    """The number of rules of a program text (one rule per line as the generators write)."""
+    return sum(1 for line in text.splitlines() if line.strip() and not line.startswith("%"))
+
+
+@dataclass(frozen=True)
+class Claim:
+    """One claim of the paper, made executable."""
+
+    name: str
+    title: str
+    statement: str
+    sample: Callable[[int, int], Any]
+    """``sample(seed, max_rules)``: the input of a seed."""
+    check: Callable[[Any], Counterexample | None]
+    kind: Kind = "universal"
+    fixed: bool = False
+    """A claim about one fixed input (the example Π′): one sample is enough."""
+    sizes: str = ""
+    """How big the sampled inputs are (for the report)."""
+
+    def run(self, seed: int, max_rules: int = DEFAULT_MAX_RULES) -> Counterexample | None:
+        return self.check(self.sample(seed, max_rules))
+
+
+def sample_seed(seed: int, claim: str, index: int) -> int:
+    """The seed of sample ``index`` of a claim in a run with master ``seed``.
+
+    Independent of how samples are split among workers, so that a run is
+    reproducible whatever the number of workers.
+    """
+    digest = hashlib.blake2b(f"{seed}:{claim}:{index}".encode(), digest_size=8).digest()
+    return int.from_bytes(digest, "big")
+
+
+def rank(counterexample: Counterexample, index: int) -> tuple[int, int]:
+    """The order in which a run keeps counterexamples: smallest first, then earliest."""
+    return (counterexample.size, index)
+
+
+def choose_shape(seed: int, names: tuple[str, ...]) -> str:
+    """A shape name for a seed (round robin over the biases)."""
+    return names[seed % len(names)]
+
+
+Sampler = Callable[[int, int], Any]
+Check = Callable[[Any], Counterexample | None]
+__all__ = [
+    "DEFAULT_MAX_RULES",
+    "Check",
+    "Claim",
+    "Counterexample",
+    "Kind",
+    "Sampler",
+    "atoms_text",
+    "choose_shape",
+    "program_size",
+    "rank",
+    "sample_seed",
+]
