@@ -19,7 +19,7 @@ from clingo import Symbol
 from reduction_lab.ground_program import GroundingMode
 from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES
 from reduction_lab.reductions.admissible import decide_admissible
-from reduction_lab.reductions.budget import Budget
+from reduction_lab.reductions.budget import Budget, Cancellation, run_cancellable
 from reduction_lab.reductions.instance import ReductionInstance, prepare_instance
 from reduction_lab.reductions.loop_admissible import ExtensionScope, decide_loop_admissible
 from reduction_lab.reductions.safe import decide_safe
@@ -58,29 +58,39 @@ def _interrupted(prop: Property) -> PropertyResult:
     return PropertyResult(prop, Verdict.UNKNOWN, None, "Undecided: the check was interrupted.")
 
 
+def _cancelled(cancellation: Cancellation | None) -> bool:
+    return cancellation is not None and cancellation.cancelled
+
+
 def check_instance(
     instance: ReductionInstance,
     properties: Sequence[Property] = PAPER_PROPERTIES,
     timeout: float | None = None,
     max_sat_calls: int | None = None,
+    cancellation: Cancellation | None = None,
 ) -> CheckReport:
     """Decide each property in turn; ``timeout`` and ``max_sat_calls`` apply to each property.
 
-    Ctrl-C (KeyboardInterrupt) stops the run: the properties not yet decided are
-    ``unknown`` and the report says it was interrupted.
+    When ``cancellation`` is raised (or KeyboardInterrupt arrives in this thread)
+    the properties not yet decided are ``unknown`` and the report says the run
+    was interrupted. :func:`check_instance_interruptibly` wires Ctrl-C to it.
     """
     start = time.perf_counter()
     results: dict[Property, PropertyResult] = {}
     interrupted = False
     for prop in properties:
-        if interrupted:
+        if interrupted or _cancelled(cancellation):
+            interrupted = True
             results[prop] = _interrupted(prop)
             continue
+        budget = Budget(timeout, max_sat_calls, cancellation)
         try:
-            results[prop] = decide_property(instance, prop, Budget(timeout, max_sat_calls), results)
+            results[prop] = decide_property(instance, prop, budget, results)
         except KeyboardInterrupt:
             interrupted = True
             results[prop] = _interrupted(prop)
+        if _cancelled(cancellation):
+            interrupted = True
     return CheckReport(
         domain=instance.domain,
         universe=instance.universe,
@@ -89,6 +99,20 @@ def check_instance(
         ground_rules_full=len(instance.full),
         ground_rules_reduced=len(instance.reduced),
         interrupted=interrupted,
+    )
+
+
+def check_instance_interruptibly(
+    instance: ReductionInstance,
+    properties: Sequence[Property] = PAPER_PROPERTIES,
+    timeout: float | None = None,
+    max_sat_calls: int | None = None,
+) -> CheckReport:
+    """:func:`check_instance` in a worker thread, so that Ctrl-C yields a partial report."""
+    return run_cancellable(
+        lambda cancellation: check_instance(
+            instance, properties, timeout, max_sat_calls, cancellation
+        )
     )
 
 

@@ -44,15 +44,17 @@ class ReductionInstance:
         return dependency_graph(self.reduced)
 
 
-def validate_domain(domain: Iterable[Symbol], universe: frozenset[Symbol]) -> frozenset[Symbol]:
+def validate_domain(
+    domain: Iterable[Symbol], universe: frozenset[Symbol], flag: str = "--domain"
+) -> frozenset[Symbol]:
     """D as a set, after checking it is non-empty and inside HU(Π)."""
     constants = frozenset(domain)
     if not constants:
-        raise DomainError("--domain: the domain is empty (give at least one constant)")
+        raise DomainError(f"{flag}: the domain is empty (give at least one constant)")
     outside = sorted(constants - universe)
     if outside:
         raise DomainError(
-            f"--domain: {', '.join(map(str, outside))} not in HU(Π) = {describe_universe(universe)}"
+            f"{flag}: {', '.join(map(str, outside))} not in HU(Π) = {describe_universe(universe)}"
         )
     return constants
 
