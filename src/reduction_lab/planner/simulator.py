@@ -183,11 +183,13 @@ def _format_line(script_line: Any) -> str:
     return text
 
 
-def execute(lines: list[str], graph: dict[str, Any]) -> Execution:
+def execute(lines: list[str], graph: dict[str, Any], with_graph: bool = True) -> Execution:
     """Execute a node-id script with VirtualHome's ``ScriptExecutor.execute``.
 
     An exception raised by an executor (VirtualHome's [PutOff] and [LookAt_short]
     crash) counts as a rejection of that line, with the exception as the reason.
+    Without ``with_graph`` only the verdict and the message are computed (faster):
+    ``failed_line`` is then ``None`` and ``final_graph`` empty.
     """
     modules = _modules
     if not modules or _configured_resources is None:
@@ -200,11 +202,17 @@ def execute(lines: list[str], graph: dict[str, Any]) -> Execution:
     environment_graph = modules["environment"].EnvironmentGraph(copy.deepcopy(graph))
     executor = modules["execution"].ScriptExecutor(environment_graph, name_equivalence())
     try:
-        executable, state, states = executor.execute(script, w_graph_list=True)
+        executable, state, states = executor.execute(script, w_graph_list=with_graph)
     except Exception as error:  # an executor's own crash on this line
+        if not with_graph:
+            return Execution(False, None, f"simulator raised {type(error).__name__}: {error}",
+                             {})
         failed = _crashed_line(modules, environment_graph, script)
         return Execution(False, failed, f"simulator raised {type(error).__name__}: {error}",
                          {})
+    if not with_graph:
+        return Execution(bool(executable), None,
+                         "executable" if executable else executor.info.get_error_string(), {})
     if executable:
         return Execution(True, None, "executable", state.to_dict())
     return Execution(False, len(states) - 1, executor.info.get_error_string(), state.to_dict())

@@ -1,0 +1,117 @@
+"""``reduction-lab vh``: VirtualHome task instances, the world model's agreement with
+VirtualHome's simulator, and running a script in that simulator."""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import click
+
+from reduction_lab.cli import main_group
+from reduction_lab.errors import ReductionLabError
+
+
+@main_group.group("vh")
+def vh() -> None:
+    """VirtualHome world model (CLMASP, Section "Evaluation")."""
+
+
+def _progress(total: int, description: str):  # type: ignore[no-untyped-def]
+    from tqdm import tqdm
+
+    return tqdm(total=total, desc=description, file=sys.stderr, leave=False,
+                disable=not sys.stderr.isatty() and total < 50)
+
+
+@vh.command("instances")
+@click.option("--data-dir", default=None, help="VirtualHome data (default: "
+              "$REDUCTION_LAB_DATA_DIR, else ../shared/virtualhome).")
+@click.option("--scene", "scenes", type=int, multiple=True,
+              help="Scene number 1-6 (repeatable; default: all six).")
+@click.option("--limit", type=click.IntRange(min=1), default=None,
+              help="Map only this many programs, drawn with --seed.")
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Worker processes.")
+@click.option("--out", "out", type=click.Path(dir_okay=False, path_type=Path), required=True)
+def instances_command(data_dir: str | None, scenes: tuple[int, ...], limit: int | None,
+                      seed: int, jobs: int, out: Path) -> None:
+    """Map programs onto scenes with VirtualHome's check_script; keep executable ones."""
+    from reduction_lab.planner import data, instances
+
+    located = data.resolve_data_dir(data_dir)
+    chosen = scenes or data.SCENES
+    programs = instances.select_programs(data.load_programs(located), limit, seed)
+    if not out.parent.exists():
+        raise ReductionLabError(f"--out: directory {out.parent} does not exist")
+    outcomes = []
+    kept = []
+    with _progress(len(programs) * len(chosen), "preparing") as bar:
+        for outcome in instances.generate(located, chosen, limit, seed, processes=jobs):
+            outcomes.append(outcome)
+            if outcome.instance is not None:
+                kept.append(outcome.instance)
+            bar.update(1)
+    instances.write_jsonl(kept, out)
+    summary = instances.summarize(outcomes)
+    for scene, entry in sorted(summary.items()):
+        click.echo(f"scene {scene}: {entry['executable']} of {entry['programs']} programs "
+                   "executable", err=True)
+        for reason, count in entry["reasons"].most_common():
+            click.echo(f"    {count:5d}  {reason}", err=True)
+    click.echo(f"wrote {len(kept)} instances to {out}", err=True)
+
+
+@vh.command("agree")
+@click.option("--instances", "instances_file", required=True,
+              type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--perturb", type=click.IntRange(min=0), default=3, show_default=True,
+              help="Perturbed scripts per instance.")
+@click.option("--seed", type=int, default=0, show_default=True)
+@click.option("--format", "output_format", type=click.Choice(["text", "json"]),
+              default="json", show_default=True)
+@click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
+              help="Worker processes.")
+@click.option("--data-dir", default=None, help="VirtualHome data (for the simulator's "
+              "resource files).")
+def agree_command(instances_file: Path, perturb: int, seed: int, output_format: str,
+                  jobs: int, data_dir: str | None) -> None:
+    """Replay and perturbation agreement of the world model with VirtualHome."""
+    from reduction_lab.planner import agreement, instances
+
+    total = instances.count_jsonl(instances_file)
+    agreement.configure_simulator(data_dir)
+    with _progress(total, "agreement") as bar:
+        report = agreement.run(instances.iter_jsonl(instances_file), perturb, seed,
+                               progress=lambda: bar.update(1), processes=jobs,
+                               data_dir=data_dir)
+    if output_format == "json":
+        click.echo(json.dumps(report.to_json(), indent=2))
+    else:
+        click.echo(report.to_text())
+
+
+@vh.command("execute")
+@click.argument("script_file", type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--instance", "instance_id", required=True, help="Instance id.")
+@click.option("--instances", "instances_file", required=True,
+              type=click.Path(dir_okay=False, path_type=Path))
+@click.option("--data-dir", default=None, help="VirtualHome data (for the simulator's "
+              "resource files).")
+def execute_command(script_file: Path, instance_id: str, instances_file: Path,
+                    data_dir: str | None) -> None:
+    """Run a script in VirtualHome's simulator; print the first failing line and why."""
+    from reduction_lab.planner import agreement, instances
+
+    if not script_file.is_file():
+        raise ReductionLabError(f"SCRIPT: {script_file} does not exist")
+    found = instances.find_instance(instances_file, instance_id)
+    if found is None:
+        raise ReductionLabError(f"--instance: no instance {instance_id!r} in {instances_file}")
+    agreement.configure_simulator(data_dir)
+    result = agreement.execute_file(found, script_file)
+    click.echo(result.text)
+    if not result.executable:
+        sys.exit(1)

@@ -1,0 +1,236 @@
+"""Task instances: each crowd-sourced program mapped onto a scene by VirtualHome itself.
+
+VirtualHome's preparation (``check_script``) adds the objects a program needs, sets
+the states and relations of its preconditions, places random distractors and runs
+the evolving-graph executor; the instances are the programs it executes. Each is
+seeded on its own (from ``--seed``, the scene and the program id), so the output
+does not depend on order or parallelism.
+"""
+
+from __future__ import annotations
+
+import gzip
+import hashlib
+import json
+import random
+import re
+from collections import Counter
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO, Any
+
+from reduction_lab.errors import ReductionLabError, SourceLocation
+from reduction_lab.planner import data, simulator
+from reduction_lab.planner.data import DataDir, Program
+
+
+@dataclass(frozen=True)
+class Instance:
+    """A task instance: a program on a scene, with VirtualHome's initial and final graphs.
+
+    ``id_mapping`` maps the program's ``(class, instance number)`` objects to node ids,
+    so that scripts in class-instance form can be read against this instance.
+    """
+
+    id: str
+    scene: int
+    title: str
+    description: str
+    init_graph: dict[str, Any] = field(hash=False, compare=False)
+    final_graph: dict[str, Any] = field(hash=False, compare=False)
+    script: tuple[str, ...]
+    id_mapping: tuple[tuple[str, int, int], ...] = ()
+
+    def counts(self) -> dict[str, Any]:
+        relation_types = Counter(str(e["relation_type"]) for e in self.init_graph["edges"])
+        return {
+            "objects": len(self.init_graph["nodes"]),
+            "relations": len(self.init_graph["edges"]),
+            "relation_types": dict(sorted(relation_types.items())),
+            "script_lines": len(self.script),
+        }
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "id": self.id, "scene": self.scene, "title": self.title,
+            "description": self.description, "init_graph": self.init_graph,
+            "final_graph": self.final_graph, "script": list(self.script),
+            "counts": self.counts(),
+            "id_mapping": [list(entry) for entry in self.id_mapping],
+        }
+
+    @staticmethod
+    def from_json(record: dict[str, Any]) -> Instance:
+        return Instance(
+            id=str(record["id"]), scene=int(record["scene"]), title=str(record["title"]),
+            description=str(record.get("description", "")),
+            init_graph=record["init_graph"], final_graph=record["final_graph"],
+            script=tuple(str(line) for line in record["script"]),
+            id_mapping=tuple((str(c), int(i), int(n)) for c, i, n in
+                             record.get("id_mapping", [])),
+        )
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What preparing one program on one scene gave: an instance or the reason it did not."""
+
+    program_id: str
+    scene: int
+    instance: Instance | None
+    reason: str
+
+
+def instance_seed(seed: int, scene: int, program_id: str) -> int:
+    """The seed of one preparation: stable across runs, processes and orderings."""
+    digest = hashlib.sha256(f"{seed}:{scene}:{program_id}".encode()).digest()
+    return int.from_bytes(digest[:8], "big")
+
+
+def select_programs(programs: list[Program], limit: int | None, seed: int) -> list[Program]:
+    """The programs to map: all of them, or ``limit`` of them drawn with ``seed``."""
+    if limit is None or limit >= len(programs):
+        return list(programs)
+    chosen = random.Random(seed).sample(range(len(programs)), limit)
+    return [programs[i] for i in sorted(chosen)]
+
+
+def failure_kind(message: str) -> str:
+    """A VirtualHome error message with the objects taken out, to group failures by."""
+    text = message.split("since ", 1)[-1]
+    text = text.split(" when executing", 1)[0]
+    text = re.sub(r"<[^>]*> \(\d+\)", "<obj>", text)
+    text = re.sub(r"\d+", "N", text)
+    return " ".join(text.split())[:80]
+
+
+_worker_scenes: dict[int, dict[str, Any]] = {}
+
+
+def _init_worker(data_root: str, scenes: tuple[int, ...]) -> None:
+    located = data.resolve_data_dir(data_root)
+    simulator.configure(located.resources_dir)
+    for scene in scenes:
+        _worker_scenes[scene] = data.load_scene(located, scene)
+
+
+def _prepare_one(job: tuple[Program, int, int]) -> Outcome:
+    program, scene, seed = job
+    preparation = simulator.prepare(list(program.script), program.precond,
+                                    _worker_scenes[scene], instance_seed(seed, scene, program.id))
+    if preparation.status != "executable":
+        reason = preparation.status
+        if preparation.status == "not_executable":
+            reason = f"not executable: {failure_kind(preparation.message)}"
+        elif preparation.status == "error":
+            reason = f"preparation error: {preparation.message.split(':')[0]}"
+        return Outcome(program.id, scene, None, reason)
+    assert preparation.init_graph is not None and preparation.final_graph is not None
+    instance = Instance(
+        id=f"{program.id}@scene{scene}", scene=scene, title=program.title,
+        description=program.description, init_graph=preparation.init_graph,
+        final_graph=preparation.final_graph, script=preparation.script_lines,
+        id_mapping=preparation.id_mapping,
+    )
+    return Outcome(program.id, scene, instance, "executable")
+
+
+def generate(located: DataDir, scenes: Iterable[int], limit: int | None, seed: int,
+             processes: int = 1) -> Iterator[Outcome]:
+    """Prepare the selected programs on each scene, in order (scene, then program id)."""
+    scenes = tuple(scenes)
+    for scene in scenes:
+        if scene not in data.SCENES:
+            raise ReductionLabError(f"--scene {scene}: the scenes are 1 to 6")
+        data.load_scene(located, scene)  # fail early on a missing scene file
+    programs = select_programs(data.load_programs(located), limit, seed)
+    jobs = [(program, scene, seed) for scene in scenes for program in programs]
+    if processes <= 1:
+        _init_worker(str(located.root), scenes)
+        yield from map(_prepare_one, jobs)
+        return
+    import multiprocessing
+
+    context = multiprocessing.get_context("spawn")
+    with context.Pool(processes, _init_worker, (str(located.root), scenes)) as pool:
+        yield from pool.imap(_prepare_one, jobs, chunksize=4)
+
+
+def _open(path: Path, mode: str) -> IO[str]:
+    # Two graphs of ~6,500 relations make an instance ~0.7 MB; `.gz` files are gzipped.
+    if path.suffix == ".gz":
+        return gzip.open(path, mode + "t", encoding="utf-8")
+    return path.open(mode, encoding="utf-8")
+
+
+def write_jsonl(instances: Iterable[Instance], path: Path) -> int:
+    """Write instances one JSON object a line (gzipped if ``path`` ends in .gz)."""
+    count = 0
+    with _open(path, "w") as handle:
+        for instance in instances:
+            handle.write(json.dumps(instance.to_json(), separators=(",", ":")) + "\n")
+            count += 1
+    return count
+
+
+def iter_jsonl(path: Path) -> Iterator[Instance]:
+    """Read an instances file written by :func:`write_jsonl`, one instance at a time."""
+    if not path.is_file():
+        raise ReductionLabError(f"--instances: {path} does not exist")
+    with _open(path, "r") as handle:
+        for number, line in enumerate(handle, start=1):
+            if not line.strip():
+                continue
+            yield _parse_record(line, path, number)
+
+
+def _parse_record(line: str, path: Path, number: int) -> Instance:
+    try:
+        return Instance.from_json(json.loads(line))
+    except (json.JSONDecodeError, KeyError, TypeError, ValueError) as error:
+        raise ReductionLabError(
+            f"not an instance record ({type(error).__name__}: {error})",
+            SourceLocation(str(path), number, 1),
+        ) from error
+
+
+def read_jsonl(path: Path) -> list[Instance]:
+    """All instances of a file."""
+    return list(iter_jsonl(path))
+
+
+def count_jsonl(path: Path) -> int:
+    """The number of instances in a file (without parsing them)."""
+    if not path.is_file():
+        raise ReductionLabError(f"--instances: {path} does not exist")
+    with _open(path, "r") as handle:
+        return sum(1 for line in handle if line.strip())
+
+
+def find_instance(path: Path, instance_id: str) -> Instance | None:
+    """The instance with ``instance_id``, parsing only that line."""
+    if not path.is_file():
+        raise ReductionLabError(f"--instances: {path} does not exist")
+    needle = '"id":' + json.dumps(instance_id)
+    with _open(path, "r") as handle:
+        for number, line in enumerate(handle, start=1):
+            if needle in line[:400] or needle.replace(":", ": ") in line[:400]:
+                instance = _parse_record(line, path, number)
+                if instance.id == instance_id:
+                    return instance
+    return None
+
+
+def summarize(outcomes: Iterable[Outcome]) -> dict[int, dict[str, Any]]:
+    """Per scene: how many programs were tried, how many executed, why the others did not."""
+    summary: dict[int, dict[str, Any]] = {}
+    for outcome in outcomes:
+        entry = summary.setdefault(outcome.scene, {"programs": 0, "executable": 0,
+                                                   "reasons": Counter()})
+        entry["programs"] += 1
+        if outcome.instance is not None:
+            entry["executable"] += 1
+        else:
+            entry["reasons"][outcome.reason] += 1
+    return summary
