@@ -133,10 +133,13 @@ def run_cancellable(work: Callable[[Cancellation], T]) -> T:
     """Run ``work`` in a worker thread; Ctrl-C in the main thread cancels it and waits.
 
     A SAT call in C does not return to Python on SIGINT, so the main thread
-    waits in short joins (which Ctrl-C does interrupt) and, on
+    waits on an event in short steps (which Ctrl-C does interrupt) and, on
     KeyboardInterrupt, cancels the work, which then returns its partial result.
+    (Not ``Thread.join``: in CPython 3.11 a join interrupted by Ctrl-C can leave
+    ``is_alive()`` false while the thread still runs.)
     """
     cancellation = Cancellation()
+    finished = threading.Event()
     outcome: list[T] = []
     failure: list[BaseException] = []
 
@@ -145,12 +148,15 @@ def run_cancellable(work: Callable[[Cancellation], T]) -> T:
             outcome.append(work(cancellation))
         except BaseException as error:  # re-raised in the caller's thread
             failure.append(error)
+        finally:
+            finished.set()
 
     worker = threading.Thread(target=target, name="reduction-check", daemon=True)
     worker.start()
-    while worker.is_alive():
+    while True:
         try:
-            worker.join(0.05)
+            if finished.wait(0.05):
+                break
         except KeyboardInterrupt:
             cancellation.cancel()
     if failure:
