@@ -73,7 +73,7 @@ def parse_line(text: str, filename: str = "<script>", line: int = 1) -> ScriptLi
         raise ReductionLabError(
             f"unknown action [{match.group('action')}] (VirtualHome's executor knows "
             f"{len(ACTION_ARITY)} actions, e.g. [WALK], [GRAB], [PUTIN])",
-            SourceLocation(filename, line, match.start("action")),
+            SourceLocation(filename, line, match.start("action") + 1),
         )
     rest, offset = match.group("rest"), match.start("rest")
     objects: list[ScriptObject] = []
@@ -81,9 +81,11 @@ def parse_line(text: str, filename: str = "<script>", line: int = 1) -> ScriptLi
     while position < len(rest.rstrip()):
         param = _PARAM.match(rest, position)
         if param is None:
+            remainder = rest[position:]
+            column = offset + position + len(remainder) - len(remainder.lstrip()) + 1
             raise ReductionLabError(
-                f"malformed object {rest[position:].strip()!r}: expected '<class> (id)'",
-                SourceLocation(filename, line, offset + position + 1),
+                f"malformed object {remainder.strip()!r}: expected '<class> (id)'",
+                SourceLocation(filename, line, column),
             )
         number = param.group("number")
         if "." in number:

@@ -88,6 +88,11 @@ violated(find(N),t,no_room) :- walks(N,t), occurs(find(N),t), not has_room(N,t-1
 violated(find(N),t,uncertain) :- ufinds(N,t), not has_room(N,t-1).
 violated(find(N),t,uncertain) :- ufinds(N,t), robot(C), room_of(N,R,t-1),
                                  not room_of(C,R,t-1).
+% (a walk would also move what the character carries into its current room)
+violated(find(N),t,uncertain) :- ufinds(N,t), robot(C), holding(C,H,t-1),
+                                 room_of(C,R,t-1), in_at(H,X,t-1), X != R.
+violated(find(N),t,uncertain) :- ufinds(N,t), robot(C), holding(C,H,t-1),
+                                 room_of(C,R,t-1), not in_at(H,R,t-1).
 
 % Actions that need the character close to their (first or second) object.
 violated(A,t,not_close) :- occurs(A,t), needs_close(A,O), not close_to(O,t-1).
