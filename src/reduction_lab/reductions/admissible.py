@@ -18,8 +18,9 @@ those of Π|_D, not after enumerating the answer sets of Π|_D.
 from __future__ import annotations
 
 from reduction_lab.reductions._results import decide
-from reduction_lab.reductions.budget import Budget, BudgetedAnswerSetSolver
+from reduction_lab.reductions.budget import Budget
 from reduction_lab.reductions.instance import ReductionInstance
+from reduction_lab.reductions.sat import BudgetedAnswerSetSolver
 from reduction_lab.reductions.verdicts import (
     Property,
     PropertyResult,
@@ -38,8 +39,8 @@ def find_unextendable_answer_set(
     """
     candidates_atoms = sorted(instance.reduced.head_atoms)
     with (
-        BudgetedAnswerSetSolver(instance.reduced) as proposer,
-        BudgetedAnswerSetSolver(instance.full) as extender,
+        BudgetedAnswerSetSolver(instance.reduced, instance.reduced_graph) as proposer,
+        BudgetedAnswerSetSolver(instance.full, instance.full_graph) as extender,
     ):
         while True:
             candidate = proposer.solve_under(budget)

@@ -14,12 +14,7 @@ import time
 from collections.abc import Callable, Iterable
 from typing import TypeVar
 
-from clingo import Symbol
 from pysat.solvers import Solver
-
-from reduction_lab.ground_program import GroundProgram
-from reduction_lab.semantics.reduct import least_model, reduct
-from reduction_lab.semantics.sat_oracle import AnswerSetSolver
 
 CHECK_SAT_BACKEND = "glucose4"
 """python-sat backend used by the checker: one that supports ``interrupt()``."""
@@ -162,34 +157,3 @@ def run_cancellable(work: Callable[[Cancellation], T]) -> T:
     if failure:
         raise failure[0]
     return outcome[0]
-
-
-class BudgetedAnswerSetSolver(AnswerSetSolver):
-    """The core engine's incremental ASSAT solver, with every SAT call under a budget."""
-
-    def __init__(self, program: GroundProgram) -> None:
-        super().__init__(program, backend=CHECK_SAT_BACKEND)
-
-    def solve_under(
-        self, budget: Budget, assumptions: Iterable[int] = ()
-    ) -> frozenset[Symbol] | None:
-        """An answer set consistent with the assumptions (``None`` if there is none).
-
-        Raises :class:`BudgetExhausted` when the budget runs out first.
-        """
-        assumptions = list(assumptions)
-        while True:
-            self.sat_calls += 1
-            if not solve_within(self.solver, assumptions, budget):
-                return None
-            candidate = self.encoding.interpretation(self.solver.get_model())
-            founded = least_model(reduct(self.program, candidate))
-            if founded == candidate:
-                return candidate
-            for loop in self._terminating_loops(candidate - founded):
-                self.loops_seen.add(loop)
-                self.solver.add_clause(self.encoding.loop_formula_clause(loop))
-                self.loop_formulas_added += 1
-
-    def has_atom(self, atom: Symbol) -> bool:
-        return atom in self.encoding.atom_ids

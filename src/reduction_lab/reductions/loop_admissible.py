@@ -37,13 +37,9 @@ from reduction_lab.formulas import Encoding
 from reduction_lab.ground_program import GroundProgram
 from reduction_lab.loops import external_supports, is_loop
 from reduction_lab.reductions._results import decide
-from reduction_lab.reductions.budget import (
-    CHECK_SAT_BACKEND,
-    Budget,
-    BudgetedAnswerSetSolver,
-    solve_within,
-)
+from reduction_lab.reductions.budget import CHECK_SAT_BACKEND, Budget, solve_within
 from reduction_lab.reductions.instance import ReductionInstance
+from reduction_lab.reductions.sat import BudgetedAnswerSetSolver, terminating_loops
 from reduction_lab.reductions.verdicts import (
     LoopConflict,
     Property,
@@ -86,15 +82,6 @@ def founded_closure(
     rules = reduct(program, interpretation)
     rules += [(atom, ()) for atom in base]
     return least_model(rules)
-
-
-def _terminating_loops(graph: nx.DiGraph, atoms: frozenset[Symbol]) -> list[frozenset[Symbol]]:
-    """The SCCs of G[atoms] with no arc to another SCC of G[atoms] (each a loop)."""
-    condensation = nx.condensation(graph.subgraph(atoms))
-    groups: dict[int, set[Symbol]] = {}
-    for atom, component in condensation.graph["mapping"].items():
-        groups.setdefault(component, set()).add(atom)
-    return [frozenset(groups[c]) for c in condensation.nodes if condensation.out_degree(c) == 0]
 
 
 class _CompletionSearch:
@@ -150,7 +137,7 @@ class _CompletionSearch:
             unfounded = frozenset(candidate - founded)
             if not unfounded:
                 return candidate
-            for loop in _terminating_loops(self.graph, unfounded):
+            for loop in terminating_loops(self.graph, unfounded):
                 guard = [self._selector(atom) for atom in sorted(loop)]
                 self.solver.add_clause(guard + self.encoding.loop_formula_clause(loop))
                 self.loop_formulas_added += 1
@@ -172,7 +159,7 @@ def find_uncompletable_answer_set(
     candidate_atoms = sorted(instance.reduced.head_atoms)
     search = _CompletionSearch(instance, forbidden)
     try:
-        with BudgetedAnswerSetSolver(instance.reduced) as proposer:
+        with BudgetedAnswerSetSolver(instance.reduced, instance.reduced_graph) as proposer:
             while True:
                 candidate = proposer.solve_under(budget)
                 if candidate is None:
@@ -283,13 +270,21 @@ def _add_cut(
         solver.add_clause([-inside[t], -leaves, *door_literals])
 
 
+def _cycle_through(graph: nx.DiGraph, first: Symbol, second: Symbol) -> frozenset[Symbol]:
+    """The atoms of a shortest closed walk through two atoms of one SCC (a loop)."""
+    there = nx.shortest_path(graph, first, second)
+    back = nx.shortest_path(graph, second, first)
+    return frozenset(there) | frozenset(back)
+
+
 def find_loop_conflict(instance: ReductionInstance, budget: Budget) -> LoopConflict | None:
     """Loops L, L′ breaking condition 2, or ``None`` when it holds.
 
     Only loops inside one non-trivial SCC C of G_Π can matter (singletons of
     Π|_D's atoms are loops of Π|_D). If C meets :func:`supported_atoms` and
     either mentions an atom Π|_D lacks or is not strongly connected in the graph
-    of Π|_D, L = C itself is the witness. If every arc of G_Π inside C is an arc
+    of Π|_D, a loop inside C is the witness (a shortest cycle through the
+    supported atom and a missing one, or C itself). If every arc of G_Π inside C is an arc
     of Π|_D's graph, no L ⊆ C can be a loop of Π but not of Π|_D. Otherwise a
     SAT search (:func:`_missing_reduced_loop`) decides the component.
     """
@@ -304,8 +299,9 @@ def find_loop_conflict(instance: ReductionInstance, budget: Budget) -> LoopConfl
             continue
         absent = sorted(component - reduced_atoms)
         if absent:
-            reason = "Π|_D does not mention " + ", ".join(map(str, absent[:5]))
-            return _conflict(instance, component, anchors[0], reason)
+            loop = _cycle_through(full_graph.subgraph(component), anchors[0], absent[0])
+            reason = f"Π|_D does not mention {absent[0]}"
+            return _conflict(instance, loop, anchors[0], reason)
         if not is_loop(reduced_graph, component):
             reason = "its subgraph in the dependency graph of Π|_D is not strongly connected"
             return _conflict(instance, component, anchors[0], reason)

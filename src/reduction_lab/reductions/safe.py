@@ -15,8 +15,9 @@ from __future__ import annotations
 
 from reduction_lab.reductions._results import decide
 from reduction_lab.reductions.admissible import find_unextendable_answer_set
-from reduction_lab.reductions.budget import Budget, BudgetedAnswerSetSolver, BudgetExhausted
+from reduction_lab.reductions.budget import Budget, BudgetExhausted
 from reduction_lab.reductions.instance import ReductionInstance
+from reduction_lab.reductions.sat import BudgetedAnswerSetSolver
 from reduction_lab.reductions.verdicts import (
     Property,
     PropertyResult,
@@ -32,8 +33,8 @@ def find_uncovered_answer_set(
 ) -> UncoveredAnswerSet | None:
     """An answer set of Π|_HU(Π) containing no answer set of Π|_D, or ``None``."""
     with (
-        BudgetedAnswerSetSolver(instance.full) as proposer,
-        BudgetedAnswerSetSolver(instance.reduced) as coverer,
+        BudgetedAnswerSetSolver(instance.full, instance.full_graph) as proposer,
+        BudgetedAnswerSetSolver(instance.reduced, instance.reduced_graph) as coverer,
     ):
         reduced_atoms = instance.reduced.head_atoms
         while True:

@@ -131,8 +131,11 @@ class LoopConflict:
             "reason": self.reason,
         }
 
-    def clingo_text(self) -> str:
-        supports = "\n".join(f"  {rule}" for rule in self.supports)
+    def clingo_text(self, max_supports: int = 5) -> str:
+        shown = [f"  {rule}" for rule in self.supports[:max_supports]]
+        if len(self.supports) > max_supports:
+            shown.append(f"  % ... and {len(self.supports) - max_supports} more")
+        supports = "\n".join(shown)
         return (
             f"% L, a loop of Π|_HU(Π) that is not a loop of Π|_D ({self.reason}):\n"
             f"{atoms_text(self.loop)}\n"
