@@ -27,10 +27,12 @@ try:  # the planning claims need the planning generator
     from reduction_lab.theory import planning_reduction_property, skeleton_property
 
     _MODULES += [skeleton_property, planning_reduction_property]
+    _EXTRA = [skeleton_property.REPAIRED]
 except ImportError:  # pragma: no cover - only while the planning modules are missing
-    pass
+    _EXTRA = []
 
 CLAIMS: dict[str, Claim] = {module.CLAIM.name: module.CLAIM for module in _MODULES}
+CLAIMS |= {claim.name: claim for claim in _EXTRA}
 """Every claim by name."""
 
 
