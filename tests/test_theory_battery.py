@@ -1,0 +1,106 @@
+"""The battery runner and ``reduction-lab verify``: reproducible whatever the workers."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from click.testing import CliRunner
+from reduction_lab.theory.base import sample_seed
+from reduction_lab.theory.battery import chunks, run_battery
+from reduction_lab.theory.claims import CLAIMS
+
+from reduction_lab.cli import _register_commands, main_group
+
+QUICK = ["lin-zhao", "example-pi-prime", "loop-admissible-not-safe"]
+
+
+def _summary(results: list) -> list[tuple]:
+    return [(r.name, r.samples, r.verdict, r.failures, r.counterexample) for r in results]
+
+
+def test_every_claim_of_the_issue_is_registered() -> None:
+    assert {
+        "lin-zhao",
+        "example-pi-prime",
+        "conp-reduction",
+        "definitions",
+        "loop-admissible-implies-admissible",
+        "loop-admissible-not-safe",
+        "skeleton-property",
+        "planning-reduction-property",
+    } <= set(CLAIMS)
+    for claim in CLAIMS.values():
+        assert claim.statement and claim.title
+
+
+def test_sample_seeds_do_not_depend_on_chunking() -> None:
+    assert sample_seed(0, "x", 5) == sample_seed(0, "x", 5) != sample_seed(1, "x", 5)
+    assert chunks(120, 50) == [(0, 50), (50, 100), (100, 120)]
+
+
+def test_same_seed_same_results_whatever_the_workers() -> None:
+    serial = run_battery(QUICK, samples=100, seed=0, workers=1)
+    parallel = run_battery(QUICK, samples=100, seed=0, workers=2)
+    assert _summary(serial) == _summary(parallel)
+    by_name = {r.name: r for r in serial}
+    assert by_name["example-pi-prime"].samples == 1
+    assert by_name["loop-admissible-not-safe"].verdict == "witnessed"
+    assert by_name["lin-zhao"].verdict == "holds"
+
+
+def test_verify_json_output_and_exit_code() -> None:
+    _register_commands()
+    runner = CliRunner()
+    result = runner.invoke(
+        main_group,
+        [
+            "verify",
+            "--claim",
+            "example-pi-prime",
+            "--claim",
+            "skeleton-property",
+            "--samples",
+            "12",
+            "--format",
+            "json",
+        ],
+    )
+    assert result.exit_code == 0, result.output
+    data = json.loads(result.output)
+    names = [c["name"] for c in data["claims"]]
+    assert names == ["example-pi-prime", "skeleton-property"]
+    for claim in data["claims"]:
+        assert set(claim) >= {"name", "samples", "verdict", "counterexample", "seconds"}
+        assert claim["verdict"] in ("holds", "counterexample", "witnessed", "not witnessed")
+    assert data["claims"][0]["verdict"] == "holds" and data["claims"][0]["counterexample"] is None
+
+
+def test_verify_text_table() -> None:
+    _register_commands()
+    result = CliRunner().invoke(main_group, ["verify", "--claim", "example-pi-prime"])
+    assert result.exit_code == 0
+    assert "holds on all samples" in result.output and "example-pi-prime" in result.output
+
+
+@pytest.mark.parametrize(
+    "arguments",
+    [["--claim", "nope"], ["--samples", "0"], ["--executor", "localhost:1"], ["--format", "xml"]],
+)
+def test_verify_bad_usage_exits_2(arguments: list[str]) -> None:
+    from reduction_lab.cli import main
+
+    with pytest.raises(SystemExit) as exit_info:
+        main(["verify", *arguments])
+    assert exit_info.value.code == 2
+
+
+def test_dask_executor_gives_the_same_results() -> None:
+    distributed = pytest.importorskip("distributed")
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        address = cluster.scheduler_address.removeprefix("tcp://")
+        remote = run_battery(QUICK, samples=60, seed=3, executor=f"dask://{address}")
+    local = run_battery(QUICK, samples=60, seed=3, workers=1)
+    assert _summary(remote) == _summary(local)
