@@ -42,6 +42,8 @@ def find_unextendable_answer_set(
         BudgetedAnswerSetSolver(instance.reduced, instance.reduced_graph) as proposer,
         BudgetedAnswerSetSolver(instance.full, instance.full_graph) as extender,
     ):
+        # An extension with many atoms of Π|_D true covers many candidates at once.
+        extender.prefer(candidates_atoms, True)
         while True:
             candidate = proposer.solve_under(budget)
             if candidate is None:

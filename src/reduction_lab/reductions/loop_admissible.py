@@ -102,6 +102,9 @@ class _CompletionSearch:
         for rule in self.program.rules:
             clauses += self.encoding.rule_clauses(rule)
         self.solver = Solver(name=CHECK_SAT_BACKEND, bootstrap_with=clauses)
+        # A large J (many atoms of Π|_D true) serves many answer sets of Π|_D at once.
+        atom_ids = self.encoding.atom_ids
+        self.solver.set_phases([atom_ids[a] for a in instance.reduced.head_atoms if a in atom_ids])
         self.in_reduced_answer_set: dict[Symbol, int] = {}
         self.loop_formulas_added = 0
 

@@ -74,6 +74,10 @@ class BudgetedAnswerSetSolver:
         variable = self.encoding.atom(atom)
         return variable if value else -variable
 
+    def prefer(self, atoms: Iterable[Symbol], value: bool) -> None:
+        """Make the SAT solver try ``value`` first for these atoms (a heuristic only)."""
+        self.solver.set_phases([self.literal(a, value) for a in atoms if self.has_atom(a)])
+
     def add_clause(self, clause: Clause) -> None:
         self.solver.add_clause(clause)
 

@@ -1,0 +1,114 @@
+"""Benchmark: the SAT checks against the brute-force references, as the number of answer sets grows.
+
+Family ``choices(n)``: n independent choices, 2^n answer sets of Π and 2^(n-1) of
+Π|_D, where D = {1..n} drops the constant z that the support of a constraint
+needs::
+
+    d(1..n). e(z). {c(X)} :- d(X). good(X) :- e(X). :- c(1), not good(z).
+
+Π|_D keeps the ground constraint but loses ``good(z) :- e(z)``, so its answer
+sets are those without c(1); every one of them extends (admissible and
+loop-admissible hold; safe holds too, the choice-free answer set of Π|_D is in
+every answer set of Π).
+
+Family ``chains(n)``: n independent choices, and a positive chain through the
+constant z that Π|_D lacks (condition 2 fails; admissible holds).
+
+Run: ``python bench/reductions_scaling.py [--max-n 40] [--brute-max-n 10]``.
+Prints a Markdown table: per n, seconds of the brute-force reference and of the
+SAT checks for admissible + safe (same process, same ground programs), their
+ratio and SAT calls, then the seconds and SAT calls of the loop-admissibility
+check (its brute force tries every I′, 2^|atoms|, and is only run in the tests).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+from clingo import Number
+
+from reduction_lab.reductions import (
+    PAPER_PROPERTIES,
+    brute_force_admissible,
+    brute_force_safe,
+    check_instance,
+    prepare_instance,
+)
+from reduction_lab.syntax import parse_program
+
+
+def choices(n: int) -> str:
+    return f"d(1..{n}). e(z). {{c(X)}} :- d(X). good(X) :- e(X). :- c(1), not good(z)."
+
+
+def chains(n: int) -> str:
+    return (
+        f"d(1..{n}). e(z). {{c(X)}} :- d(X). "
+        "p(X) :- c(X), d(X). p(X) :- q(X), d(X). q(X) :- p(X), d(X). q(z) :- p(1). p(1) :- q(z)."
+    )
+
+
+FAMILIES = {"choices": choices, "chains": chains}
+
+
+def measure(family: str, n: int, brute: bool) -> dict[str, object]:
+    program = parse_program(FAMILIES[family](n))
+    instance = prepare_instance(program, [Number(i) for i in range(1, n + 1)])
+    start = time.perf_counter()
+    report = check_instance(instance, PAPER_PROPERTIES[:2])
+    fast = time.perf_counter() - start
+    start = time.perf_counter()
+    loop = check_instance(instance, PAPER_PROPERTIES[2:])
+    loop_seconds = time.perf_counter() - start
+    row: dict[str, object] = {
+        "family": family,
+        "n": n,
+        "fast_s": fast,
+        "sat_calls": report.sat_calls,
+        "verdicts": "/".join(str(r.verdict) for r in report.results + loop.results),
+        "loop_s": loop_seconds,
+        "loop_sat_calls": loop.sat_calls,
+        "brute_s": None,
+    }
+    if brute:
+        start = time.perf_counter()
+        expected = [
+            brute_force_admissible(instance).verdict,
+            brute_force_safe(instance).verdict,
+        ]
+        row["brute_s"] = time.perf_counter() - start
+        got = [r.verdict for r in report.results]
+        assert got == expected, (family, n, got, expected)
+    return row
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--max-n", type=int, default=40)
+    parser.add_argument("--brute-max-n", type=int, default=10)
+    arguments = parser.parse_args()
+    print(
+        "| family | n | answer sets of Π | brute force (s) | SAT (s) | ratio | SAT calls "
+        "| loop-admissible (s) | its SAT calls | verdicts |"
+    )
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    sizes = sorted({*range(2, 13, 2), *range(16, arguments.max_n + 1, 8)})
+    for family in FAMILIES:
+        for n in sizes:
+            if n > arguments.max_n:
+                continue
+            row = measure(family, n, brute=n <= arguments.brute_max_n)
+            brute = row["brute_s"]
+            ratio = f"{brute / row['fast_s']:.1f}×" if brute is not None else "–"
+            brute_text = f"{brute:.3f}" if brute is not None else "–"
+            print(
+                f"| {family} | {n} | 2^{n} | {brute_text} | {row['fast_s']:.3f} | {ratio} | "
+                f"{row['sat_calls']} | {row['loop_s']:.3f} | {row['loop_sat_calls']} | "
+                f"{row['verdicts']} |",
+                flush=True,
+            )
+
+
+if __name__ == "__main__":
+    main()
