@@ -56,7 +56,8 @@ def test_loops_json_with_limit(run_cli, write_program) -> None:
 def test_loops_text_with_formulas(run_cli, write_program) -> None:
     result = run_cli("loops", write_program(LOOP_PROGRAM), "--formulas")
     assert "LF: Implies(p & q, ~r)" in result.stdout
-    assert result.stdout.strip().endswith("% 4 loops")
+    assert "% 4 loops" in result.stdout
+    assert result.stdout.strip().endswith("% SCC {p, q}: 3 loops")
 
 
 @pytest.mark.parametrize("oracle", ["clingo", "sat", "reduct"])

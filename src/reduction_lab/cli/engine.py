@@ -22,8 +22,10 @@ from reduction_lab.dependency_graph import (
     strongly_connected_components,
 )
 from reduction_lab.formulas import loop_formula_sympy
-from reduction_lab.loops import enumerate_loops, external_supports
+from reduction_lab.loops import count_loops, enumerate_loops, external_supports
 from reduction_lab.semantics import ORACLES, sorted_answer_sets
+
+LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 
 
 @main_group.command("ground")
@@ -147,6 +149,11 @@ def loops_command(
             click.echo(f"    LF: {entry['formula']}")
     suffix = "" if complete else f" (stopped at --limit {limit}; there are more)"
     click.echo(f"% {len(entries)} loops{suffix}")
+    for component in strongly_connected_components(graph):
+        if is_nontrivial(graph, component):
+            count, counted_all = count_loops(graph, component, limit=LOOP_COUNT_LIMIT)
+            shown = f"{count}" if counted_all else f"at least {count}"
+            click.echo(f"% SCC {{{', '.join(symbols(component))}}}: {shown} loops")
 
 
 @main_group.command("models")
