@@ -14,6 +14,10 @@ every answer set of Π).
 Family ``chains(n)``: n independent choices, and a positive chain through the
 constant z that Π|_D lacks (condition 2 fails; admissible holds).
 
+Family ``late-failure(n)``: n independent choices; Π kills the one answer set with
+every c(i) true (``kill :- k(n), e(X).`` needs X = z), Π|_D keeps it: admissible
+fails, and its only witness is one answer set of Π|_D among 2^n.
+
 Run: ``python bench/reductions_scaling.py [--max-n 40] [--brute-max-n 10]``.
 Prints a Markdown table: per n, seconds of the brute-force reference and of the
 SAT checks for admissible + safe (same process, same ground programs), their
@@ -49,7 +53,14 @@ def chains(n: int) -> str:
     )
 
 
-FAMILIES = {"choices": choices, "chains": chains}
+def late_failure(n: int) -> str:
+    return (
+        f"d(1..{n}). e(z). {{c(X)}} :- d(X). k(1) :- c(1). k(X+1) :- k(X), c(X+1), d(X+1). "
+        f"kill :- k({n}), e(X). :- kill."
+    )
+
+
+FAMILIES = {"choices": choices, "chains": chains, "late-failure": late_failure}
 
 
 def measure(family: str, n: int, brute: bool) -> dict[str, object]:
