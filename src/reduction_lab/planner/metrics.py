@@ -1,0 +1,247 @@
+"""The paper's evaluation metrics as pure functions (CLMASP, Section "Evaluation", Metrics).
+
+- ``T_ASP``: the ASP planning time of an instance (grounding plus solving).
+  :func:`time_summary` aggregates it; a run that hit its budget only gives a lower
+  bound, which the paper prints as ``>2h``.
+- ``R_sol``: "the proportion of instances where the final plan τ_f is successfully
+  solved" (:func:`solvability_rate`).
+- ``R_exec``: "the portion of τ_f successfully executed in VH". The paper reports it
+  as a mean ± standard deviation over instances, so it is a per-instance number:
+  :func:`executed_fraction` is the share of τ_f's lines that the simulator executes
+  before the first rejected one (1 for an executable plan, 0 for no plan at all);
+  :func:`mean_std` over instances gives the table's ``R_exec``. The strict reading
+  (a plan counts only when it executes completely) is :func:`executable_rate`.
+- ``GCR``, the goal condition recall of one instance, exactly the paper's formula::
+
+      GCR = 1 - |(D_goal - D_initial) - (D_method - D_initial)| / |D_goal - D_initial|
+
+  over the sets of object states and relations of the initial, achieved and goal
+  graphs (:func:`gcr`); ``mean GCR`` is its mean over all instances.
+- ``L_τf``: (average / median / maximum) length of the final plans
+  (:func:`length_stats`).
+"""
+
+from __future__ import annotations
+
+import math
+import statistics
+from collections.abc import Collection, Hashable, Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.planner.world_model import WorldState
+
+Condition = Hashable
+
+
+@dataclass(frozen=True)
+class MeanStd:
+    """A mean with its (population) standard deviation over ``n`` values."""
+
+    mean: float
+    std: float
+    n: int
+
+    def percent(self, digits: int = 2) -> str:
+        """``mean ± std`` in percent, as the paper's tables print rates."""
+        if self.n == 0:
+            return "n/a"
+        return f"{100 * self.mean:.{digits}f} ± {100 * self.std:.{digits}f}%"
+
+    def to_json(self) -> dict[str, Any]:
+        return {"mean": self.mean, "std": self.std, "n": self.n}
+
+
+def mean_std(values: Iterable[float]) -> MeanStd:
+    """Mean and population standard deviation (``n`` in the denominator) of ``values``."""
+    data = [float(v) for v in values]
+    for value in data:
+        if math.isnan(value):
+            raise ReductionLabError("mean_std: a value is NaN")
+    if not data:
+        return MeanStd(math.nan, math.nan, 0)
+    return MeanStd(statistics.fmean(data), statistics.pstdev(data), len(data))
+
+
+def conditions(state: WorldState) -> frozenset[Condition]:
+    """The set D of a state: its object states ``(node, STATE)`` and relations
+    ``(from, TYPE, to)``, both as they are in the graph (BETWEEN is left out by
+    :meth:`WorldState.from_graph`, being static)."""
+    return frozenset(state.states) | frozenset(state.relations)
+
+
+def as_conditions(
+    value: WorldState | Mapping[str, Any] | Collection[Condition],
+) -> frozenset[Condition]:
+    """D from a :class:`WorldState`, a VirtualHome graph dict or a set of conditions."""
+    if isinstance(value, WorldState):
+        return conditions(value)
+    if isinstance(value, Mapping):
+        if "nodes" not in value or "edges" not in value:
+            raise ReductionLabError("a graph needs 'nodes' and 'edges'")
+        return conditions(WorldState.from_graph(value))
+    return frozenset(value)
+
+
+def goal_conditions(
+    initial: Collection[Condition], goal: Collection[Condition]
+) -> frozenset[Condition]:
+    """``D_goal - D_initial``: what the task changes."""
+    return frozenset(goal) - frozenset(initial)
+
+
+def gcr(
+    initial: WorldState | Mapping[str, Any] | Collection[Condition],
+    achieved: WorldState | Mapping[str, Any] | Collection[Condition],
+    goal: WorldState | Mapping[str, Any] | Collection[Condition],
+) -> float:
+    """The goal condition recall of one instance (the paper's formula, verbatim).
+
+    ``achieved`` is D_method, the states and relations after the method's plan ran.
+    When the goal changes nothing (``D_goal - D_initial`` empty) the formula is 0/0;
+    every goal condition is then trivially met and GCR is 1.
+    """
+    d_initial = as_conditions(initial)
+    wanted = goal_conditions(d_initial, as_conditions(goal))
+    if not wanted:
+        return 1.0
+    reached = as_conditions(achieved) - d_initial
+    return 1.0 - len(wanted - reached) / len(wanted)
+
+
+def mean_gcr(values: Iterable[float]) -> MeanStd:
+    """``mean GCR``, averaged across all instances (with its standard deviation)."""
+    return mean_std(values)
+
+
+SOLVED = "solved"
+
+
+def solvability_rate(statuses: Iterable[str]) -> float:
+    """``R_sol``: the share of instances whose status is ``solved``."""
+    data = list(statuses)
+    if not data:
+        return math.nan
+    return sum(1 for s in data if s == SOLVED) / len(data)
+
+
+def executed_fraction(plan_length: int, failed_line: int | None, executable: bool) -> float:
+    """The portion of a plan τ_f that the simulator executed.
+
+    ``failed_line`` is the 0-based line the simulator rejected (``None`` when it does
+    not say); an executable plan scores 1, an empty or missing plan 0, and a rejected
+    plan without a known line 0.
+    """
+    if plan_length < 0:
+        raise ReductionLabError(f"plan length {plan_length} is negative")
+    if plan_length == 0:
+        return 0.0
+    if executable:
+        return 1.0
+    if failed_line is None:
+        return 0.0
+    if not 0 <= failed_line < plan_length:
+        raise ReductionLabError(
+            f"failed line {failed_line} is outside a plan of {plan_length} lines"
+        )
+    return failed_line / plan_length
+
+
+def executable_rate(executable: Iterable[bool]) -> float:
+    """The strict ``R_exec``: the share of instances whose whole plan executes."""
+    data = list(executable)
+    if not data:
+        return math.nan
+    return sum(1 for e in data if e) / len(data)
+
+
+@dataclass(frozen=True)
+class LengthStats:
+    """``L_τf`` as the paper prints it: (average / median / maximum)."""
+
+    mean: float
+    median: float
+    max: int
+    n: int
+
+    def format(self) -> str:
+        if self.n == 0:
+            return "n/a"
+        median = f"{self.median:g}"
+        return f"({self.mean:.2f}/{median}/{self.max})"
+
+    def to_json(self) -> dict[str, Any]:
+        return {"mean": self.mean, "median": self.median, "max": self.max, "n": self.n}
+
+
+def length_stats(lengths: Iterable[int]) -> LengthStats:
+    """Average, median and maximum of the final plans' lengths."""
+    data = [int(n) for n in lengths]
+    if any(n < 0 for n in data):
+        raise ReductionLabError("a plan length is negative")
+    if not data:
+        return LengthStats(math.nan, math.nan, 0, 0)
+    return LengthStats(statistics.fmean(data), statistics.median(data), max(data), len(data))
+
+
+@dataclass(frozen=True)
+class TimeSummary:
+    """``T_ASP`` over instances: mean, median and maximum in seconds.
+
+    Instances that hit the budget are counted with the budget (``timeouts`` of them),
+    so that the mean is then a lower bound (``lower_bound``), the paper's ``>2h``.
+    """
+
+    mean: float
+    median: float
+    max: float
+    n: int
+    timeouts: int
+
+    @property
+    def lower_bound(self) -> bool:
+        return self.timeouts > 0
+
+    def format(self) -> str:
+        if self.n == 0:
+            return "n/a"
+        text = f"{self.mean:.2f}s"
+        return f">{text}" if self.lower_bound else text
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "mean": self.mean,
+            "median": self.median,
+            "max": self.max,
+            "n": self.n,
+            "timeouts": self.timeouts,
+        }
+
+
+def time_summary(
+    times: Sequence[float], statuses: Sequence[str] | None = None, budget: float | None = None
+) -> TimeSummary:
+    """Summarise ``T_ASP`` (seconds); a ``timeout`` status counts as the budget."""
+    if statuses is not None and len(statuses) != len(times):
+        raise ReductionLabError("time_summary: times and statuses differ in length")
+    values, timeouts = [], 0
+    for index, time in enumerate(times):
+        if time < 0 or math.isnan(time):
+            raise ReductionLabError(f"T_ASP {time} is not a time")
+        if statuses is not None and statuses[index] == "timeout":
+            timeouts += 1
+            time = max(time, budget) if budget is not None else time
+        values.append(float(time))
+    if not values:
+        return TimeSummary(math.nan, math.nan, math.nan, 0, 0)
+    return TimeSummary(
+        statistics.fmean(values), statistics.median(values), max(values), len(values), timeouts
+    )
+
+
+def relative_change(full: float, ablated: float) -> float:
+    """The paper's Δ for times: ``(full - ablated) / ablated`` (e.g. -87.1%)."""
+    if ablated == 0:
+        return math.nan
+    return (full - ablated) / ablated
