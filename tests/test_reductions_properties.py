@@ -28,7 +28,7 @@ from reduction_lab.reductions.witness_check import witness_problems
 from reduction_lab.syntax import parse_program
 
 _VARIABLE_ATOMS = ["p(X)", "q(X)", "p(Y)", "q(Y)", "r(X,Y)"]
-_GROUND_ATOMS = ["s", "t", "p(a)", "q(b)", "p(b)"]
+_GROUND_ATOMS = ["s", "t", "p(a)", "q(b)", "p(b)", "-p(a)"]
 
 
 @st.composite
@@ -36,7 +36,20 @@ def rule_texts(draw: st.DrawFn) -> str:
     """One rule over p/1, q/1, r/2, s, t with variables X, Y guarded by d/1."""
     head = draw(
         st.sampled_from(
-            ["p(X)", "q(X)", "q(Y)", "s", "t", "p(a)", "r(X,Y)", "", "{p(X)}", "{q(X); s}"]
+            [
+                "p(X)",
+                "q(X)",
+                "q(Y)",
+                "s",
+                "t",
+                "p(a)",
+                "r(X,Y)",
+                "",
+                "{p(X)}",
+                "{q(X); s}",
+                "1 {p(X); q(X)} 1",
+                "-p(X)",
+            ]
         )
     )
     body = draw(
