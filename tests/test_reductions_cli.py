@@ -7,7 +7,7 @@ import json
 import threading
 
 import pytest
-from hypothesis import example, given, settings
+from hypothesis import HealthCheck, example, given, settings
 from hypothesis import strategies as st
 
 from reduction_lab.reductions.budget import run_cancellable
@@ -107,6 +107,8 @@ def test_check_budget_gives_exit_code_3(run_cli, write_program) -> None:
         (["--domain", "a", "--property", ","], ["no property"]),
         (["--domain", "a", "--timeout", "0"], []),
         (["--domain", "a", "--timeout", "soon"], []),
+        (["--domain", "a", "--timeout", "nan"], ["finite"]),
+        (["--domain", "a", "--timeout", "inf"], ["finite"]),
         (["--domain", "a", "--mode", "fast"], []),
         (["--domain", "a", "--max-ground-rules", "2"], ["--max-ground-rules"]),
         ([], ["--domain"]),
@@ -166,6 +168,53 @@ def test_check_never_crashes_on_malformed_input(tmp_path_factory, text, domain, 
     assert "Traceback" not in stderr.getvalue()
     if code == 2:
         assert stderr.getvalue().strip(), "an error must say what is wrong"
+
+
+FLAG_WORDS = [
+    "--domain",
+    "--property",
+    "--mode",
+    "--timeout",
+    "--timeout",
+    "--max-sat-calls",
+    "--max-ground-rules",
+    "--format",
+    "--seed",
+    "--relation",
+    "--check",
+    "a",
+    "b",
+    "a,b",
+    "0",
+    "-1",
+    "1e9",
+    "nan",
+    "inf",
+    "1e300",
+    "json",
+    "text",
+    "exact",
+    "clingo",
+    "safe",
+    "g/2",
+    "",
+]
+
+
+@settings(max_examples=80, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(
+    command=st.sampled_from(["check", "reduce"]),
+    words=st.lists(st.sampled_from(FLAG_WORDS), max_size=7),
+)
+@example(command="check", words=["--domain", "a", "--timeout", "nan"])
+@example(command="reduce", words=["--seed", "a", "--check", "--max-sat-calls", "0"])
+def test_random_flags_never_crash(run_cli, write_program, command, words) -> None:
+    result = run_cli(command, write_program(PI_PRIME), *words)
+    assert result.exit_code in (0, 1, 2, 3), result
+    assert "Traceback" not in result.stderr
+    if result.exit_code == 2:
+        lines = result.stderr.strip().splitlines()
+        assert len(lines) == 1 and ": error: " in lines[0], result.stderr
 
 
 def test_run_cancellable_turns_ctrl_c_into_cancellation() -> None:

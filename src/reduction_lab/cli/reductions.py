@@ -7,6 +7,8 @@ Exit codes: 0 every requested property holds (or ``reduce`` without
 
 from __future__ import annotations
 
+import math
+
 import click
 from clingo import Symbol
 
@@ -82,6 +84,11 @@ def _check_options(function):
     return function
 
 
+def _check_timeout(timeout: float | None) -> None:
+    if timeout is not None and not math.isfinite(timeout):
+        raise ReductionLabError(f"--timeout: give a finite number of seconds, not {timeout}")
+
+
 def _run_checks(
     program: Program,
     domain: frozenset[Symbol],
@@ -92,6 +99,7 @@ def _run_checks(
     max_rules: int,
 ) -> CheckReport:
     properties = parse_properties(properties_text)
+    _check_timeout(timeout)
     instance = prepare_instance(program, domain, mode, max_rules)  # type: ignore[arg-type]
     return check_instance_interruptibly(instance, properties, timeout, max_sat_calls)
 
@@ -140,6 +148,7 @@ def check_command(
     """Decide whether D is an admissible, safe and loop-admissible reduction of PROG.lp."""
     program = read_program(files)
     parse_properties(properties_text)  # bad flags before any grounding
+    _check_timeout(timeout)
     domain = parse_domain(domain_text, herbrand_universe(program))
     report = _run_checks(program, domain, properties_text, mode, timeout, max_sat_calls, max_rules)
     if output_format == "json":
@@ -184,6 +193,7 @@ def reduce_command(
     program = read_program(files)
     if run_check:
         parse_properties(properties_text)
+        _check_timeout(timeout)
     relations = [parse_relation(text) for text in relation_texts] or None
     seed = parse_domain(seed_text, herbrand_universe(program), flag="--seed")
     closure = compute_closure(program, seed, relations)

@@ -9,6 +9,7 @@ which is why the checker's solvers use glucose).
 
 from __future__ import annotations
 
+import math
 import threading
 import time
 from collections.abc import Callable, Iterable
@@ -18,6 +19,10 @@ from pysat.solvers import Solver
 
 CHECK_SAT_BACKEND = "glucose4"
 """python-sat backend used by the checker: one that supports ``interrupt()``."""
+
+
+MAX_TIMER_SECONDS = 1e6
+"""Deadlines further away than this (about 11 days) are not armed as timers."""
 
 
 class BudgetExhausted(Exception):
@@ -69,6 +74,10 @@ class Budget:
         max_sat_calls: int | None = None,
         cancellation: Cancellation | None = None,
     ) -> None:
+        if timeout is not None and (math.isnan(timeout) or timeout < 0):
+            raise ValueError(f"a timeout must be a non-negative number of seconds, not {timeout}")
+        if timeout is not None and math.isinf(timeout):
+            timeout = None
         self.deadline = None if timeout is None else time.monotonic() + timeout
         self.timeout = timeout
         self.max_sat_calls = max_sat_calls
@@ -102,7 +111,7 @@ def solve_within(solver: Solver, assumptions: Iterable[int], budget: Budget) -> 
     assumptions = list(assumptions)
     remaining = budget.remaining()
     timer = None
-    if remaining is not None:
+    if remaining is not None and remaining < MAX_TIMER_SECONDS:
         timer = threading.Timer(max(remaining, 0.0), solver.interrupt)
         timer.start()
     if budget.cancellation is not None:
