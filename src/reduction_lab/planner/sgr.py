@@ -1,0 +1,283 @@
+"""Semantic Grounding and Refinement (CLMASP, Section "Couple LLMs with Answer Set
+Planning", SGR).
+
+"The SGR step refines the initial plan τ_s^0 by correcting invalid or ambiguous terms
+(e.g., 'walk kitchencounter' to 'walk kitchen' because 'kitchencounter' is absent).
+It computes cosine similarities between plan element embeddings and environmental
+component embeddings. Invalid terms are then substituted with the closest valid
+environmental actions or objects." Then the categories are resolved to object ids of
+the scene, giving the skeleton plan τ_s that the planner takes.
+
+:func:`refine` does the first part over categories, :func:`resolve` the second, and
+:func:`ground` both. Valid terms are left alone: an action is valid when it is one of
+VirtualHome's (case, spaces, ``-`` and ``_`` aside: ``SWITCH_ON`` is ``SWITCHON``), an
+object when the scene has a node of that class. An invalid action is replaced by the
+closest action of the same number of objects; a step whose action takes more objects
+than it has is dropped, extra objects are cut.
+
+Resolution (the paper does not spell it out; this is ours): the plan's ``<class> (k)``
+names one node throughout; different ``k`` of a class name different nodes while the
+scene has them; among the nodes of a class the one in the room the robot last went to
+is preferred (the room of the last resolved object, a room itself after ``[WALK]
+<room>``), then the lowest id.
+"""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.planner.embeddings import EmbeddingBackend, closest
+from reduction_lab.planner.scripts import ACTION_ARITY, ScriptLine, ScriptObject
+from reduction_lab.planner.skeleton_sources import (
+    InitialPlan,
+    RoughObject,
+    RoughStep,
+    parse_initial_plan,
+    scene_classes,
+)
+
+# The text embedded for each VirtualHome action (its readable name).
+ACTION_TEXT: Mapping[str, str] = {
+    "CLOSE": "close",
+    "DRINK": "drink",
+    "FIND": "find",
+    "WALK": "walk to",
+    "GRAB": "grab",
+    "LOOKAT": "look at",
+    "LOOKAT_SHORT": "look at briefly",
+    "LOOKAT_MEDIUM": "look at",
+    "LOOKAT_LONG": "look at for a long time",
+    "OPEN": "open",
+    "POINTAT": "point at",
+    "PUTBACK": "put back on",
+    "PUTIN": "put in",
+    "PUTOBJBACK": "put object back",
+    "RUN": "run to",
+    "SIT": "sit on",
+    "STANDUP": "stand up",
+    "SWITCHOFF": "switch off",
+    "SWITCHON": "switch on",
+    "TOUCH": "touch",
+    "TURNTO": "turn to",
+    "WATCH": "watch",
+    "WIPE": "wipe",
+    "PUTON": "put on clothes",
+    "PUTOFF": "take off clothes",
+    "GREET": "greet",
+    "DROP": "drop",
+    "READ": "read",
+    "LIE": "lie on",
+    "POUR": "pour into",
+    "TYPE": "type on",
+    "PUSH": "push",
+    "PULL": "pull",
+    "MOVE": "move",
+    "WASH": "wash",
+    "RINSE": "rinse",
+    "SCRUB": "scrub",
+    "SQUEEZE": "squeeze",
+    "PLUGIN": "plug in",
+    "PLUGOUT": "plug out",
+    "CUT": "cut",
+    "EAT": "eat",
+    "SLEEP": "sleep",
+    "WAKEUP": "wake up",
+    "RELEASE": "release",
+}
+# LOOKAT_MEDIUM is an alias of LOOKAT: valid as written, never chosen as a replacement.
+REPLACEMENT_ACTIONS = tuple(a for a in ACTION_ARITY if a != "LOOKAT_MEDIUM")
+_BY_KEY = {re.sub(r"[^A-Z]", "", a): a for a in REPLACEMENT_ACTIONS} | {a: a for a in ACTION_ARITY}
+
+
+@dataclass(frozen=True)
+class Correction:
+    """One change SGR made to step ``step`` of the initial plan.
+
+    ``kind``: ``action`` or ``object`` (a term replaced by the closest valid one, with
+    its cosine ``similarity``), ``spelling`` (an action written differently, e.g.
+    ``SWITCH_ON``), ``extra_objects`` (objects beyond the action's arity cut), or
+    ``drop`` (a step with too few objects left out).
+    """
+
+    step: int
+    kind: str
+    original: str
+    replacement: str
+    similarity: float | None = None
+
+
+@dataclass(frozen=True)
+class SGRResult:
+    """τ_s: the skeleton in node-id form, the refined plan over categories, the
+    corrections, the backend that ran and, per line, the initial plan's step."""
+
+    lines: tuple[ScriptLine, ...]
+    refined: tuple[RoughStep, ...]
+    corrections: tuple[Correction, ...]
+    backend: str
+    steps: tuple[int, ...]
+
+    def script(self) -> tuple[str, ...]:
+        return tuple(line.format() for line in self.lines)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "backend": self.backend,
+            "skeleton": list(self.script()),
+            "corrections": [c.__dict__ for c in self.corrections],
+        }
+
+
+def as_steps(
+    plan: InitialPlan | Sequence[RoughStep | ScriptLine | str] | str,
+) -> tuple[RoughStep, ...]:
+    """The steps of an initial plan given as a plan, steps, script lines or text."""
+    if isinstance(plan, InitialPlan):
+        return plan.steps
+    if isinstance(plan, str):
+        try:
+            return parse_initial_plan(plan)
+        except ValueError as error:
+            raise ReductionLabError(f"initial plan: {error}") from error
+    steps = []
+    for item in plan:
+        if isinstance(item, RoughStep):
+            steps.append(item)
+        elif isinstance(item, ScriptLine):
+            steps.append(
+                RoughStep(item.action, tuple(RoughObject(o.name, o.number) for o in item.objects))
+            )
+        elif isinstance(item, str):
+            steps.extend(as_steps(item))
+        else:
+            raise ReductionLabError(f"initial plan: {type(item).__name__} is not a step")
+    return tuple(steps)
+
+
+def valid_action(action: str) -> str | None:
+    """VirtualHome's name of ``action`` when it is one (spelling aside), else ``None``."""
+    upper = action.strip().upper()
+    if upper in ACTION_ARITY:
+        return upper
+    return _BY_KEY.get(re.sub(r"[^A-Z]", "", upper))
+
+
+def refine(
+    steps: Sequence[RoughStep],
+    classes: frozenset[str],
+    backend: EmbeddingBackend,
+) -> tuple[tuple[RoughStep, ...], tuple[int, ...], tuple[Correction, ...]]:
+    """Replace every invalid action and object term by the closest valid one.
+
+    Returns the refined steps, the index in ``steps`` of each, and the corrections.
+    """
+    if not classes:
+        raise ReductionLabError("the scene has no objects to ground the plan in")
+    refined: list[RoughStep] = []
+    origin: list[int] = []
+    corrections: list[Correction] = []
+    object_names = sorted(classes)
+    for index, step in enumerate(steps):
+        objects = []
+        for obj in step.objects:
+            if obj.name in classes:
+                objects.append(obj)
+                continue
+            match = closest(backend, obj.name, object_names)
+            corrections.append(
+                Correction(index, "object", obj.name, match.candidate, match.similarity)
+            )
+            objects.append(RoughObject(match.candidate, obj.number))
+        action = valid_action(step.action)
+        if action is None:
+            same_arity = [a for a in REPLACEMENT_ACTIONS if ACTION_ARITY[a] == len(objects)]
+            match = closest(backend, step.action, same_arity or REPLACEMENT_ACTIONS, ACTION_TEXT)
+            action = match.candidate
+            corrections.append(Correction(index, "action", step.action, action, match.similarity))
+        elif action != step.action:
+            corrections.append(Correction(index, "spelling", step.action, action))
+        arity = ACTION_ARITY[action]
+        if len(objects) < arity:
+            corrections.append(
+                Correction(index, "drop", RoughStep(action, tuple(objects)).format(), "")
+            )
+            continue
+        if len(objects) > arity:
+            cut = " ".join(o.format() for o in objects[arity:])
+            corrections.append(Correction(index, "extra_objects", cut, ""))
+            objects = objects[:arity]
+        refined.append(RoughStep(action, tuple(objects)))
+        origin.append(index)
+    return tuple(refined), tuple(origin), tuple(corrections)
+
+
+@dataclass(frozen=True)
+class SceneIndex:
+    """The nodes of a scene by class, and the room each node is in."""
+
+    by_class: Mapping[str, tuple[int, ...]]
+    room_of: Mapping[int, int]
+    rooms: frozenset[int]
+
+    @staticmethod
+    def of(graph: Mapping[str, Any]) -> SceneIndex:
+        by_class: dict[str, list[int]] = {}
+        rooms = set()
+        for node in graph["nodes"]:
+            by_class.setdefault(str(node["class_name"]), []).append(int(node["id"]))
+            if node.get("category") == "Rooms":
+                rooms.add(int(node["id"]))
+        room_of = {}
+        for edge in graph["edges"]:
+            if edge["relation_type"] == "INSIDE" and int(edge["to_id"]) in rooms:
+                room_of.setdefault(int(edge["from_id"]), int(edge["to_id"]))
+        for room in rooms:
+            room_of[room] = room
+        return SceneIndex(
+            {c: tuple(sorted(ids)) for c, ids in by_class.items()}, room_of, frozenset(rooms)
+        )
+
+
+def resolve(
+    steps: Sequence[RoughStep],
+    graph: Mapping[str, Any] | SceneIndex,
+) -> tuple[ScriptLine, ...]:
+    """Categories to node ids (the module's resolution rule); every class must be in
+    the scene (run :func:`refine` first)."""
+    index = graph if isinstance(graph, SceneIndex) else SceneIndex.of(graph)
+    bound: dict[tuple[str, int | None], int] = {}
+    used: dict[str, set[int]] = {}
+    room: int | None = None
+    lines = []
+    for step in steps:
+        objects = []
+        for obj in step.objects:
+            nodes = index.by_class.get(obj.name)
+            if not nodes:
+                raise ReductionLabError(f"<{obj.name}> is not a class of the scene")
+            key = (obj.name, obj.number)
+            if key not in bound:
+                free = [n for n in nodes if n not in used.get(obj.name, set())] or list(nodes)
+                in_room = [n for n in free if room is not None and index.room_of.get(n) == room]
+                bound[key] = (in_room or free)[0]
+                used.setdefault(obj.name, set()).add(bound[key])
+            node = bound[key]
+            room = index.room_of.get(node, room)
+            objects.append(ScriptObject(obj.name, node))
+        lines.append(ScriptLine(step.action, tuple(objects)))
+    return tuple(lines)
+
+
+def ground(
+    plan: InitialPlan | Sequence[RoughStep | ScriptLine | str] | str,
+    graph: Mapping[str, Any],
+    backend: EmbeddingBackend,
+) -> SGRResult:
+    """SGR on an initial plan in the scene ``graph``: τ_s in node-id form."""
+    steps = as_steps(plan)
+    refined, origin, corrections = refine(steps, scene_classes(graph), backend)
+    return SGRResult(resolve(refined, graph), refined, corrections, backend.name, origin)

@@ -1,0 +1,646 @@
+"""Where initial plans τ_s^0 come from: an LLM, a replay file, or a seeded noise model.
+
+CLMASP (Section "Couple LLMs with Answer Set Planning") starts from an LLM's initial
+plan over object categories, which SGR then grounds (:mod:`reduction_lab.planner.sgr`).
+Three sources give such a plan for an :class:`~reduction_lab.planner.instances.Instance`:
+
+- :class:`LLMSource`: the paper's prompt (:func:`reduction_lab.planner.llm.build_prompt`)
+  sent to an OpenAI-compatible endpoint, with three examples from instances reserved
+  for prompting.
+- :class:`ReplaySource`: a JSONL file of recorded LLM outputs, one object a line,
+  ``{"instance": ID, "output": TEXT}`` (the model's raw answer) or
+  ``{"instance": ID, "plan": [LINE, ...]}``; an optional ``"model"`` is reported.
+- :class:`SyntheticSource`: a seeded noise model over the instance's ground-truth
+  plan that makes the errors the paper describes of LLM plans (:class:`NoiseModel`,
+  named levels in :data:`NOISE_LEVELS`). CI and the offline benchmarks use it.
+
+An initial plan is a tuple of :class:`RoughStep`: an action and object terms as the
+LLM wrote them, which may not be VirtualHome's (``[TURN_ON] <tv>``,
+``<kitchencounter>``) and name categories, with an optional instance number, never
+node ids.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import random
+import re
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import asdict, dataclass, field, replace
+from pathlib import Path
+from typing import Any, Protocol
+
+from reduction_lab.errors import ReductionLabError, SourceLocation
+from reduction_lab.planner import llm
+from reduction_lab.planner.embeddings import cosine, lexical_vector
+from reduction_lab.planner.instances import Instance
+from reduction_lab.planner.scripts import ACTION_ARITY, ScriptLine, parse_script
+
+# --------------------------------------------------------------------------- initial plans
+
+
+@dataclass(frozen=True)
+class RoughObject:
+    """An object term of an initial plan: a category name and its instance number."""
+
+    name: str
+    number: int | None = None
+
+    def format(self) -> str:
+        return f"<{self.name}>" + (f" ({self.number})" if self.number is not None else "")
+
+
+@dataclass(frozen=True)
+class RoughStep:
+    """One step of an initial plan, as written: ``[ACTION] <name> (n) ...``."""
+
+    action: str
+    objects: tuple[RoughObject, ...]
+
+    def format(self) -> str:
+        return " ".join([f"[{self.action}]", *(o.format() for o in self.objects)])
+
+
+_STEP = re.compile(r"\[(?P<action>[A-Za-z][A-Za-z_ \-]*)\](?P<rest>.*)$")
+_OBJECT = re.compile(r"<(?P<name>[^<>]+)>\s*(?:\(\s*(?P<number>\d+)(?:\.\d+)?\s*\))?")
+
+
+def parse_step(text: str) -> RoughStep | None:
+    """A step from one line of an answer, or ``None`` when the line holds no step.
+
+    Numbering (``1.``, ``- ``, ``Step 2:``) before the ``[ACTION]`` is ignored.
+    """
+    match = _STEP.search(text)
+    if match is None:
+        return None
+    action = match.group("action").strip().upper().replace(" ", "_").replace("-", "_")
+    objects = tuple(
+        RoughObject(
+            " ".join(m.group("name").strip().lower().split()).replace(" ", "_"),
+            int(m.group("number")) if m.group("number") else None,
+        )
+        for m in _OBJECT.finditer(match.group("rest"))
+    )
+    return RoughStep(action, objects)
+
+
+def parse_initial_plan(text: str) -> tuple[RoughStep, ...]:
+    """The steps of an LLM's answer (code fences and prose lines are skipped).
+
+    Raises ``ValueError`` when no line holds a step, so that
+    :meth:`reduction_lab.planner.llm.ChatClient.complete` asks again.
+    """
+    steps = tuple(s for s in map(parse_step, text.splitlines()) if s is not None)
+    if not steps:
+        raise ValueError("the answer holds no '[ACTION] <object> (n)' line")
+    return steps
+
+
+def category_form(lines: Iterable[ScriptLine]) -> tuple[RoughStep, ...]:
+    """A node-id script over categories: each node becomes ``<class> (k)``, ``k``
+    numbering the nodes of a class in their order of first appearance."""
+    numbers: dict[int, int] = {}
+    per_class: dict[str, int] = {}
+    steps = []
+    for line in lines:
+        objects = []
+        for obj, node in zip(line.objects, line.node_ids(), strict=True):
+            if node not in numbers:
+                per_class[obj.name] = per_class.get(obj.name, 0) + 1
+                numbers[node] = per_class[obj.name]
+            objects.append(RoughObject(obj.name, numbers[node]))
+        steps.append(RoughStep(line.action, tuple(objects)))
+    return tuple(steps)
+
+
+def ground_truth(instance: Instance) -> tuple[ScriptLine, ...]:
+    """The instance's reference plan in node-id form."""
+    return parse_script("\n".join(instance.script), f"<{instance.id}>")
+
+
+def scene_classes(graph: Mapping[str, Any]) -> frozenset[str]:
+    """The object categories of an environment graph (its nodes' class names)."""
+    return frozenset(str(n["class_name"]) for n in graph["nodes"])
+
+
+@dataclass(frozen=True)
+class Corruption:
+    """One error the noise model made: its kind, the output step, what it changed."""
+
+    kind: str
+    step: int
+    original: str
+    corrupted: str
+
+
+@dataclass(frozen=True)
+class InitialPlan:
+    """τ_s^0 for one instance, with where it came from.
+
+    ``origin[i]`` is the ground-truth line that step ``i`` was made from (synthetic
+    plans only; ``None`` for a hallucinated step), ``corruptions`` what was changed.
+    """
+
+    instance: str
+    source: str
+    steps: tuple[RoughStep, ...]
+    text: str
+    origin: tuple[int | None, ...] = ()
+    corruptions: tuple[Corruption, ...] = ()
+    meta: tuple[tuple[str, str], ...] = ()
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "instance": self.instance,
+            "source": self.source,
+            "plan": [s.format() for s in self.steps],
+            "corruptions": [asdict(c) for c in self.corruptions],
+            "meta": dict(self.meta),
+        }
+
+
+class SkeletonSource(Protocol):
+    """What the evaluation needs of a source: a name, its parameters, and plans."""
+
+    @property
+    def name(self) -> str: ...
+
+    def describe(self) -> dict[str, Any]: ...
+
+    def initial_plan(self, instance: Instance) -> InitialPlan: ...
+
+
+# --------------------------------------------------------------------------- synthetic
+
+# Preparatory actions an LLM plan tends to leave out (the paper: "an LLM-generated plan
+# might skip essential actions like plugin washing_machine before switch_on").
+PREPARATORY = frozenset({"WALK", "FIND", "TURNTO", "LOOKAT", "OPEN", "PLUGIN", "STANDUP"})
+
+# Action names that LLMs write for VirtualHome's actions; none is a VirtualHome action,
+# even with its underscores removed.
+ACTION_SYNONYMS: Mapping[str, tuple[str, ...]] = {
+    "WALK": ("GOTO", "GO_TO", "NAVIGATE"),
+    "FIND": ("LOCATE", "SEARCH"),
+    "GRAB": ("PICKUP", "PICK_UP", "TAKE"),
+    "PUTBACK": ("PLACE", "PUT", "PUT_DOWN"),
+    "PUTIN": ("PUT_INSIDE", "INSERT"),
+    "SWITCHON": ("TURN_ON", "TURNON", "POWER_ON"),
+    "SWITCHOFF": ("TURN_OFF", "TURNOFF"),
+    "OPEN": ("UNCLOSE", "OPEN_UP"),
+    "CLOSE": ("SHUT",),
+    "LOOKAT": ("LOOK", "VIEW"),
+    "TURNTO": ("FACE", "TURN_TOWARDS"),
+    "SIT": ("SIT_DOWN", "SITDOWN"),
+    "STANDUP": ("STAND", "GET_UP"),
+    "PLUGIN": ("PLUG", "CONNECT"),
+    "WASH": ("CLEAN",),
+    "DRINK": ("SIP",),
+    "WIPE": ("DUST",),
+    "TYPE": ("KEYBOARD_TYPE",),
+    "LIE": ("LIE_DOWN",),
+    "POUR": ("POUR_INTO",),
+    "WATCH": ("SEE",),
+    "READ": ("PERUSE",),
+}
+
+# Hallucinations when no resource files are at hand: household objects that
+# VirtualHome has no class for.
+BUILTIN_HALLUCINATIONS = (
+    "blender",
+    "dishwasher",
+    "toaster_oven",
+    "laundry_basket",
+    "spice_rack",
+    "ironing_board",
+    "umbrella",
+    "vacuum_cleaner",
+)
+
+
+@dataclass(frozen=True)
+class NoiseModel:
+    """The noise model of :class:`SyntheticSource`; every probability is in [0, 1].
+
+    Applied to the ground-truth plan, in this order, with one seeded generator:
+
+    1. ``drop_preparatory``: each step whose action is in :data:`PREPARATORY` (WALK,
+       FIND, TURNTO, LOOKAT, OPEN, PLUGIN, STANDUP) is left out (at least one step
+       stays): the missing preparatory actions, e.g. PLUGIN before SWITCHON.
+    2. ``swap``: each pair of neighbouring steps is swapped.
+    3. ``hallucinate``: after each step a step on an object that the scene does not
+       have is inserted (``[FIND]``/``[GRAB]``/``[TURNTO]``/``[LOOKAT]`` of a class of
+       VirtualHome's ``properties_data.json`` absent from the scene).
+    4. ``misname``: each object category of the plan is, everywhere in it, renamed to a
+       name that is not in the environment: run together (``kitchencounter`` for
+       ``kitchen_counter``), a plural (``cups``), or a synonym from VirtualHome's
+       ``class_name_equivalence.json`` (``face_cream`` for ``after_shave``), one of
+       those that apply, at random.
+    5. ``action_synonym``: each step's action is replaced by a name that is not a
+       VirtualHome action (:data:`ACTION_SYNONYMS`: ``TURN_ON`` for ``SWITCHON``).
+
+    Objects are always written as categories with instance numbers (``<cup> (2)``),
+    never node ids, as the paper's LLM plans are ("this plan uses object categories
+    instead of specific IDs").
+    """
+
+    drop_preparatory: float = 0.0
+    swap: float = 0.0
+    hallucinate: float = 0.0
+    misname: float = 0.0
+    action_synonym: float = 0.0
+
+    def __post_init__(self) -> None:
+        for name, value in asdict(self).items():
+            if not 0.0 <= value <= 1.0:
+                raise ReductionLabError(f"noise parameter {name}={value} is not in [0, 1]")
+
+
+NOISE_LEVELS: Mapping[str, NoiseModel] = {
+    "none": NoiseModel(),
+    "low": NoiseModel(
+        drop_preparatory=0.2, swap=0.05, hallucinate=0.05, misname=0.2, action_synonym=0.05
+    ),
+    "high": NoiseModel(
+        drop_preparatory=0.5, swap=0.15, hallucinate=0.15, misname=0.4, action_synonym=0.15
+    ),
+}
+
+
+def noise_model(spec: str) -> NoiseModel:
+    """A named level (``none``, ``low``, ``high``) or ``key=value,...`` over a level:
+    ``high,swap=0`` or ``misname=0.3``."""
+    base, overrides = NOISE_LEVELS["none"], {}
+    for part in filter(None, (p.strip() for p in spec.split(","))):
+        if "=" not in part:
+            if part not in NOISE_LEVELS:
+                raise ReductionLabError(
+                    f"noise level {part!r}: the levels are {', '.join(NOISE_LEVELS)}"
+                )
+            base = NOISE_LEVELS[part]
+            continue
+        key, _, value = part.partition("=")
+        if key.strip() not in NoiseModel.__dataclass_fields__:
+            raise ReductionLabError(
+                f"noise parameter {key.strip()!r}: the parameters are "
+                f"{', '.join(NoiseModel.__dataclass_fields__)}"
+            )
+        try:
+            overrides[key.strip()] = float(value)
+        except ValueError as error:
+            raise ReductionLabError(f"noise parameter {part!r}: not a number") from error
+    return replace(base, **overrides)
+
+
+@dataclass(frozen=True)
+class NoiseVocabulary:
+    """Names the noise model draws from: object classes VirtualHome knows (for
+    hallucinations) and synonyms of class names (``class_name_equivalence.json``)."""
+
+    classes: tuple[str, ...]
+    synonyms: Mapping[str, tuple[str, ...]] = field(hash=False)
+
+    @staticmethod
+    def from_resources(resources_dir: Path) -> NoiseVocabulary:
+        """From VirtualHome's ``properties_data.json`` and ``class_name_equivalence.json``."""
+        try:
+            properties = json.loads((resources_dir / "properties_data.json").read_text())
+            equivalence = json.loads((resources_dir / "class_name_equivalence.json").read_text())
+        except (OSError, json.JSONDecodeError) as error:
+            raise ReductionLabError(
+                f"cannot read VirtualHome's resource files in {resources_dir}: {error}"
+            ) from error
+        synonyms: dict[str, set[str]] = {}
+        for name, others in equivalence.items():
+            group = {name, *others}
+            for member in group:
+                synonyms.setdefault(member, set()).update(group - {member})
+        return NoiseVocabulary(
+            tuple(sorted(properties)), {k: tuple(sorted(v)) for k, v in sorted(synonyms.items())}
+        )
+
+    @staticmethod
+    def builtin() -> NoiseVocabulary:
+        """A small vocabulary for when no resource files are at hand."""
+        return NoiseVocabulary(
+            BUILTIN_HALLUCINATIONS,
+            {
+                "tv": ("television",),
+                "sofa": ("couch",),
+                "fridge": ("refrigerator",),
+                "kitchen_counter": ("countertop",),
+                "faucet": ("tap",),
+            },
+        )
+
+
+def plural(name: str) -> str:
+    """The English plural of a category name's last word."""
+    if name.endswith(("s", "x", "ch", "sh")):
+        return name + "es"
+    if name.endswith("y") and len(name) > 1 and name[-2] not in "aeiou":
+        return name[:-1] + "ies"
+    return name + "s"
+
+
+def misnamings(
+    name: str, vocabulary: NoiseVocabulary, valid: frozenset[str]
+) -> dict[str, tuple[str, ...]]:
+    """The names not in ``valid`` that the noise model may write for category ``name``,
+    by kind: ``compound`` (underscores removed), ``plural``, ``synonym``."""
+    kinds: dict[str, tuple[str, ...]] = {}
+    if "_" in name and name.replace("_", "") not in valid:
+        kinds["compound"] = (name.replace("_", ""),)
+    if plural(name) not in valid:
+        kinds["plural"] = (plural(name),)
+    synonyms = tuple(
+        s
+        for s in vocabulary.synonyms.get(name, ())
+        if s not in valid and s.replace("_", "") != name.replace("_", "")
+    )
+    if synonyms:
+        kinds["synonym"] = synonyms
+    return kinds
+
+
+def stable_seed(*parts: object) -> int:
+    """A seed from values, the same in every process (unlike ``hash``)."""
+    digest = hashlib.sha256(":".join(map(str, parts)).encode()).digest()
+    return int.from_bytes(digest[:8], "big")
+
+
+def corrupt(
+    lines: Sequence[ScriptLine],
+    valid: frozenset[str],
+    model: NoiseModel,
+    vocabulary: NoiseVocabulary,
+    seed: int,
+) -> tuple[tuple[RoughStep, ...], tuple[int | None, ...], tuple[Corruption, ...]]:
+    """The noise model on a node-id plan (pure): steps, their origins and the errors."""
+    rng = random.Random(seed)
+    steps = list(category_form(lines))
+    origin: list[int | None] = list(range(len(steps)))
+    corruptions: list[Corruption] = []
+
+    kept = [
+        i
+        for i, s in enumerate(steps)
+        if not (s.action in PREPARATORY and rng.random() < model.drop_preparatory)
+    ]
+    if not kept and steps:
+        kept = [len(steps) - 1]
+    dropped = [steps[i].format() for i in range(len(steps)) if i not in set(kept)]
+    steps, origin = [steps[i] for i in kept], [origin[i] for i in kept]
+
+    i = 0
+    while i + 1 < len(steps):
+        if rng.random() < model.swap:
+            steps[i], steps[i + 1] = steps[i + 1], steps[i]
+            origin[i], origin[i + 1] = origin[i + 1], origin[i]
+            corruptions.append(Corruption("swap", i, steps[i + 1].format(), steps[i].format()))
+            i += 2
+        else:
+            i += 1
+
+    absent = [c for c in vocabulary.classes if c not in valid]
+    if absent and model.hallucinate > 0:
+        out_steps, out_origin = [], []
+        for step, source in zip(steps, origin, strict=True):
+            out_steps.append(step)
+            out_origin.append(source)
+            if rng.random() < model.hallucinate:
+                action = rng.choice(("FIND", "GRAB", "TURNTO", "LOOKAT"))
+                invented = RoughStep(action, (RoughObject(rng.choice(absent), 1),))
+                out_steps.append(invented)
+                out_origin.append(None)
+        steps, origin = out_steps, out_origin
+    for index, source in enumerate(origin):
+        if source is None:
+            corruptions.append(Corruption("hallucinate", index, "", steps[index].format()))
+
+    renamed: dict[str, tuple[str, str]] = {}
+    for name in sorted({o.name for s in steps for o in s.objects if o.name in valid}):
+        if rng.random() < model.misname:
+            kinds = misnamings(name, vocabulary, valid)
+            if kinds:
+                kind = rng.choice(sorted(kinds))
+                renamed[name] = (kind, rng.choice(kinds[kind]))
+    for index, step in enumerate(steps):
+        objects = []
+        for obj in step.objects:
+            if obj.name in renamed:
+                kind, new = renamed[obj.name]
+                corruptions.append(Corruption(f"misname:{kind}", index, obj.name, new))
+                obj = RoughObject(new, obj.number)
+            objects.append(obj)
+        steps[index] = RoughStep(step.action, tuple(objects))
+
+    for index, step in enumerate(steps):
+        if step.action in ACTION_SYNONYMS and rng.random() < model.action_synonym:
+            new = rng.choice(ACTION_SYNONYMS[step.action])
+            corruptions.append(Corruption("action_synonym", index, step.action, new))
+            steps[index] = RoughStep(new, step.objects)
+
+    corruptions += [Corruption("drop_preparatory", -1, text, "") for text in dropped]
+    return tuple(steps), tuple(origin), tuple(corruptions)
+
+
+class SyntheticSource:
+    """Initial plans from the ground truth through a :class:`NoiseModel` (seeded per
+    instance: the plan of an instance does not depend on order or parallelism)."""
+
+    def __init__(
+        self,
+        model: NoiseModel | str = "low",
+        seed: int = 0,
+        vocabulary: NoiseVocabulary | None = None,
+        level: str | None = None,
+    ) -> None:
+        if isinstance(model, str):
+            level, model = level or model, noise_model(model)
+        self.model = model
+        self.level = level
+        self.seed = seed
+        self.vocabulary = vocabulary or NoiseVocabulary.builtin()
+
+    @property
+    def name(self) -> str:
+        return f"synthetic:{self.level}" if self.level else "synthetic"
+
+    def describe(self) -> dict[str, Any]:
+        return {
+            "source": "synthetic",
+            "level": self.level,
+            "seed": self.seed,
+            "noise": asdict(self.model),
+        }
+
+    def initial_plan(self, instance: Instance) -> InitialPlan:
+        steps, origin, corruptions = corrupt(
+            ground_truth(instance),
+            scene_classes(instance.init_graph),
+            self.model,
+            self.vocabulary,
+            stable_seed(self.seed, instance.id),
+        )
+        return InitialPlan(
+            instance.id,
+            self.name,
+            steps,
+            "".join(s.format() + "\n" for s in steps),
+            origin,
+            corruptions,
+        )
+
+
+# --------------------------------------------------------------------------- replay
+
+
+class ReplaySource:
+    """Recorded LLM outputs: a JSONL file, one ``{"instance", "output"|"plan"}`` a line."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = Path(path)
+        if not self.path.is_file():
+            raise ReductionLabError(f"replay file {self.path} does not exist")
+        self._records: dict[str, tuple[str, str | None]] = {}
+        with self.path.open(encoding="utf-8") as handle:
+            for number, line in enumerate(handle, start=1):
+                if line.strip():
+                    self._read(line, number)
+
+    def _read(self, line: str, number: int) -> None:
+        where = SourceLocation(str(self.path), number, 1)
+        try:
+            record = json.loads(line)
+        except json.JSONDecodeError as error:
+            raise ReductionLabError(f"not JSON ({error.msg})", where) from error
+        if not isinstance(record, dict) or not isinstance(record.get("instance"), str):
+            raise ReductionLabError("a replay record needs a string 'instance'", where)
+        if isinstance(record.get("output"), str):
+            text = record["output"]
+        elif isinstance(record.get("plan"), list) and all(
+            isinstance(x, str) for x in record["plan"]
+        ):
+            text = "\n".join(record["plan"])
+        else:
+            raise ReductionLabError(
+                "a replay record needs 'output' (text) or 'plan' (list of lines)", where
+            )
+        try:
+            parse_initial_plan(text)
+        except ValueError as error:
+            raise ReductionLabError(f"instance {record['instance']}: {error}", where) from error
+        if record["instance"] in self._records:
+            raise ReductionLabError(f"instance {record['instance']} is recorded twice", where)
+        model = record.get("model")
+        self._records[record["instance"]] = (text, str(model) if model is not None else None)
+
+    @property
+    def name(self) -> str:
+        return f"replay:{self.path.name}"
+
+    def describe(self) -> dict[str, Any]:
+        models = sorted({m for _, m in self._records.values() if m})
+        return {
+            "source": "replay",
+            "file": str(self.path),
+            "records": len(self._records),
+            "models": models,
+        }
+
+    def __contains__(self, instance_id: object) -> bool:
+        return instance_id in self._records
+
+    def initial_plan(self, instance: Instance) -> InitialPlan:
+        if instance.id not in self._records:
+            raise ReductionLabError(f"replay file {self.path} has no plan for {instance.id}")
+        text, model = self._records[instance.id]
+        meta = (("model", model),) if model else ()
+        return InitialPlan(instance.id, self.name, parse_initial_plan(text), text, meta=meta)
+
+
+# --------------------------------------------------------------------------- LLM
+
+
+def prompt_example(instance: Instance) -> llm.PromptExample:
+    """A reserved instance as a planning example: its reference plan over categories."""
+    steps = category_form(ground_truth(instance))
+    return llm.PromptExample(instance.title, instance.description, tuple(s.format() for s in steps))
+
+
+def choose_examples(
+    instance: Instance, pool: Sequence[Instance], count: int = 3
+) -> tuple[Instance, ...]:
+    """The ``count`` reserved instances whose task reads most like this one's
+    (lexical cosine of title and description; ties by id), one per program."""
+    target = lexical_vector(f"{instance.title} {instance.description}")
+    seen: set[str] = {llm.program_id(instance.id)}
+    scored = sorted(
+        pool, key=lambda e: (-cosine(target, lexical_vector(f"{e.title} {e.description}")), e.id)
+    )
+    chosen = []
+    for example in scored:
+        program = llm.program_id(example.id)
+        if program not in seen:
+            seen.add(program)
+            chosen.append(example)
+        if len(chosen) == count:
+            break
+    return tuple(chosen)
+
+
+class LLMSource:
+    """Initial plans from an LLM given the paper's prompt (three reserved examples)."""
+
+    def __init__(
+        self,
+        client: llm.ChatClient,
+        pool: Sequence[Instance],
+        examples: int = 3,
+        temperature: float = 0.0,
+    ) -> None:
+        if examples and len(pool) < examples:
+            raise ReductionLabError(
+                f"the LLM prompt needs {examples} reserved example instances, got {len(pool)}"
+            )
+        self.client = client
+        self.pool = tuple(pool)
+        self.examples = examples
+        self.temperature = temperature
+
+    @property
+    def name(self) -> str:
+        return f"llm:{self.client.model}"
+
+    def describe(self) -> dict[str, Any]:
+        return {
+            "source": "llm",
+            "model": self.client.model,
+            "base_url": self.client.settings.base_url,
+            "examples": self.examples,
+            "temperature": self.temperature,
+            "pool": len(self.pool),
+        }
+
+    def messages(self, instance: Instance) -> tuple[tuple[str, str], ...]:
+        examples = [prompt_example(e) for e in choose_examples(instance, self.pool, self.examples)]
+        return llm.build_prompt(
+            instance.title,
+            instance.description,
+            ACTION_ARITY,
+            sorted(scene_classes(instance.init_graph)),
+            examples,
+        )
+
+    def initial_plan(self, instance: Instance) -> InitialPlan:
+        request = self.client.request(self.messages(instance), self.temperature)
+        completion = self.client.complete(request, validate=parse_initial_plan)
+        meta = (
+            ("model", completion.model),
+            ("cached", str(completion.cached)),
+            ("attempts", str(completion.attempts)),
+        )
+        return InitialPlan(
+            instance.id, self.name, parse_initial_plan(completion.text), completion.text, meta=meta
+        )
