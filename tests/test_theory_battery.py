@@ -36,7 +36,8 @@ def test_every_claim_of_the_issue_is_registered() -> None:
 
 def test_sample_seeds_do_not_depend_on_chunking() -> None:
     assert sample_seed(0, "x", 5) == sample_seed(0, "x", 5) != sample_seed(1, "x", 5)
-    assert chunks(120, 50) == [(0, 50), (50, 100), (100, 120)]
+    assert chunks(1000, 50) == [(k, k + 50) for k in range(0, 1000, 50)]
+    assert chunks(40, 50, workers=2) == [(k, k + 5) for k in range(0, 40, 5)]
 
 
 def test_same_seed_same_results_whatever_the_workers() -> None:

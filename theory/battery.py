@@ -109,7 +109,10 @@ def plan(claim: Claim, samples: int) -> int:
     return 1 if claim.fixed else samples
 
 
-def chunks(samples: int, size: int = CHUNK) -> list[tuple[int, int]]:
+def chunks(samples: int, size: int = CHUNK, workers: int = 1) -> list[tuple[int, int]]:
+    """Split ``range(samples)`` into tasks: at most ``size`` samples each, and at least
+    about four tasks per worker so that slow claims spread over the workers too."""
+    size = max(1, min(size, -(-samples // (4 * max(1, workers)))))
     return [(start, min(start + size, samples)) for start in range(0, samples, size)]
 
 
@@ -162,7 +165,7 @@ def run_battery(
             results.append(merge(claim, parts, plan(claim, samples), time.perf_counter() - start))
         return results
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        return _run_pool(pool, claims, samples, seed, max_rules, progress)
+        return _run_pool(pool, claims, samples, seed, max_rules, workers, progress)
 
 
 def _run_pool(
@@ -171,6 +174,7 @@ def _run_pool(
     samples: int,
     seed: int,
     max_rules: int,
+    workers: int,
     progress: Progress | None,
 ) -> list[ClaimResult]:
     results = []
@@ -179,7 +183,7 @@ def _run_pool(
         start = time.perf_counter()
         futures = [
             pool.submit(run_chunk, claim.name, seed, max_rules, low, high)
-            for low, high in chunks(plan(claim, samples))
+            for low, high in chunks(plan(claim, samples), workers=workers)
         ]
         parts = []
         for future in futures:
@@ -208,7 +212,7 @@ def _run_dask(
             start = time.perf_counter()
             futures = [
                 client.submit(run_chunk, claim.name, seed, max_rules, low, high, pure=False)
-                for low, high in chunks(plan(claim, samples))
+                for low, high in chunks(plan(claim, samples), workers=16)
             ]
             parts = []
             for future in as_completed(futures):

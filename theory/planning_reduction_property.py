@@ -21,7 +21,9 @@ from reduction_lab.theory.base import Claim, Counterexample, atoms_text
 from reduction_lab.theory.common import Case
 from reduction_lab.theory.skeleton_property import sample
 
+from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.reductions import Property
+from reduction_lab.syntax import parse_program
 
 STATEMENT = (
     "Given the encoding Π* of a planning problem with a skeleton plan (Π, P), the expanded "
@@ -32,8 +34,7 @@ STATEMENT = (
 
 def check(problem: PlanningProblem) -> Counterexample | None:
     text = problem.program_text()
-    case = Case(text, frozenset())
-    closure = problem.closure(case.instance.universe)
+    closure = problem.closure(herbrand_universe(parse_program(text, "<planning Π*>")))
     case = Case(text, closure)
     failures = []
     if not case.holds(Property.LOOP_ADMISSIBLE):
