@@ -8,6 +8,8 @@ Exit codes: 0 every requested property holds (or ``reduce`` without
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from typing import Any, TypeVar
 
 import click
 from clingo import Symbol
@@ -30,6 +32,8 @@ from reduction_lab.reductions.instance import prepare_instance
 from reduction_lab.reductions.verdicts import PAPER_PROPERTIES, CheckReport, Property
 from reduction_lab.syntax import Program
 
+F = TypeVar("F", bound=Callable[..., Any])
+
 _PROPERTY_NAMES = ", ".join(str(p) for p in Property)
 
 
@@ -51,7 +55,8 @@ def parse_properties(text: str) -> list[Property]:
     return chosen
 
 
-def _check_options(function):
+def _check_options(function: F) -> F:
+    """The options ``check`` and ``reduce --check`` share."""
     options = [
         click.option(
             "--property",

@@ -10,8 +10,10 @@ Public API (every function returns a :class:`PropertyResult` or a
 * :func:`brute_force_admissible`, :func:`brute_force_safe`,
   :func:`brute_force_loop_admissible` are the enumeration references (tiny
   programs) on a prepared instance;
-* :func:`closed_domain` computes the paper's D* (Section "Application to
-  Answer Set Planning").
+* :func:`compute_closure` computes the paper's D* (Section "Application to
+  Answer Set Planning") for any program;
+* :func:`witness_problems` re-verifies a failing result's witness with other
+  oracles (empty list: confirmed).
 """
 
 from reduction_lab.reductions.brute_force import (
@@ -28,6 +30,7 @@ from reduction_lab.reductions.check import (
     check_safe,
     decide_property,
 )
+from reduction_lab.reductions.domain_closure import DomainClosure, compute_closure, fact_relations
 from reduction_lab.reductions.instance import ReductionInstance, prepare_instance
 from reduction_lab.reductions.loop_admissible import ExtensionScope
 from reduction_lab.reductions.verdicts import (
@@ -42,11 +45,13 @@ from reduction_lab.reductions.verdicts import (
     Verdict,
     Witness,
 )
+from reduction_lab.reductions.witness_check import witness_problems
 
 __all__ = [
     "PAPER_PROPERTIES",
     "Budget",
     "CheckReport",
+    "DomainClosure",
     "ExtensionScope",
     "LoopConflict",
     "Property",
@@ -65,6 +70,9 @@ __all__ = [
     "check_instance",
     "check_loop_admissible",
     "check_safe",
+    "compute_closure",
     "decide_property",
+    "fact_relations",
     "prepare_instance",
+    "witness_problems",
 ]

@@ -47,6 +47,7 @@ def _answer_sets(program: GroundProgram) -> list[frozenset[Symbol]]:
 
 
 def brute_unextendable(instance: ReductionInstance) -> UnextendableAnswerSet | None:
+    """The first answer set of Π|_D (in sorted order) inside no answer set of Π."""
     full = _answer_sets(instance.full)
     for reduced in _answer_sets(instance.reduced):
         if not any(reduced <= answer for answer in full):
@@ -55,6 +56,7 @@ def brute_unextendable(instance: ReductionInstance) -> UnextendableAnswerSet | N
 
 
 def brute_uncovered(instance: ReductionInstance) -> UncoveredAnswerSet | None:
+    """The first answer set of Π containing no answer set of Π|_D."""
     reduced = _answer_sets(instance.reduced)
     for answer in _answer_sets(instance.full):
         if not any(small <= answer for small in reduced):
@@ -82,6 +84,7 @@ def _loop_formula_holds(
 def brute_uncompletable(
     instance: ReductionInstance, scope: ExtensionScope = ExtensionScope.ANY
 ) -> UncompletableAnswerSet | None:
+    """The first answer set I_D of Π|_D for which no subset I′ of Π's atoms meets condition 1."""
     forbidden = forbidden_atoms(instance.reduced, scope)
     loops = list(enumerate_loops(instance.full_graph))
     for reduced in _answer_sets(instance.reduced):
@@ -105,6 +108,7 @@ def brute_uncompletable(
 
 
 def brute_loop_conflict(instance: ReductionInstance) -> LoopConflict | None:
+    """Some loop L of Π, not of Π|_D, with a loop L′ ⊆ L of Π|_D that has external supports."""
     reduced_graph = instance.reduced_graph
     for loop in enumerate_loops(instance.full_graph):
         if is_loop(reduced_graph, loop):
@@ -125,10 +129,12 @@ def _reference(prop: Property, search: Callable[[], Witness | None]) -> Property
 
 
 def brute_force_admissible(instance: ReductionInstance) -> PropertyResult:
+    """Admissibility by comparing every answer set of Π|_D with every one of Π (clingo)."""
     return _reference(Property.ADMISSIBLE, lambda: brute_unextendable(instance))
 
 
 def brute_force_safe(instance: ReductionInstance) -> PropertyResult:
+    """Safety: admissibility, then every answer set of Π against every one of Π|_D."""
     return _reference(
         Property.SAFE, lambda: brute_unextendable(instance) or brute_uncovered(instance)
     )
@@ -137,6 +143,7 @@ def brute_force_safe(instance: ReductionInstance) -> PropertyResult:
 def brute_force_loop_admissible(
     instance: ReductionInstance, scope: ExtensionScope = ExtensionScope.ANY
 ) -> PropertyResult:
+    """Loop-admissibility (or a variant): every loop pair, then every I′ for every I_D."""
     return _reference(
         SCOPE_PROPERTIES[scope],
         lambda: brute_loop_conflict(instance) or brute_uncompletable(instance, scope),
