@@ -1,0 +1,176 @@
+"""The task's goal condition, read off the ground-truth initial and final graphs.
+
+The CLMASP paper's GCR (Section "Evaluation") counts "the proportion of goal states
+and relations achieved", 𝒟_goal − 𝒟_initial. Without a skeleton plan (the -S
+variants of Table "Ablation study on the skeleton plan and loop-admissible
+reduction") the planner's goal is that same set, as a fluent specification that
+must hold in the last state: every node state the final graph adds (and not any it
+removes), every INSIDE/ON relation it adds or removes between objects, every object
+the character ends up holding (either hand), and the room the character ends in.
+CLOSE and FACING are left out: a walk changes dozens of them as a side effect, and
+they are no part of any task.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from reduction_lab.planner.scripts import ScriptLine
+from reduction_lab.planner.skeleton import And, Fluent, Formula, Not, Or, Skeleton, Spec, holds
+from reduction_lab.planner.world_model import WorldState
+
+_RELATION_FLUENT = {"INSIDE": "in", "ON": "on", "CLOSE": "close", "FACING": "facing"}
+
+
+@dataclass(frozen=True)
+class GoalCondition:
+    """Fluent terms that must hold (``positive``) and must not (``negative``) at the end.
+
+    ``held`` are the objects the character must hold (in either hand).
+    """
+
+    character: int
+    positive: frozenset[str]
+    negative: frozenset[str]
+    held: frozenset[int]
+
+    def formula(self) -> Formula:
+        parts: list[Formula] = [Fluent(f) for f in sorted(self.positive)]
+        parts += [
+            Or(
+                (
+                    Fluent(f"holds({self.character},rh,{o})"),
+                    Fluent(f"holds({self.character},lh,{o})"),
+                )
+            )
+            for o in sorted(self.held)
+        ]
+        parts += [Not(Fluent(f)) for f in sorted(self.negative)]
+        return And(tuple(parts))
+
+    def skeleton(self) -> Skeleton:
+        """The goal as the one-item skeleton φ (satisfied iff the last state satisfies φ)."""
+        return Skeleton((Spec(self.formula()),))
+
+    def objects(self) -> frozenset[int]:
+        found = set(self.held)
+        for term in self.positive | self.negative:
+            inner = term[term.index("(") + 1 : -1]
+            found.update(int(p) for p in inner.split(",") if p.strip().isdigit())
+        return frozenset(found)
+
+    def size(self) -> int:
+        return len(self.positive) + len(self.negative) + len(self.held)
+
+    def achieved(self, graph: Mapping[str, Any]) -> bool:
+        return holds(self.formula(), state_terms(graph))
+
+    def recall(self, graph: Mapping[str, Any]) -> float:
+        """The paper's GCR of a final graph: the share of the goal items achieved."""
+        terms = state_terms(graph)
+        total = self.size()
+        if total == 0:
+            return 1.0
+        hits = sum(f in terms for f in self.positive) + sum(f not in terms for f in self.negative)
+        hits += sum(
+            f"holds({self.character},rh,{o})" in terms or f"holds({self.character},lh,{o})" in terms
+            for o in self.held
+        )
+        return hits / total
+
+
+def character_id(graph: Mapping[str, Any]) -> int:
+    for node in graph["nodes"]:
+        if node.get("class_name") == "character":
+            return int(node["id"])
+    raise ValueError("the graph has no character node")
+
+
+def state_terms(graph: Mapping[str, Any] | WorldState) -> frozenset[str]:
+    """A graph's states and relations as world-model fluent terms (``in(27,41)``)."""
+    state = graph if isinstance(graph, WorldState) else WorldState.from_graph(graph)
+    terms = {f"state({n},{s.lower()})" for n, s in state.states}
+    for source, kind, target in state.relations:
+        if kind in _RELATION_FLUENT:
+            terms.add(f"{_RELATION_FLUENT[kind]}({source},{target})")
+        elif kind == "HOLDS_RH":
+            terms.add(f"holds({source},rh,{target})")
+        elif kind == "HOLDS_LH":
+            terms.add(f"holds({source},lh,{target})")
+    return frozenset(terms)
+
+
+def goal_condition(instance: Any) -> GoalCondition:
+    """What the ground-truth final graph adds to or removes from the initial one."""
+    init, final = instance.init_graph, instance.final_graph
+    character = character_id(init)
+    rooms = {int(n["id"]) for n in init["nodes"] if n.get("category") == "Rooms"}
+    before, after = WorldState.from_graph(init), WorldState.from_graph(final)
+    positive = {f"state({n},{s.lower()})" for n, s in after.states - before.states}
+    negative = {
+        f"state({n},{s.lower()})"
+        for n, s in before.states - after.states
+        if n != character or s in ("SITTING", "LYING")
+    }
+    # a state both added and removed cannot be; VirtualHome's states are exclusive pairs
+    held: set[int] = set()
+    for source, kind, target in after.relations - before.relations:
+        if kind in ("HOLDS_RH", "HOLDS_LH") and source == character:
+            held.add(target)
+        elif kind in ("INSIDE", "ON") and target not in rooms and character not in (source, target):
+            positive.add(f"{_RELATION_FLUENT[kind]}({source},{target})")
+        elif kind == "INSIDE" and source == character and target in rooms:
+            positive.add(f"in({source},{target})")
+        elif kind == "ON" and source == character:
+            positive.add(f"on({source},{target})")
+    for source, kind, target in before.relations - after.relations:
+        if kind in ("INSIDE", "ON") and target not in rooms and character not in (source, target):
+            negative.add(f"{_RELATION_FLUENT[kind]}({source},{target})")
+    return GoalCondition(character, frozenset(positive), frozenset(negative), frozenset(held))
+
+
+_EFFECTS: Mapping[str, tuple[str, str]] = {
+    # action -> (state it sets, state it clears)
+    "OPEN": ("open", "closed"),
+    "CLOSE": ("closed", "open"),
+    "SWITCHON": ("on", "off"),
+    "SWITCHOFF": ("off", "on"),
+    "PLUGIN": ("plugged_in", "plugged_out"),
+    "PLUGOUT": ("plugged_out", "plugged_in"),
+}
+
+
+def contributes(line: ScriptLine, condition: GoalCondition) -> bool:
+    """Whether a line's direct effect is part of the goal condition."""
+    ids = line.node_ids()
+    c = condition.character
+    if line.action in _EFFECTS:
+        sets, clears = _EFFECTS[line.action]
+        return (
+            f"state({ids[0]},{sets})" in condition.positive
+            or f"state({ids[0]},{clears})" in condition.negative
+        )
+    if line.action == "GRAB":
+        return ids[0] in condition.held
+    if line.action == "SIT":
+        return (
+            f"state({c},sitting)" in condition.positive or f"on({c},{ids[0]})" in condition.positive
+        )
+    if line.action == "LIE":
+        return f"state({c},lying)" in condition.positive
+    if line.action == "STANDUP":
+        return bool({f"state({c},sitting)", f"state({c},lying)"} & condition.negative)
+    return True
+
+
+def fluent_terms(formula: Formula) -> Iterable[str]:
+    """Every fluent term of a formula."""
+    if isinstance(formula, Fluent):
+        yield formula.term
+    elif isinstance(formula, Not):
+        yield from fluent_terms(formula.operand)
+    else:
+        for operand in formula.operands:
+            yield from fluent_terms(operand)

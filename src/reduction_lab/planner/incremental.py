@@ -1,0 +1,129 @@
+"""Shortest plan first with clingo's multi-shot API (CLMASP paper, Algorithm 1).
+
+The program has the parts of ``#include <incmode>``: ``base``, ``step(t)`` and
+``check(t)`` with ``#external query(t)``. For t = t_min, ..., T_max: ground
+``step(t)`` and ``check(t)``, make ``query(t)`` the only true query, solve; the
+first model is a shortest plan (a model at t means no plan of a length t' < t was
+found before). Parts of t below t_min are grounded without solving: t_min is a
+lower bound on the plan length (e.g. the number of actions of a skeleton), so the
+skipped solver calls could only have failed.
+
+Grounding and solving are timed apart. Solving runs asynchronously and is
+cancelled when the time is up, which gives ``timeout``, never ``unsolvable``;
+grounding cannot be interrupted, so the deadline is checked between groundings.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+
+import clingo
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """The result of an incremental run: a shortest plan or why there is none."""
+
+    status: str  # "solved" | "unsolvable" | "timeout"
+    actions: tuple[clingo.Symbol, ...]  # a_1, ..., a_n (the occurs/2 atoms by step)
+    horizon: int  # the plan length n, or the last horizon tried
+    t_ground: float
+    t_solve: float
+    ground_rules: int
+    reason: str = ""
+
+
+def _rules(ctl: clingo.Control) -> int:
+    try:
+        return int(ctl.statistics["problem"]["lp"]["rules"])
+    except (KeyError, RuntimeError):
+        return 0
+
+
+def solve(
+    ctl: clingo.Control,
+    *,
+    t_min: int = 0,
+    t_max: int = 30,
+    timeout: float = 60.0,
+    extract: Callable[[clingo.Model], tuple[clingo.Symbol, ...]] | None = None,
+) -> Outcome:
+    """Run Algorithm 1 on a control with ``base``, ``step(t)`` and ``check(t)`` added."""
+    start = time.perf_counter()
+    deadline = start + timeout
+    t_ground = t_solve = 0.0
+    rules = 0
+    extract = extract or occurs_by_step
+
+    def ground(parts: list[tuple[str, list[clingo.Symbol]]]) -> None:
+        nonlocal t_ground, rules
+        began = time.perf_counter()
+        ctl.ground(parts)
+        t_ground += time.perf_counter() - began
+
+    ground([("base", [])])
+    previous: clingo.Symbol | None = None
+    for t in range(0, t_max + 1):
+        if time.perf_counter() >= deadline:
+            return Outcome(
+                "timeout",
+                (),
+                t,
+                t_ground,
+                t_solve,
+                rules,
+                f"no plan of length < {t} within {timeout:g} s",
+            )
+        parts: list[tuple[str, list[clingo.Symbol]]] = [("check", [clingo.Number(t)])]
+        if t > 0:
+            parts.insert(0, ("step", [clingo.Number(t)]))
+        ground(parts)
+        if t < t_min:
+            continue
+        query = clingo.Function("query", [clingo.Number(t)])
+        if previous is not None:
+            ctl.release_external(previous)
+        ctl.assign_external(query, True)
+        previous = query
+        found: list[tuple[clingo.Symbol, ...]] = []
+
+        def on_model(model: clingo.Model, found: list[tuple[clingo.Symbol, ...]] = found) -> bool:
+            found.append(extract(model))
+            return False  # the first model is a shortest plan: stop
+
+        began = time.perf_counter()
+        with ctl.solve(async_=True, on_model=on_model) as handle:
+            finished = handle.wait(max(0.0, deadline - time.perf_counter()))
+            if not finished:
+                handle.cancel()
+                handle.wait()
+            result = handle.get()
+        t_solve += time.perf_counter() - began
+        rules = _rules(ctl)
+        if found:
+            return Outcome("solved", found[0], t, t_ground, t_solve, rules)
+        if not finished or result.interrupted:
+            return Outcome(
+                "timeout",
+                (),
+                t,
+                t_ground,
+                t_solve,
+                rules,
+                f"no plan of length < {t} found; length {t} undecided after {timeout:g} s",
+            )
+    return Outcome(
+        "unsolvable", (), t_max, t_ground, t_solve, rules, f"no plan of length {t_min}..{t_max}"
+    )
+
+
+def occurs_by_step(model: clingo.Model) -> tuple[clingo.Symbol, ...]:
+    """The actions ``occurs(A,t)`` of a model (they must be shown), in the order of t."""
+    steps = sorted(
+        (s.arguments[1].number, s.arguments[0])
+        for s in model.symbols(shown=True)
+        if s.name == "occurs" and len(s.arguments) == 2
+    )
+    return tuple(action for _, action in steps)

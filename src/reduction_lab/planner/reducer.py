@@ -1,0 +1,133 @@
+"""The reduced object domain D* of a planning instance (CLMASP paper, Section
+"Application to Answer Set Planning").
+
+D* is the least set of nodes that contains the relevant ones 𝒟 (the objects the
+skeleton and the task mention, the character and the rooms) and is closed under a
+binary relation ℛ of the initial state: (o₁, o₂) ∈ ℛ and o₁ ∈ D* imply o₂ ∈ D*.
+The closure itself is the reduction checker's
+:func:`reduction_lab.reductions.domain_closure.closed_under`.
+
+ℛ holds pairs of the initial graph that the action model reads about an object in
+D* (``docs/planner.md`` explains each against ``encodings/step.lp``). Level 0:
+
+* INSIDE and ON, forwards: an object's containers and support decide its room
+  (walk), whether it is inside something closed (grab) and where a grab records
+  it came from; HOLDS from the character (a held object takes a hand).
+
+Widening, when a plan over D* fails the full-program certificate, adds at level 1
+
+* CLOSE from the character and from objects it can hold (``close_to`` through a
+  neighbour; a grab's origin may be a CLOSE neighbour);
+* ON backwards into something one can sit or lie on (its occupancy), and INSIDE
+  backwards into something that opens (a walk to it comes close to its contents);
+
+at level 2 one hop of CLOSE and FACING from every member, and at level 3 it gives
+up reducing (every object).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from clingo import Number, Symbol
+
+from reduction_lab.reductions.domain_closure import closed_under
+
+LEVELS = (0, 1, 2, 3)
+FULL = 3  # the level that does not reduce
+_HOLDABLE = {"GRABBABLE"}
+_HOLDABLE_CLASSES = {"water", "child"}
+
+
+@dataclass(frozen=True)
+class ReducedDomain:
+    """D* of an instance: the seed 𝒟, the closed set, the size of the whole domain."""
+
+    seed: frozenset[int]
+    domain: frozenset[int]
+    full: int
+    level: int
+
+    @property
+    def size(self) -> int:
+        return len(self.domain)
+
+
+def relation_pairs(graph: Mapping[str, Any], level: int = 0) -> frozenset[tuple[int, int]]:
+    """ℛ at a widening level: the directed pairs (o₁, o₂) of the initial graph."""
+    nodes = {int(n["id"]): n for n in graph["nodes"]}
+    character = {i for i, n in nodes.items() if n.get("class_name") == "character"}
+
+    def props(node_id: int) -> set[str]:
+        return {str(p).upper() for p in nodes[node_id].get("properties", [])}
+
+    def holdable(node_id: int) -> bool:
+        return (
+            bool(props(node_id) & _HOLDABLE)
+            or nodes[node_id].get("class_name") in _HOLDABLE_CLASSES
+        )
+
+    pairs: set[tuple[int, int]] = set()
+    for edge in graph["edges"]:
+        a, b, kind = int(edge["from_id"]), int(edge["to_id"]), str(edge["relation_type"]).upper()
+        if a not in nodes or b not in nodes:
+            continue
+        if kind in ("INSIDE", "ON") or (kind in ("HOLDS_RH", "HOLDS_LH") and a in character):
+            pairs.add((a, b))
+        if level < 1:
+            continue
+        if (kind == "CLOSE" and a in character) or (kind == "CLOSE" and holdable(a)):
+            pairs.add((a, b))
+        if kind == "ON" and props(b) & {"SITTABLE", "LIEABLE"}:
+            pairs.add((b, a))
+        if kind == "INSIDE" and "CAN_OPEN" in props(b) and nodes[b].get("category") != "Rooms":
+            pairs.add((b, a))
+    return frozenset(pairs)
+
+
+def neighbours(graph: Mapping[str, Any], of: Iterable[int]) -> frozenset[int]:
+    """The CLOSE and FACING neighbours (either direction) of the nodes ``of``."""
+    members = set(of)
+    found: set[int] = set()
+    for edge in graph["edges"]:
+        if str(edge["relation_type"]).upper() in ("CLOSE", "FACING"):
+            a, b = int(edge["from_id"]), int(edge["to_id"])
+            if a in members:
+                found.add(b)
+            if b in members:
+                found.add(a)
+    return frozenset(found)
+
+
+def relevant(graph: Mapping[str, Any], mentioned: Iterable[int]) -> frozenset[int]:
+    """𝒟: the mentioned objects that exist, the character and the rooms."""
+    ids = {int(n["id"]) for n in graph["nodes"]}
+    seed = {i for i in mentioned if i in ids}
+    seed |= {
+        int(n["id"])
+        for n in graph["nodes"]
+        if n.get("class_name") == "character" or n.get("category") == "Rooms"
+    }
+    return frozenset(seed)
+
+
+def reduce_domain(
+    graph: Mapping[str, Any], mentioned: Iterable[int], level: int = 0
+) -> ReducedDomain:
+    """D* at a widening level: 0 and 1 close under :func:`relation_pairs`; 2 adds one hop
+    of CLOSE/FACING to level 1 and closes again; 3 is every object (no reduction)."""
+    seed = relevant(graph, mentioned)
+    everything = frozenset(int(n["id"]) for n in graph["nodes"])
+    if level >= FULL:
+        return ReducedDomain(seed, everything, len(everything), level)
+    pairs: list[tuple[Symbol, Symbol]] = [
+        (Number(a), Number(b)) for a, b in relation_pairs(graph, level)
+    ]
+    closed = frozenset(s.number for s in closed_under((Number(i) for i in seed), pairs))
+    if level == 2:
+        # one hop of CLOSE/FACING from every member, then closed again
+        wider = closed | neighbours(graph, closed)
+        closed = frozenset(s.number for s in closed_under((Number(i) for i in wider), pairs))
+    return ReducedDomain(seed, closed, len(everything), level)
