@@ -105,6 +105,28 @@ def test_conp_reduction_o1_is_admissible_iff_formula_unsatisfiable(
     assert [r.verdict for r in report.results] == [expected, expected]
 
 
+@pytest.mark.parametrize("mode", ["exact", "clingo"])
+@pytest.mark.parametrize(
+    ("clauses", "satisfiable"), [([(1, 2), (-1,), (-2, 3)], True), ([(1,), (-1, 2), (-2,)], False)]
+)
+def test_conp_reduction_in_both_modes(
+    mode: str, clauses: list[tuple[int, ...]], satisfiable: bool
+) -> None:
+    program = parse_program(conp_program(clauses))
+    report = check_all(program, [Function("o1")], mode=mode)  # type: ignore[arg-type]
+    expected = Verdict.FAILS if satisfiable else Verdict.HOLDS
+    assert report.result("admissible").verdict == expected
+    assert report.result("safe").verdict == expected
+
+
+def test_loop_admissible_api_refuses_other_properties() -> None:
+    with pytest.raises(ValueError, match="variant"):
+        check_loop_admissible(parse_program(PI_PRIME), [a], variant="safe")
+    result = check_loop_admissible(parse_program(PI_PRIME), [a, b], variant="loop-admissible-fresh")
+    assert result.property == Property.LOOP_ADMISSIBLE_FRESH
+    assert result.verdict == Verdict.HOLDS
+
+
 # The theorem "loop-admissible ⇒ admissible" fails read literally: I′ = {q} satisfies
 # condition 1, condition 2 holds (no cycles), yet p, true in I_D, loses its only
 # support `not q` in I_D ∪ I′.
