@@ -46,3 +46,8 @@ def run(echo: Callable[[str], object]) -> None:
         for oracle in ORACLES:
             answers = sorted_answer_sets(ground_program, oracle)  # type: ignore[arg-type]
             echo(f"answer sets ({oracle:>6}): {_format_answers(answers)}")
+    # The CLMASP planner (issue 6): the paper's wash example and a built-in home.
+    from reduction_lab.planner import home
+
+    echo("")
+    home.run(echo)

@@ -1,0 +1,237 @@
+"""Built-in examples of the planner that need no data: the paper's wash example and a
+small home.
+
+* The CLMASP paper's Listing "ASP Encoding for wash and find"
+  (``encodings/skeleton_wash.lp``), solved as printed, and the same domain with the
+  skeleton P = find(2); wash(2) encoded by :mod:`reduction_lab.planner.skeleton_encoding`;
+  the paper's answer is ``occurs(find(2),1). occurs(wash(2),2).``
+* A two-room home in VirtualHome's graph format (a kitchen with a cup, a fridge and
+  a coffee maker; a bedroom with a lamp, a bed, a book and a pillow), with the task
+  "put the cup in the fridge and switch the lamp on" and its skeleton
+  ``[PUTIN] <cup> (4) <fridge> (5); [SWITCHON] <lamp> (7)``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from functools import cache
+from importlib import resources
+from typing import Any
+
+import clingo
+
+from reduction_lab.planner import incremental, world_model
+from reduction_lab.planner.instances import Instance
+from reduction_lab.planner.skeleton import Skeleton, parse_skeleton
+from reduction_lab.planner.skeleton_encoding import encode
+
+WASH_SKELETON = "find(2); wash(2)"
+HOME_SKELETON = "[PUTIN] <cup> (4) <fridge> (5); [SWITCHON] <lamp> (7)"
+HOME_SCRIPT = (
+    "[WALK] <cup> (4)",
+    "[GRAB] <cup> (4)",
+    "[WALK] <fridge> (5)",
+    "[OPEN] <fridge> (5)",
+    "[PUTIN] <cup> (4) <fridge> (5)",
+    "[WALK] <lamp> (7)",
+    "[SWITCHON] <lamp> (7)",
+)
+
+
+@cache
+def wash_listing() -> str:
+    """The text of the paper's Listing (with ``#external query(t)`` for the loop)."""
+    return (
+        resources.files("reduction_lab.planner")
+        .joinpath("encodings/skeleton_wash.lp")
+        .read_text(encoding="utf-8")
+    )
+
+
+def _parts(text: str) -> dict[str, str]:
+    parts: dict[str, list[str]] = {"base": [], "step": [], "check": []}
+    current = "base"
+    for line in text.splitlines():
+        stripped = line.strip()
+        if stripped.startswith("#program"):
+            current = stripped.split()[1].split("(")[0].rstrip(".")
+            continue
+        parts[current].append(line)
+    return {name: "\n".join(lines) + "\n" for name, lines in parts.items()}
+
+
+def _solve(base: str, step: str, check: str, t_max: int = 5) -> incremental.Outcome:
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], base)
+    ctl.add("step", ["t"], step)
+    ctl.add("check", ["t"], check)
+    return incremental.solve(ctl, t_min=0, t_max=t_max, timeout=10.0)
+
+
+def solve_wash_listing() -> incremental.Outcome:
+    """The Listing as printed: its own ``goal(p,t)`` rule with T1<=T2, T2<=t."""
+    parts = _parts(wash_listing())
+    return _solve(parts["base"], parts["step"], parts["check"])
+
+
+def solve_wash_encoded(skeleton: Skeleton | None = None) -> incremental.Outcome:
+    """The Listing's domain (lines 3-21) with the skeleton encoded by this package."""
+    parts = _parts(wash_listing())
+    step = "\n".join(line for line in parts["step"].splitlines() if not line.startswith("goal("))
+    encoding = encode(skeleton or parse_skeleton(WASH_SKELETON))
+    return _solve(
+        parts["base"] + encoding.base + "#show occurs/2.\n",
+        step + "\n" + encoding.step,
+        encoding.check,
+    )
+
+
+def _node(
+    node_id: int, class_name: str, category: str, properties: list[str], states: list[str]
+) -> dict[str, Any]:
+    return {
+        "id": node_id,
+        "class_name": class_name,
+        "category": category,
+        "properties": properties,
+        "states": states,
+        "prefab_name": None,
+        "bounding_box": None,
+    }
+
+
+def home_graph() -> dict[str, Any]:
+    """The built-in home as a VirtualHome environment graph."""
+    nodes = [
+        _node(1, "character", "Characters", [], []),
+        _node(2, "kitchen", "Rooms", [], []),
+        _node(3, "kitchentable", "Furniture", ["SURFACES"], []),
+        _node(4, "cup", "Props", ["GRABBABLE", "RECIPIENT"], ["CLEAN"]),
+        _node(
+            5,
+            "fridge",
+            "Appliances",
+            ["CAN_OPEN", "CONTAINERS", "HAS_PLUG"],
+            ["CLOSED", "PLUGGED_IN"],
+        ),
+        _node(6, "bedroom", "Rooms", [], []),
+        _node(7, "lamp", "Lamps", ["HAS_SWITCH"], ["OFF"]),
+        _node(8, "bed", "Furniture", ["LIEABLE", "SITTABLE", "SURFACES"], []),
+        _node(9, "book", "Props", ["GRABBABLE", "READABLE", "CAN_OPEN"], ["CLOSED"]),
+        _node(10, "pillow", "Props", ["GRABBABLE", "MOVABLE"], []),
+        _node(
+            11,
+            "coffeemaker",
+            "Appliances",
+            ["HAS_SWITCH", "HAS_PLUG", "RECIPIENT"],
+            ["OFF", "PLUGGED_OUT"],
+        ),
+        _node(12, "nightstand", "Furniture", ["SURFACES"], []),
+    ]
+    triples = [
+        (1, "INSIDE", 6),
+        (3, "INSIDE", 2),
+        (4, "INSIDE", 2),
+        (4, "ON", 3),
+        (5, "INSIDE", 2),
+        (11, "INSIDE", 2),
+        (11, "ON", 3),
+        (7, "INSIDE", 6),
+        (7, "ON", 12),
+        (12, "INSIDE", 6),
+        (8, "INSIDE", 6),
+        (9, "INSIDE", 6),
+        (9, "ON", 12),
+        (10, "INSIDE", 6),
+        (10, "ON", 8),
+        (4, "CLOSE", 3),
+        (3, "CLOSE", 4),
+        (11, "CLOSE", 3),
+        (3, "CLOSE", 11),
+        (4, "CLOSE", 11),
+        (11, "CLOSE", 4),
+        (7, "CLOSE", 12),
+        (12, "CLOSE", 7),
+        (9, "CLOSE", 12),
+        (12, "CLOSE", 9),
+        (10, "CLOSE", 8),
+        (8, "CLOSE", 10),
+    ]
+    edges = [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in triples]
+    return {"nodes": nodes, "edges": edges}
+
+
+def _graph_of(state: world_model.WorldState, init: dict[str, Any]) -> dict[str, Any]:
+    states: dict[int, list[str]] = {}
+    for node_id, name in sorted(state.states):
+        states.setdefault(node_id, []).append(name)
+    nodes = [{**node, "states": states.get(int(node["id"]), [])} for node in init["nodes"]]
+    edges = [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in sorted(state.relations)]
+    edges += [e for e in init["edges"] if e["relation_type"] == "BETWEEN"]
+    return {"nodes": nodes, "edges": edges}
+
+
+def home_instance() -> Instance:
+    """The built-in home as a task instance; the final graph is the world model's
+    replay of :data:`HOME_SCRIPT` (no simulator needed)."""
+    from reduction_lab.planner.scripts import parse_script
+
+    init = home_graph()
+    replay = world_model.replay(init, parse_script("\n".join(HOME_SCRIPT)))
+    if not replay.consistent:  # pragma: no cover - the built-in script is executable
+        raise AssertionError(f"built-in home script rejected: {replay.violations}")
+    return Instance(
+        id="builtin/home",
+        scene=0,
+        title="Put the cup in the fridge and switch the lamp on",
+        description="Built-in example of the planner.",
+        init_graph=init,
+        final_graph=_graph_of(replay.final, init),
+        script=HOME_SCRIPT,
+    )
+
+
+def _actions(outcome: incremental.Outcome) -> str:
+    return " ".join(f"occurs({a},{t})." for t, a in enumerate(outcome.actions, start=1))
+
+
+def run(echo: Callable[[str], object]) -> None:
+    """Print the planner demo through ``echo`` (part of ``reduction-lab demo``)."""
+    from reduction_lab.planner import pipeline, reducer
+    from reduction_lab.planner.skeleton import ground_truth_skeleton
+
+    echo('== The paper\'s Listing "ASP Encoding for wash and find" ==')
+    listing = solve_wash_listing()
+    echo(f"as printed (goal(p,t) with T1<=T2, T2<=t): {_actions(listing)}")
+    encoded = solve_wash_encoded()
+    echo(f"skeleton {WASH_SKELETON!r}, chained encoding:   {_actions(encoded)}")
+    echo("")
+    instance = home_instance()
+    skeleton = parse_skeleton(HOME_SKELETON)
+    graph = instance.init_graph
+    domain = reducer.reduce_domain(graph, skeleton.objects())
+    classes = {int(n["id"]): n["class_name"] for n in graph["nodes"]}
+    echo(f"== A built-in home: {instance.title.lower()} ==")
+    echo(f"skeleton: {skeleton}")
+    echo(
+        f"ground-truth skeleton (preparatory steps of the script removed): "
+        f"{ground_truth_skeleton(instance)}"
+    )
+    echo(
+        f"D* = {{{', '.join(f'{classes[i]}({i})' for i in sorted(domain.domain))}}} "
+        f"({domain.size} of {domain.full} nodes)"
+    )
+    for variant in pipeline.VARIANTS:
+        result = pipeline.plan_instance(instance, skeleton, variant=variant, timeout=30.0)
+        certified = {True: "yes", False: "NO", None: "not checked"}
+        echo("")
+        echo(
+            f"-- {variant}: {result.status}, {result.length} steps, |D*| "
+            f"{result.domain_reduced}/{result.domain_full}, {result.ground_rules} ground "
+            f"rules, certified: full program {certified[result.certified_full_program]}, "
+            f"simulator {certified[result.certified_simulator]} --"
+        )
+        for line in result.plan:
+            echo(f"  {line}")
+        if result.reason:
+            echo(f"  ({result.reason})")
