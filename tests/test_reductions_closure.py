@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import networkx as nx
 import pytest
-from clingo import Function
+from clingo import Function, Number
 from hypothesis import example, given
 from hypothesis import strategies as st
 
@@ -84,3 +84,38 @@ def test_planning_like_closure_is_loop_admissible() -> None:
     assert names(closure.domain) == ["cup", "table"]
     report = check_all(program, closure.domain, [Property.ADMISSIBLE, Property.LOOP_ADMISSIBLE])
     assert [r.verdict for r in report.results] == [Verdict.HOLDS, Verdict.HOLDS]
+
+
+TOY_PLANNING = """
+#const n=2.
+time(0..n).
+obj(cup;plate;table;book;shelf;lamp).
+on(cup,plate). on(plate,table). on(book,shelf). on(lamp,shelf).
+grabbable(cup;plate;book;lamp).
+holds(on(X,Y),0) :- on(X,Y).
+{ grab(X,T) : grabbable(X) } 1 :- time(T), T < n.
+free(X,T) :- obj(X), time(T), not covered(X,T).
+covered(Y,T) :- holds(on(X,Y),T), obj(X).
+:- grab(X,T), not free(X,T).
+holding(X,T+1) :- grab(X,T), time(T).
+holding(X,T+1) :- holding(X,T), time(T), T < n.
+holds(on(X,Y),T+1) :- holds(on(X,Y),T), time(T), T < n, not grab(X,T).
+:- grab(X,T), holding(Y,T).
+:- not holding(cup,n).
+"""
+
+
+def test_toy_planning_d_star_needs_the_time_steps_in_the_seed() -> None:
+    program = parse_program(TOY_PLANNING)
+    objects_only = compute_closure(program, [Function("cup")])
+    assert names(objects_only.domain) == ["cup", "plate", "table"]
+    report = check_all(program, objects_only.domain)
+    # Without time steps Π|_D cannot reach the goal: admissible only vacuously, not safe.
+    assert report.result("admissible").verdict == Verdict.HOLDS
+    assert "vacuously" in report.result("admissible").explanation
+    assert report.result("safe").verdict == Verdict.FAILS
+    seed = [Function("cup"), *(Number(t) for t in range(3))]
+    with_time = compute_closure(program, seed)
+    report = check_all(program, with_time.domain)
+    assert [r.verdict for r in report.results] == [Verdict.HOLDS] * 3
+    assert "vacuously" not in report.result("admissible").explanation

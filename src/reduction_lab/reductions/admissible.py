@@ -17,7 +17,7 @@ those of Π|_D, not after enumerating the answer sets of Π|_D.
 
 from __future__ import annotations
 
-from reduction_lab.reductions._results import decide
+from reduction_lab.reductions._results import SearchProgress, decide
 from reduction_lab.reductions.budget import Budget
 from reduction_lab.reductions.instance import ReductionInstance
 from reduction_lab.reductions.sat import BudgetedAnswerSetSolver
@@ -30,7 +30,7 @@ from reduction_lab.reductions.verdicts import (
 
 
 def find_unextendable_answer_set(
-    instance: ReductionInstance, budget: Budget
+    instance: ReductionInstance, budget: Budget, progress: SearchProgress | None = None
 ) -> UnextendableAnswerSet | None:
     """An answer set of Π|_D contained in no answer set of Π|_HU(Π), or ``None``.
 
@@ -48,6 +48,8 @@ def find_unextendable_answer_set(
             candidate = proposer.solve_under(budget)
             if candidate is None:
                 return None
+            if progress is not None:
+                progress.candidates += 1
             if not all(extender.has_atom(atom) for atom in candidate):
                 # An atom Π|_HU(Π) does not even mention is in no answer set of it.
                 return UnextendableAnswerSet(candidate)
@@ -70,10 +72,13 @@ def explain_unextendable(witness: Witness) -> str:
 
 def decide_admissible(instance: ReductionInstance, budget: Budget) -> PropertyResult:
     """The verdict on admissibility of ``instance.domain``, with a witness when it fails."""
+    progress = SearchProgress()
     return decide(
         Property.ADMISSIBLE,
         budget,
-        lambda: find_unextendable_answer_set(instance, budget),
-        "Every answer set of Π|_D is contained in an answer set of Π|_HU(Π).",
+        lambda: find_unextendable_answer_set(instance, budget, progress),
+        progress.holds_explanation(
+            "Every answer set of Π|_D is contained in an answer set of Π|_HU(Π)."
+        ),
         explain_unextendable,
     )

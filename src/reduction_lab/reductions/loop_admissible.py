@@ -36,7 +36,7 @@ from reduction_lab.dependency_graph import is_nontrivial, strongly_connected_com
 from reduction_lab.formulas import Encoding
 from reduction_lab.ground_program import GroundProgram
 from reduction_lab.loops import external_supports, is_loop
-from reduction_lab.reductions._results import decide
+from reduction_lab.reductions._results import SearchProgress, decide
 from reduction_lab.reductions.budget import CHECK_SAT_BACKEND, Budget, solve_within
 from reduction_lab.reductions.instance import ReductionInstance
 from reduction_lab.reductions.sat import BudgetedAnswerSetSolver, terminating_loops
@@ -147,7 +147,10 @@ class _CompletionSearch:
 
 
 def find_uncompletable_answer_set(
-    instance: ReductionInstance, budget: Budget, scope: ExtensionScope = ExtensionScope.ANY
+    instance: ReductionInstance,
+    budget: Budget,
+    scope: ExtensionScope = ExtensionScope.ANY,
+    progress: SearchProgress | None = None,
 ) -> UncompletableAnswerSet | None:
     """An answer set I_D of Π|_D with no I′ as condition 1 demands, or ``None``.
 
@@ -167,6 +170,8 @@ def find_uncompletable_answer_set(
                 candidate = proposer.solve_under(budget)
                 if candidate is None:
                     return None
+                if progress is not None:
+                    progress.candidates += 1
                 completion = search.extend(candidate, budget)
                 if completion is None:
                     return UncompletableAnswerSet(candidate, forbidden - candidate)
@@ -357,18 +362,27 @@ def decide_loop_admissible(
     only when condition 2 holds.
     """
 
+    progress = SearchProgress()
+
     def search() -> Witness | None:
         conflict = find_loop_conflict(instance, budget)
         if conflict is not None:
             return conflict
-        return find_uncompletable_answer_set(instance, budget, scope)
+        return find_uncompletable_answer_set(instance, budget, scope, progress)
+
+    def holds() -> str:
+        if progress.candidates == 0:
+            return "Condition 2 holds, and condition 1 holds vacuously: Π|_D has no answer set."
+        return (
+            "Both conditions hold: every answer set of Π|_D has an interpretation I′"
+            f"{_SCOPE_WORDS[scope]} as condition 1 demands, and no loop of Π|_HU(Π) outside "
+            "Π|_D's loops contains an externally supported loop of Π|_D."
+        )
 
     return decide(
         SCOPE_PROPERTIES[scope],
         budget,
         search,
-        "Both conditions hold: every answer set of Π|_D has an interpretation I′"
-        f"{_SCOPE_WORDS[scope]} as condition 1 demands, and no loop of Π|_HU(Π) outside "
-        "Π|_D's loops contains an externally supported loop of Π|_D.",
+        holds,
         _explain(scope),
     )
