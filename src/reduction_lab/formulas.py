@@ -139,13 +139,20 @@ class Encoding:
             clauses.append([-variable] + [self.body(rule) for rule in rules])
         return clauses
 
-    def completion(self) -> CNF:
-        """Clark's completion of the program as a CNF (with body definitions)."""
+    def completion_clauses(self) -> list[Clause]:
+        """Clark's completion of the program as clauses (with body definitions).
+
+        A plain list: wrapping it in a pysat ``CNF`` copies every clause, which is
+        a large share of the cost of starting a solver on a big program."""
         clauses = list(self.body_definitions)
         for rule in self.program.rules:
             clauses += self.rule_clauses(rule)
         clauses += self.support_clauses()
-        return CNF(from_clauses=clauses)
+        return clauses
+
+    def completion(self) -> CNF:
+        """Clark's completion of the program as a CNF (with body definitions)."""
+        return CNF(from_clauses=self.completion_clauses())
 
     def interpretation(self, model: Iterable[int]) -> frozenset[Symbol]:
         """The atoms true in a SAT model."""

@@ -39,7 +39,7 @@ from reduction_lab.loops import external_supports, is_loop
 from reduction_lab.reductions._results import SearchProgress, decide
 from reduction_lab.reductions.budget import CHECK_SAT_BACKEND, Budget, solve_within
 from reduction_lab.reductions.instance import ReductionInstance
-from reduction_lab.reductions.sat import BudgetedAnswerSetSolver, terminating_loops
+from reduction_lab.reductions.sat import BudgetedAnswerSetSolver
 from reduction_lab.reductions.verdicts import (
     LoopConflict,
     Property,
@@ -48,6 +48,7 @@ from reduction_lab.reductions.verdicts import (
     Witness,
 )
 from reduction_lab.semantics.reduct import least_model, reduct
+from reduction_lab.semantics.sat_oracle import terminating_loops
 
 
 class ExtensionScope(StrEnum):

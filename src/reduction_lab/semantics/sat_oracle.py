@@ -22,6 +22,7 @@ True
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
+from typing import Self
 
 import networkx as nx
 from clingo import Symbol
@@ -35,22 +36,37 @@ from reduction_lab.semantics.reduct import least_model, reduct
 SAT_BACKEND = "cadical153"
 
 
-class AnswerSetSolver:
-    """An incremental SAT-based answer-set solver for one ground program."""
+def terminating_loops(graph: nx.DiGraph, atoms: Iterable[Symbol]) -> list[frozenset[Symbol]]:
+    """The SCCs of G[atoms] with no arc to another SCC of G[atoms] (each one a loop)."""
+    condensation = nx.condensation(graph.subgraph(atoms))
+    groups: dict[int, set[Symbol]] = {}
+    for atom, component in condensation.graph["mapping"].items():
+        groups.setdefault(component, set()).add(atom)
+    return [frozenset(groups[c]) for c in condensation.nodes if condensation.out_degree(c) == 0]
 
-    def __init__(self, program: GroundProgram, backend: str = SAT_BACKEND) -> None:
+
+class AnswerSetSolver:
+    """An incremental SAT-based answer-set solver for one ground program.
+
+    ``graph`` may pass in G_Π when the caller has it already. Subclasses change how
+    one SAT call is made (the reduction checker adds deadlines) by overriding
+    :meth:`_call_sat`.
+    """
+
+    def __init__(
+        self, program: GroundProgram, backend: str = SAT_BACKEND, graph: nx.DiGraph | None = None
+    ) -> None:
         self.program = program
         self.encoding = Encoding(program)
-        self.graph: nx.DiGraph = dependency_graph(program)
-        self.solver = Solver(name=backend, bootstrap_with=self.encoding.completion().clauses)
+        self.graph: nx.DiGraph = dependency_graph(program) if graph is None else graph
+        self.solver = Solver(name=backend, bootstrap_with=self.encoding.completion_clauses())
         self.loop_formulas_added = 0
         self.sat_calls = 0
-        self.loops_seen: set[frozenset[Symbol]] = set()
 
     def close(self) -> None:
         self.solver.delete()
 
-    def __enter__(self) -> AnswerSetSolver:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *_exc: object) -> None:
@@ -59,35 +75,35 @@ class AnswerSetSolver:
     def add_clause(self, clause: Clause) -> None:
         self.solver.add_clause(clause)
 
+    def has_atom(self, atom: Symbol) -> bool:
+        return atom in self.encoding.atom_ids
+
     def literal(self, atom: Symbol, value: bool = True) -> int:
         """The SAT literal saying ``atom`` is true (or false)."""
         variable = self.encoding.atom(atom)
         return variable if value else -variable
 
+    def prefer(self, atoms: Iterable[Symbol], value: bool) -> None:
+        """Make the SAT solver try ``value`` first for these atoms (a heuristic only)."""
+        self.solver.set_phases([self.literal(a, value) for a in atoms if self.has_atom(a)])
+
+    def _call_sat(self, assumptions: list[int]) -> bool:
+        self.sat_calls += 1
+        return bool(self.solver.solve(assumptions=assumptions))
+
     def solve(self, assumptions: Iterable[int] = ()) -> frozenset[Symbol] | None:
         """An answer set consistent with the assumptions, or ``None`` if there is none."""
         assumptions = list(assumptions)
         while True:
-            self.sat_calls += 1
-            if not self.solver.solve(assumptions=assumptions):
+            if not self._call_sat(assumptions):
                 return None
             candidate = self.encoding.interpretation(self.solver.get_model())
             founded = least_model(reduct(self.program, candidate))
             if founded == candidate:
                 return candidate
-            for loop in self._terminating_loops(candidate - founded):
-                self.loops_seen.add(loop)
+            for loop in terminating_loops(self.graph, candidate - founded):
                 self.solver.add_clause(self.encoding.loop_formula_clause(loop))
                 self.loop_formulas_added += 1
-
-    def _terminating_loops(self, unfounded: frozenset[Symbol]) -> list[frozenset[Symbol]]:
-        subgraph = self.graph.subgraph(unfounded)
-        condensation = nx.condensation(subgraph)
-        members = condensation.graph["mapping"]
-        groups: dict[int, set[Symbol]] = {}
-        for atom, component in members.items():
-            groups.setdefault(component, set()).add(atom)
-        return [frozenset(groups[c]) for c in condensation.nodes if condensation.out_degree(c) == 0]
 
     def answer_sets(self, limit: int | None = None) -> Iterator[frozenset[Symbol]]:
         """Enumerate answer sets by blocking each one found (destructive: adds blocking clauses)."""
