@@ -66,6 +66,7 @@ class PlanResult:
     certified_simulator: bool | None
     reason: str
     widenings: int = 0
+    notes: tuple[str, ...] = ()  # plans over D* that a certificate rejected, and why
 
     @property
     def t_asp(self) -> float:
@@ -91,6 +92,7 @@ class PlanResult:
             },
             "reason": self.reason,
             "widenings": self.widenings,
+            "notes": list(self.notes),
         }
 
 
@@ -188,9 +190,17 @@ def plan_instance(
     reasons: list[str] = []
     widenings = 0
     full_facts: world_model.GraphFacts | None = None
+    # The widening levels to try, without those that add nothing to the one before.
+    ladder: list[reducer.ReducedDomain] = []
+    for candidate in range(level, reducer.FULL + 1):
+        domain = reducer.reduce_domain(graph, mentioned, candidate)
+        if not ladder or domain.domain != ladder[-1].domain:
+            ladder.append(domain)
     while True:
-        domain = reducer.reduce_domain(graph, mentioned, level)
-        objects = None if level >= reducer.FULL else domain.domain
+        domain = ladder[widenings]
+        level = domain.level
+        last = widenings == len(ladder) - 1
+        objects = None if domain.size == everything else domain.domain
         facts = world_model.graph_facts(graph, objects)
         remaining = timeout - (time.perf_counter() - started)
         outcome = incremental.solve(
@@ -227,10 +237,19 @@ def plan_instance(
                 outcome.ground_rules,
                 full,
                 sim,
-                "; ".join([*reasons, reason] if reason else reasons),
+                reason if status == "solved" or not reasons else "; ".join([reason, *reasons]),
                 widened,
+                tuple(reasons),
             )
 
+        if outcome.status == "unsolvable" and not last:
+            # D* is admissible, not safe: a plan may need an object outside it.
+            reasons.append(
+                f"no plan over D* (level {level}, {domain.size} objects) of length "
+                f"{encoding.actions}..{tmax}"
+            )
+            widenings += 1
+            continue
         if outcome.status != "solved":
             return result(outcome.status, reason=outcome.reason)
         lines = plan_lines(outcome.actions, graph)
@@ -244,8 +263,7 @@ def plan_instance(
             reasons.append(
                 f"plan over D* (level {level}, {domain.size} objects) rejected: {full_check.reason}"
             )
-            if level < reducer.FULL:
-                level += 1
+            if not last:
                 widenings += 1
                 continue
             return result("unsolvable", (), False, None, "no certified plan")

@@ -526,13 +526,18 @@ def skeleton_from_script(lines: Sequence[ScriptLine]) -> Skeleton:
     )
 
 
-def as_skeleton(value: Skeleton | Sequence[ScriptLine] | str) -> Skeleton:
-    """Accept a skeleton, script lines in node-id form, or skeleton text."""
+def as_skeleton(value: Skeleton | Sequence[ScriptLine] | Sequence[Item] | str) -> Skeleton:
+    """Accept a skeleton, script lines in node-id form, skeleton items, or skeleton text."""
     if isinstance(value, Skeleton):
         return value
     if isinstance(value, str):
         return parse_skeleton(value)
-    return skeleton_from_script(list(value))
+    items = list(value)
+    if all(isinstance(item, ScriptLine) for item in items):
+        return skeleton_from_script(items)  # type: ignore[arg-type]
+    if all(isinstance(item, Act | Spec | Subtask) for item in items):
+        return _validated(Skeleton(tuple(items)), "<skeleton>")  # type: ignore[arg-type]
+    raise ReductionLabError("a skeleton is script lines or skeleton items, not a mixture")
 
 
 def ground_truth_skeleton(

@@ -1,0 +1,181 @@
+"""The planner on built-in examples (no data needed): the paper's wash Listing, the
+built-in home under the four variants, D*, widening, certificates and timeouts."""
+
+from __future__ import annotations
+
+import itertools
+import time
+
+import clingo
+import pytest
+
+from reduction_lab.planner import certify, goal, home, incremental, pipeline, reducer
+from reduction_lab.planner.instances import Instance
+from reduction_lab.planner.scripts import parse_script
+from reduction_lab.planner.skeleton import Act, ground_truth_skeleton, parse_skeleton
+from reduction_lab.planner.skeleton_encoding import encode
+
+
+def test_the_papers_listing_and_our_encoding_give_the_papers_answer() -> None:
+    for outcome in (home.solve_wash_listing(), home.solve_wash_encoded()):
+        assert outcome.status == "solved"
+        assert [str(a) for a in outcome.actions] == ["find(2)", "wash(2)"]
+
+
+def test_the_skeleton_is_refined_with_the_missing_steps() -> None:
+    # washing needs finding first: the planner puts a find before the skeleton's wash
+    outcome = home.solve_wash_encoded(parse_skeleton("wash(2); find(2)"))
+    assert [str(a) for a in outcome.actions] == ["find(2)", "wash(2)", "find(2)"]
+
+
+def test_goal_condition_and_ground_truth_skeleton_of_the_home() -> None:
+    instance = home.home_instance()
+    condition = goal.goal_condition(instance)
+    assert {"in(4,5)", "state(7,on)", "state(5,open)"} <= condition.positive
+    assert {"on(4,3)", "state(7,off)", "state(5,closed)"} <= condition.negative
+    assert condition.achieved(instance.final_graph)
+    assert not condition.achieved(instance.init_graph)
+    assert condition.recall(instance.init_graph) == 0.0
+    assert condition.recall(instance.final_graph) == 1.0
+    # walks and the grab are preparatory; the open stays (the fridge ends open)
+    skeleton = ground_truth_skeleton(instance)
+    assert [a.term() for a in skeleton.actions()] == ["open(5)", "putin(4,5)", "switchon(7)"]
+
+
+@pytest.mark.parametrize("variant", pipeline.VARIANTS)
+def test_every_variant_solves_the_home_with_a_certified_shortest_plan(variant: str) -> None:
+    instance = home.home_instance()
+    result = pipeline.plan_instance(
+        instance, parse_skeleton(home.HOME_SKELETON), variant=variant, timeout=60
+    )
+    assert result.status == "solved", result.reason
+    assert result.length == 7  # the ground-truth script's length is the shortest
+    assert result.certified_full_program is True
+    lines = parse_script("\n".join(result.plan))
+    if variant in ("full", "-R"):
+        actions = [line.action for line in lines]
+        assert actions[-1] == "SWITCHON" and "PUTIN" in actions
+    reduced = variant in ("full", "-S")
+    assert (result.domain_reduced < result.domain_full) == reduced
+    record = result.to_json()
+    assert set(record) >= {
+        "instance",
+        "variant",
+        "status",
+        "plan",
+        "length",
+        "t_asp",
+        "domain_size",
+        "ground_rules",
+        "certified",
+    }
+    assert record["t_asp"]["total"] == pytest.approx(
+        record["t_asp"]["ground"] + record["t_asp"]["solve"], abs=1e-3
+    )
+
+
+def test_the_reduced_domain_is_the_closure() -> None:
+    graph = home.home_graph()
+    domain = reducer.reduce_domain(graph, {4, 5, 7})
+    # cup -> kitchentable (ON), lamp -> nightstand (ON), rooms and the character
+    assert domain.domain == {1, 2, 3, 4, 5, 6, 7, 12}
+    assert reducer.reduce_domain(graph, {4}, reducer.FULL).domain == set(range(1, 13))
+    wider = [reducer.reduce_domain(graph, {4, 5, 7}, level).domain for level in reducer.LEVELS]
+    assert all(a <= b for a, b in itertools.pairwise(wider))
+
+
+def _home_with_a_towel_on_the_chair() -> Instance:
+    graph = home.home_graph()
+    graph["nodes"] += [
+        home._node(13, "chair", "Furniture", ["SITTABLE", "MOVABLE"], []),
+        home._node(14, "towel", "Props", ["GRABBABLE"], []),
+    ]
+    graph["edges"] += [
+        {"from_id": a, "relation_type": r, "to_id": b}
+        for a, r, b in [
+            (13, "INSIDE", 2),
+            (14, "INSIDE", 2),
+            (14, "ON", 13),
+            (14, "CLOSE", 13),
+            (13, "CLOSE", 14),
+        ]
+    ]
+    return Instance("test/chair", 0, "Sit on the chair", "", graph, graph, ())
+
+
+def test_a_rejected_plan_widens_the_domain_and_is_never_returned() -> None:
+    # D* at level 0 misses the towel ON the chair, so the chair looks free; over all
+    # objects it is full (one seat). The certificate rejects the plan, D* widens.
+    instance = _home_with_a_towel_on_the_chair()
+    result = pipeline.plan_instance(instance, parse_skeleton("sit(13)"), variant="full")
+    assert result.status == "solved"
+    assert result.widenings >= 1
+    assert "not executable over all objects (full)" in result.notes[0]
+    assert result.plan[-1] == "[SIT] <chair> (13)"
+    assert any(line == "[GRAB] <towel> (14)" for line in result.plan)
+    assert result.certified_full_program is True
+    assert result.reason == ""
+
+
+def test_the_full_program_certificate_rejects_a_bad_plan() -> None:
+    instance = home.home_instance()
+    encoding = encode(parse_skeleton("grab(4)"))
+    bad = certify.full_program(instance.init_graph, parse_script("[GRAB] <cup> (4)"), encoding)
+    assert not bad.passed and "not_close" in bad.reason
+    good = certify.full_program(
+        instance.init_graph, parse_script("[WALK] <cup> (4)\n[GRAB] <cup> (4)"), encoding
+    )
+    assert good.passed
+    unmet = certify.full_program(instance.init_graph, parse_script("[WALK] <cup> (4)"), encoding)
+    assert not unmet.passed and "does not satisfy" in unmet.reason
+
+
+def test_unknown_objects_in_a_skeleton_are_unsolvable_with_the_reason() -> None:
+    result = pipeline.plan_instance(home.home_instance(), [Act("GRAB", (999,))])
+    assert result.status == "unsolvable" and "999" in result.reason
+
+
+def test_an_impossible_skeleton_is_unsolvable_up_to_tmax() -> None:
+    # a lamp cannot be opened: not even over all objects
+    result = pipeline.plan_instance(home.home_instance(), parse_skeleton("open(7)"), tmax=3)
+    assert result.status == "unsolvable"
+    assert result.widenings >= 1  # every level was tried
+
+
+PIGEONS = (
+    "pigeon(1..13). hole(1..12).\n"
+    "1 { in(P,H) : hole(H) } 1 :- pigeon(P).\n"
+    ":- in(P,H), in(Q,H), P < Q.\n"
+)
+
+
+def test_a_timeout_is_a_timeout_never_unsolvable() -> None:
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], PIGEONS)
+    ctl.add("step", ["t"], "")
+    ctl.add("check", ["t"], "#external query(t).")
+    began = time.perf_counter()
+    outcome = incremental.solve(ctl, t_min=0, t_max=5, timeout=0.5)
+    assert outcome.status == "timeout"
+    assert time.perf_counter() - began < 5
+
+
+def test_shortest_plan_first() -> None:
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], "at(0,0).")
+    ctl.add(
+        "step",
+        ["t"],
+        "1 { occurs(go,t); occurs(stay,t) } 1.\n"
+        "at(X+1,t) :- at(X,t-1), occurs(go,t).\nat(X,t) :- at(X,t-1), occurs(stay,t).\n"
+        "#show occurs/2.",
+    )
+    ctl.add("check", ["t"], "#external query(t).\n:- query(t), not at(3,t).")
+    outcome = incremental.solve(ctl, t_max=10)
+    assert outcome.status == "solved" and outcome.horizon == 3
+    assert [str(a) for a in outcome.actions] == ["go", "go", "go"]
+    ctl2 = clingo.Control(["--warn=none"])
+    ctl2.add("base", [], "")
+    ctl2.add("step", ["t"], "")
+    ctl2.add("check", ["t"], "#external query(t).\n:- query(t).")
+    assert incremental.solve(ctl2, t_max=2).status == "unsolvable"

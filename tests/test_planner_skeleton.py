@@ -1,0 +1,192 @@
+"""Skeleton plans: parsing, the paper's satisfaction semantics, and the ASP encoding.
+
+The encoding is checked against the definition (Section "Answer Set Planning with
+Skeleton Plans") by brute force: on a toy domain where every action sequence and
+every state sequence is a trajectory, the answer sets of the encoding at horizon n
+are exactly the trajectories of length n that satisfy the skeleton.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import clingo
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.planner.scripts import parse_script
+from reduction_lab.planner.skeleton import (
+    Act,
+    And,
+    Fluent,
+    Not,
+    Or,
+    Skeleton,
+    Spec,
+    Subtask,
+    parse_skeleton,
+    satisfies,
+    skeleton_from_script,
+)
+from reduction_lab.planner.skeleton_encoding import encode
+
+FIND2, WASH2 = Act("FIND", (2,)), Act("WASH", (2,))
+
+
+def test_the_papers_example_in_three_syntaxes() -> None:
+    text = parse_skeleton("find(2); wash(2)")
+    script = parse_skeleton("[FIND] <clothes_shirt> (2)\n[WASH] <clothes_shirt> (2)\n")
+    as_json = parse_skeleton('[{"action": "find", "args": [2]}, "wash(2)"]')
+    assert text.flat() == script.flat() == as_json.flat() == (FIND2, WASH2)
+
+
+def test_subtasks_flatten_and_fluent_specifications_parse() -> None:
+    skeleton = parse_skeleton(
+        "define clean_it: find(2); wash(2)  % a subtask\n"
+        "clean_it; {state(2,clean) & !(in(2,3) | on(2,4))}\n"
+    )
+    formula = And((Fluent("state(2,clean)"), Not(Or((Fluent("in(2,3)"), Fluent("on(2,4)"))))))
+    assert skeleton.items == (Subtask("clean_it"), Spec(formula))
+    assert skeleton.flat() == (FIND2, WASH2, Spec(formula))
+    assert skeleton.objects() == {2, 3, 4}
+    again = parse_skeleton(str(skeleton))
+    assert again.flat() == skeleton.flat()
+
+
+def test_json_with_subtasks_and_connectives() -> None:
+    skeleton = parse_skeleton(
+        '{"plan": [{"subtask": "s"}, {"and": [{"fluent": "state(2,clean)"},'
+        ' {"not": "state(2,dirty)"}]}], "subtasks": {"s": ["find(2)"]}}'
+    )
+    assert skeleton.flat() == (
+        FIND2,
+        Spec(And((Fluent("state(2,clean)"), Not(Fluent("state(2,dirty)"))))),
+    )
+
+
+@pytest.mark.parametrize(
+    ("text", "fragment", "column"),
+    [
+        ("find(2); fly(3)", "unknown action 'fly'", 10),
+        ("find(2,3)", "find takes 1 object(s)", 1),
+        ("find(2); {state(2,clean) &}", "ends too early", 10),
+        ("define a: b\ndefine b: a\na", "circular subtask", 1),
+        ("nosuch", "undefined subtask", 1),
+        ("define walk: find(2)\nwalk(1)", "is an action name", 8),
+        ("find(x)", "node ids", 1),
+    ],
+)
+def test_bad_skeletons_name_the_place(text: str, fragment: str, column: int) -> None:
+    with pytest.raises(ReductionLabError) as raised:
+        parse_skeleton(text, "plan.txt")
+    assert fragment in str(raised.value)
+    if raised.value.location is not None:
+        assert raised.value.location.filename == "plan.txt"
+        assert raised.value.location.column == column
+
+
+def test_invalid_json_names_line_and_column() -> None:
+    with pytest.raises(ReductionLabError) as raised:
+        parse_skeleton('{"plan": [\n  "find(2)",,\n]}', "p.json")
+    assert raised.value.location is not None
+    assert (raised.value.location.filename, raised.value.location.line) == ("p.json", 2)
+
+
+def test_script_lines_keep_their_node_ids() -> None:
+    lines = parse_script("[PUTIN] <cup> (27) <sink> (41)\n[STANDUP]\n")
+    skeleton = skeleton_from_script(lines)
+    assert [a.term() for a in skeleton.actions()] == ["putin(27,41)", "standup"]
+
+
+def test_satisfaction_follows_the_definition() -> None:
+    s = frozenset[str]
+    states = [s(), s(), s({"state(2,clean)"})]
+    assert satisfies(Skeleton((FIND2, WASH2)), ["find(2)", "wash(2)"], states)
+    # the last action must be the skeleton's last item (n^m = n)
+    assert not satisfies(Skeleton((FIND2,)), ["find(2)", "wash(2)"], states)
+    # two equal consecutive items need two steps
+    assert not satisfies(Skeleton((FIND2, FIND2)), ["walk(1)", "find(2)"], states)
+    assert satisfies(Skeleton((FIND2, FIND2)), ["find(2)", "find(2)"], states)
+    # a fluent item may be satisfied without an action of its own
+    assert satisfies(
+        Skeleton((WASH2, Spec(Fluent("state(2,clean)")))), ["find(2)", "wash(2)"], states
+    )
+    assert satisfies(Skeleton(()), [], [s()])
+
+
+# --- the encoding against the definition, by brute force ------------------------------
+
+ACTIONS = (Act("WALK", (1,)), Act("GRAB", (1,)), Act("WALK", (2,)))
+FLUENTS = ("state(1,on)", "in(1,2)")
+
+TOY = (
+    "#program base.\nact(walk(1)). act(grab(1)). act(walk(2)).\n"
+    "fl(state(1,on)). fl(in(1,2)).\n{ h(F,0) : fl(F) }.\n"
+    "#program step(t).\n1 { occurs(A,t) : act(A) } 1.\n{ h(F,t) : fl(F) }.\n"
+)
+
+formulas = st.recursive(
+    st.sampled_from([Fluent(f) for f in FLUENTS]),
+    lambda inner: st.one_of(
+        inner.map(Not),
+        st.lists(inner, min_size=0, max_size=2).map(lambda xs: And(tuple(xs))),
+        st.lists(inner, min_size=1, max_size=2).map(lambda xs: Or(tuple(xs))),
+    ),
+    max_leaves=3,
+)
+parts = st.one_of(st.sampled_from(ACTIONS), formulas.map(Spec))
+
+
+def encoded_trajectories(skeleton: Skeleton, n: int) -> set[tuple[tuple[str, ...], tuple]]:
+    encoding = encode(skeleton)
+    ctl = clingo.Control(["--warn=none", "0"])
+    ctl.add("base", [], TOY + "#program base.\n" + encoding.base)
+    ctl.add("step", ["t"], encoding.step)
+    ctl.add("check", ["t"], encoding.check)
+    ctl.add("base", [], "#show occurs/2. #show h/2.")
+    ctl.ground(
+        [
+            ("base", []),
+            *(("step", [clingo.Number(t)]) for t in range(1, n + 1)),
+            ("check", [clingo.Number(n)]),
+        ]
+    )
+    ctl.assign_external(clingo.Function("query", [clingo.Number(n)]), True)
+    found = set()
+    with ctl.solve(yield_=True) as handle:
+        for model in handle:
+            actions = [""] * n
+            states: list[set[str]] = [set() for _ in range(n + 1)]
+            for symbol in model.symbols(shown=True):
+                if symbol.name == "occurs":
+                    actions[symbol.arguments[1].number - 1] = str(symbol.arguments[0])
+                else:
+                    states[symbol.arguments[1].number].add(str(symbol.arguments[0]))
+            found.add((tuple(actions), tuple(frozenset(x) for x in states)))
+    return found
+
+
+def brute_force(skeleton: Skeleton, n: int) -> set[tuple[tuple[str, ...], tuple]]:
+    subsets = [
+        frozenset(c) for k in range(len(FLUENTS) + 1) for c in itertools.combinations(FLUENTS, k)
+    ]
+    found = set()
+    for actions in itertools.product([a.term() for a in ACTIONS], repeat=n):
+        for states in itertools.product(subsets, repeat=n + 1):
+            if satisfies(skeleton, list(actions), list(states)):
+                found.add((tuple(actions), tuple(states)))
+    return found
+
+
+@given(st.lists(parts, min_size=0, max_size=3), st.integers(min_value=0, max_value=2))
+def test_the_encoding_has_exactly_the_satisfying_trajectories(items: list, n: int) -> None:
+    skeleton = Skeleton(tuple(items))
+    assert encoded_trajectories(skeleton, n) == brute_force(skeleton, n)
+
+
+def test_the_encoding_on_horizon_three() -> None:
+    skeleton = Skeleton((ACTIONS[0], Spec(Fluent("state(1,on)")), ACTIONS[0]))
+    assert encoded_trajectories(skeleton, 3) == brute_force(skeleton, 3)
+    assert encode(skeleton).actions == 2
