@@ -1,7 +1,8 @@
 """The built-in demonstration: the paper's example Π′ grounded over D = {a} and D = {a, b}.
 
 Each ground program is printed with its answer sets from all three oracles
-(clingo, SAT with loop formulas, the Gelfond-Lifschitz definition).
+(clingo, SAT with loop formulas, the Gelfond-Lifschitz definition) and the
+reduction checker's verdicts (admissible, safe, loop-admissible).
 """
 
 from __future__ import annotations
@@ -12,6 +13,7 @@ from importlib.resources import files
 from clingo import Function
 
 from reduction_lab.grounding import ground
+from reduction_lab.reductions import check_all
 from reduction_lab.semantics import ORACLES, sorted_answer_sets
 from reduction_lab.syntax import Program, parse_program
 
@@ -46,6 +48,9 @@ def run(echo: Callable[[str], object]) -> None:
         for oracle in ORACLES:
             answers = sorted_answer_sets(ground_program, oracle)  # type: ignore[arg-type]
             echo(f"answer sets ({oracle:>6}): {_format_answers(answers)}")
+        report = check_all(program, frozenset(domain))
+        verdicts = ", ".join(f"{result.property}: {result.verdict}" for result in report.results)
+        echo(f"is D a reduction of Π′? {verdicts}")
     # The CLMASP planner (issue 6): the paper's wash example and a built-in home.
     from reduction_lab.planner import home
 
