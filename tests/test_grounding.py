@@ -174,3 +174,19 @@ def test_large_universe_is_described_by_its_size() -> None:
 def test_zero_ary_atom_named_like_a_const_is_not_substituted() -> None:
     program = ground(parse_program("#const n = 3. n :- q. q. p(n)."))
     assert texts(program) == {"n :- q.", "q.", "p(3)."}
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("1 {a;b;c} 2.", "1 { a; b; c } 2."),
+        ("{a;b;c} = 2.", "2 { a; b; c } 2."),
+        ("2 < {a;b;c}.", "3 { a; b; c }."),
+        ("{a;b;c} < 2.", "{ a; b; c } 1."),
+        ("3 > {a;b;c}.", "{ a; b; c } 2."),
+        ("{a;b;c} >= 2.", "2 { a; b; c }."),
+        ("n(2). N {a;b;c} :- n(N).", "2 { a; b; c } :- n(2)."),
+    ],
+)
+def test_choice_guards_become_bounds(text: str, expected: str) -> None:
+    assert expected in texts(ground(parse_program(text)))

@@ -338,36 +338,38 @@ def _plan(index: int, rule: ast.AST) -> _RulePlan:
     )
 
 
+# How a guard `term op {...}` (left) bounds the count; a right guard `{...} op term` is
+# the mirror image (`{...} < t` is `t > {...}`). Each entry: (lower, upper) as formats.
+_LEFT_GUARD_BOUNDS = {
+    _CMP.LessThan: ("{}+1", None),
+    _CMP.LessEqual: ("{}", None),
+    _CMP.Equal: ("{}", "{}"),
+    _CMP.GreaterThan: (None, "{}-1"),
+    _CMP.GreaterEqual: (None, "{}"),
+}
+_MIRRORED = {
+    _CMP.LessThan: _CMP.GreaterThan,
+    _CMP.LessEqual: _CMP.GreaterEqual,
+    _CMP.Equal: _CMP.Equal,
+    _CMP.GreaterThan: _CMP.LessThan,
+    _CMP.GreaterEqual: _CMP.LessEqual,
+}
+
+
 def _bounds(
     head: ast.AST, left: ast.AST | None, right: ast.AST | None
 ) -> tuple[str | None, str | None]:
     """Lower and upper bound terms (clingo text) from a choice's guards."""
     lower: str | None = None
     upper: str | None = None
-    if left is not None:
-        op, term = head.left_guard.comparison, f"({left})"
-        if op == _CMP.LessThan:
-            lower = f"{term}+1"
-        elif op == _CMP.LessEqual:
-            lower = term
-        elif op == _CMP.Equal:
-            lower = upper = term
-        elif op == _CMP.GreaterThan:
-            upper = f"{term}-1"
-        elif op == _CMP.GreaterEqual:
-            upper = term
-    if right is not None:
-        op, term = head.right_guard.comparison, f"({right})"
-        if op == _CMP.LessThan:
-            upper = f"{term}-1"
-        elif op == _CMP.LessEqual:
-            upper = term
-        elif op == _CMP.Equal:
-            lower = upper = term
-        elif op == _CMP.GreaterThan:
-            lower = f"{term}+1"
-        elif op == _CMP.GreaterEqual:
-            lower = term
+    guards = [(head.left_guard, left, False), (head.right_guard, right, True)]
+    for guard, term, mirrored in guards:
+        if term is None:
+            continue
+        operator = _MIRRORED[guard.comparison] if mirrored else guard.comparison
+        low, up = _LEFT_GUARD_BOUNDS[operator]
+        lower = low.format(f"({term})") if low is not None else lower
+        upper = up.format(f"({term})") if up is not None else upper
     return lower, upper
 
 
