@@ -25,6 +25,7 @@ from __future__ import annotations
 import hashlib
 import json
 import math
+import operator
 import os
 import re
 from collections.abc import Iterable, Mapping, Sequence
@@ -108,6 +109,7 @@ class _Cached:
 
     def __init__(self) -> None:
         self._memory: dict[str, Vector] = {}
+        self._units: dict[str, Vector] = {}
 
     def embed(self, texts: Sequence[str]) -> list[Vector]:
         missing = list(dict.fromkeys(t for t in texts if t not in self._memory))
@@ -120,6 +122,13 @@ class _Cached:
                 )
             self._memory.update(zip(missing, vectors, strict=True))
         return [self._memory[t] for t in texts]
+
+    def units(self, texts: Sequence[str]) -> list[Vector]:
+        """The embeddings scaled to length 1 (cached): cosine is then a dot product."""
+        missing = [t for t in dict.fromkeys(texts) if t not in self._units]
+        for t, vector in zip(missing, self.embed(missing), strict=True):
+            self._units[t] = unit(vector)
+        return [self._units[t] for t in texts]
 
     @property
     def name(self) -> str:  # pragma: no cover - overridden
@@ -287,6 +296,27 @@ class Match:
     similarity: float
 
 
+def unit(vector: Vector) -> Vector:
+    """``vector`` scaled to length 1 (the zero vector stays zero)."""
+    if isinstance(vector, Mapping):
+        norm = math.sqrt(sum(v * v for v in vector.values()))
+        return {k: v / norm for k, v in vector.items()} if norm else dict(vector)
+    norm = math.sqrt(math.fsum(x * x for x in vector))
+    return tuple(x / norm for x in vector) if norm else tuple(vector)
+
+
+def _dot(a: Vector, b: Vector) -> float:
+    if isinstance(a, Mapping) and isinstance(b, Mapping):
+        if len(a) > len(b):
+            a, b = b, a
+        return sum(value * b.get(key, 0.0) for key, value in a.items())
+    if isinstance(a, Mapping) or isinstance(b, Mapping):
+        raise ReductionLabError("cannot compare a sparse with a dense embedding")
+    if len(a) != len(b):
+        raise ReductionLabError(f"embeddings of different sizes ({len(a)} and {len(b)})")
+    return sum(map(operator.mul, a, b))
+
+
 def closest(
     backend: EmbeddingBackend,
     query: str,
@@ -302,10 +332,16 @@ def closest(
     if not names:
         raise ReductionLabError(f"no candidates to ground {query!r} in")
     texts = [text[n] if text is not None and n in text else term_text(n) for n in names]
-    query_vector, *vectors = backend.embed([term_text(query), *texts])
+    query_vector, *vectors = _units(backend, [term_text(query), *texts])
     best, best_score = names[0], -math.inf
     for name, vector in zip(names, vectors, strict=True):
-        score = cosine(query_vector, vector)
+        score = _dot(query_vector, vector)
         if score > best_score + 1e-12:
             best, best_score = name, score
     return Match(query, best, best_score)
+
+
+def _units(backend: EmbeddingBackend, texts: list[str]) -> list[Vector]:
+    if isinstance(backend, _Cached):
+        return backend.units(texts)
+    return [unit(v) for v in backend.embed(texts)]

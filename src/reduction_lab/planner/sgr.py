@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner.embeddings import EmbeddingBackend, closest
+from reduction_lab.planner.embeddings import EmbeddingBackend, closest, term_text
 from reduction_lab.planner.scripts import ACTION_ARITY, ScriptLine, ScriptObject
 from reduction_lab.planner.skeleton_sources import (
     InitialPlan,
@@ -181,6 +181,11 @@ def refine(
     origin: list[int] = []
     corrections: list[Correction] = []
     object_names = sorted(classes)
+    # One batch for every invalid term of the plan (a neural backend is far faster so).
+    invalid = [o.name for s in steps for o in s.objects if o.name not in classes]
+    invalid += [s.action for s in steps if valid_action(s.action) is None]
+    if invalid:
+        backend.embed([term_text(t) for t in dict.fromkeys(invalid)])
     for index, step in enumerate(steps):
         objects = []
         for obj in step.objects:

@@ -1,0 +1,198 @@
+"""How often SGR undoes the synthetic noise model's errors, per embedding backend.
+
+For every term the noise model renamed (``misname:compound``, ``misname:plural``,
+``misname:synonym``, ``action_synonym``), SGR is right when it replaced that term, in
+that step, by the original. For every step that came from the reference plan, SGR's
+line is compared with the reference line over categories (action and classes) and
+over node ids (which also tests the resolution rule). Hallucinated steps are counted
+only: SGR grounds them in some object, as it must.
+
+``python -m reduction_lab.planner.sgr_accuracy --instances FILE [--backend B ...]
+[--level L ...] [--limit N]`` prints the Markdown table of ``docs/sgr.md``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+from typing import Any
+
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.planner import data, instances, sgr
+from reduction_lab.planner import embeddings as em
+from reduction_lab.planner import skeleton_sources as ss
+from reduction_lab.planner.scripts import parse_script
+
+TERM_KINDS = ("misname:compound", "misname:plural", "misname:synonym", "action_synonym")
+
+
+def scene_program_instances(
+    located: data.DataDir, scenes: Iterable[int], per_scene: int | None = None
+) -> list[instances.Instance]:
+    """Instances made without the simulator: each program whose objects are all classes
+    of the scene, ``<class> (k)`` taken as the k-th node of the class by id.
+
+    The scene graph is both initial and final graph (nothing was executed), so these
+    serve SGR's term accuracy, not the planner; fast enough for CI.
+    """
+    programs = data.load_programs(located)
+    found: list[instances.Instance] = []
+    for scene in scenes:
+        graph = data.load_scene(located, scene)
+        nodes: dict[str, list[int]] = {}
+        for node in graph["nodes"]:
+            nodes.setdefault(str(node["class_name"]), []).append(int(node["id"]))
+        taken = 0
+        for program in programs:
+            if per_scene is not None and taken >= per_scene:
+                break
+            try:
+                lines = parse_script("\n".join(program.script), program.id)
+            except ReductionLabError:
+                continue
+            objects = {(o.name, o.number) for line in lines for o in line.objects}
+            if not lines or any(
+                name not in nodes or number > len(nodes[name]) for name, number in objects
+            ):
+                continue
+            script = []
+            for line in lines:
+                parts = [f"[{line.action}]"]
+                parts += [
+                    f"<{o.name}> ({sorted(nodes[o.name])[o.number - 1]})" for o in line.objects
+                ]
+                script.append(" ".join(parts))
+            found.append(
+                instances.Instance(
+                    id=f"{program.id}@scene{scene}",
+                    scene=scene,
+                    title=program.title,
+                    description=program.description,
+                    init_graph=graph,
+                    final_graph=graph,
+                    script=tuple(script),
+                )
+            )
+            taken += 1
+    return found
+
+
+def _rate(correct: int, n: int) -> dict[str, Any]:
+    return {"n": n, "correct": correct, "accuracy": correct / n if n else float("nan")}
+
+
+def accuracy(
+    backend: em.EmbeddingBackend,
+    sample: Iterable[instances.Instance],
+    source: ss.SyntheticSource,
+) -> dict[str, Any]:
+    """SGR's accuracy on the synthetic plans of ``sample`` (see the module docstring)."""
+    terms = {kind: [0, 0] for kind in TERM_KINDS}
+    lines = {"n": 0, "classes": 0, "nodes": 0}
+    hallucinated = count = 0
+    started = time.perf_counter()
+    for instance in sample:
+        count += 1
+        plan = source.initial_plan(instance)
+        truth = ss.ground_truth(instance)
+        result = sgr.ground(plan, instance.init_graph, backend)
+        replaced = {(c.step, c.original): c.replacement for c in result.corrections}
+        for corruption in plan.corruptions:
+            if corruption.kind in terms:
+                terms[corruption.kind][1] += 1
+                got = replaced.get((corruption.step, corruption.corrupted))
+                terms[corruption.kind][0] += got == corruption.original
+            elif corruption.kind == "hallucinate":
+                hallucinated += 1
+        for line, step in zip(result.lines, result.steps, strict=True):
+            source_line = plan.origin[step]
+            if source_line is None:
+                continue
+            reference = truth[source_line]
+            lines["n"] += 1
+            same_classes = line.action == reference.action and [o.name for o in line.objects] == [
+                o.name for o in reference.objects
+            ]
+            lines["classes"] += same_classes
+            lines["nodes"] += same_classes and line.node_ids() == reference.node_ids()
+    total = [sum(v[0] for v in terms.values()), sum(v[1] for v in terms.values())]
+    return {
+        "backend": backend.name,
+        "level": source.level,
+        "instances": count,
+        "terms": {k: _rate(*v) for k, v in terms.items()} | {"all": _rate(*total)},
+        "lines": {
+            "n": lines["n"],
+            "classes": lines["classes"] / lines["n"] if lines["n"] else float("nan"),
+            "nodes": lines["nodes"] / lines["n"] if lines["n"] else float("nan"),
+        },
+        "hallucinated": hallucinated,
+        "seconds": time.perf_counter() - started,
+    }
+
+
+def _cell(rate: dict[str, Any]) -> str:
+    if not rate["n"]:
+        return "–"
+    return f"{100 * rate['accuracy']:.1f}% ({rate['correct']}/{rate['n']})"
+
+
+def report_markdown(
+    path: Path, backends: Sequence[str], levels: Sequence[str], limit: int | None, seed: int = 0
+) -> str:
+    """The accuracy table for the instances of ``path``."""
+    sample = list(instances.iter_jsonl(path))[:limit]
+    located = data.data_dir_available()
+    vocabulary = (
+        ss.NoiseVocabulary.from_resources(located.resources_dir)
+        if located is not None
+        else ss.NoiseVocabulary.builtin()
+    )
+    rows = [
+        "| backend | level | instances | compound | plural | synonym | action synonym | "
+        "all terms | lines (classes) | lines (node ids) |",
+        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
+    ]
+    for name in backends:
+        backend = em.make_backend(name)
+        for level in levels:
+            source = ss.SyntheticSource(level, seed=seed, vocabulary=vocabulary)
+            r = accuracy(backend, sample, source)
+            t = r["terms"]
+            rows.append(
+                f"| {name} | {level} | {r['instances']} | {_cell(t['misname:compound'])} | "
+                f"{_cell(t['misname:plural'])} | {_cell(t['misname:synonym'])} | "
+                f"{_cell(t['action_synonym'])} | {_cell(t['all'])} | "
+                f"{100 * r['lines']['classes']:.1f}% | {100 * r['lines']['nodes']:.1f}% |"
+            )
+    return "\n".join(rows) + "\n"
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--instances", type=Path, required=True)
+    parser.add_argument("--backend", action="append", choices=em.BACKENDS)
+    parser.add_argument("--level", action="append", choices=sorted(ss.NOISE_LEVELS))
+    parser.add_argument("--limit", type=int)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args(argv)
+    try:
+        text = report_markdown(
+            args.instances,
+            args.backend or ["lexical"],
+            args.level or ["low", "high"],
+            args.limit,
+            args.seed,
+        )
+    except ReductionLabError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return 2
+    sys.stdout.write(text)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
