@@ -344,7 +344,10 @@ class ChatClient:
 
         def attempt() -> str:
             self.requests += 1
-            response = self._openai.chat.completions.create(**request.payload())
+            try:
+                response = self._openai.chat.completions.create(**request.payload())
+            except ValueError as error:  # a body that is not JSON
+                raise MalformedOutput(f"the body is not JSON ({error})") from error
             choices = getattr(response, "choices", None)
             if not choices or getattr(choices[0], "message", None) is None:
                 raise MalformedOutput("the answer has no choices")
@@ -379,7 +382,10 @@ def create_embeddings(
     policy = RetryPolicy(timeout=timeout, max_retries=max_retries)
 
     def attempt() -> list[tuple[float, ...]]:
-        response = client.embeddings.create(model=model, input=list(texts))
+        try:
+            response = client.embeddings.create(model=model, input=list(texts))
+        except ValueError as error:  # a body that is not JSON
+            raise MalformedOutput(f"the body is not JSON ({error})") from error
         data = sorted(getattr(response, "data", None) or [], key=lambda d: d.index)
         if len(data) != len(texts):
             raise MalformedOutput(f"{len(data)} embeddings for {len(texts)} texts")
