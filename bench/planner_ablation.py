@@ -1,0 +1,270 @@
+"""CLMASP planner ablation: Full, -S, -R and -S-R on the same instances, in one run.
+
+    python bench/planner_ablation.py --instances FILE.jsonl [--limit N] [--timeout 60]
+        [--jobs 2] [--reduced-off-sample K] [--out results.jsonl] [--plot FIG.png]
+
+The CLMASP paper's Table "Ablation study on the skeleton plan and loop-admissible
+reduction": T_ASP (grounding + solving), solvability R_sol, plan length L (mean /
+median / max), here with |D*|, the ground program size and the certified rate. The
+skeleton is each instance's ground-truth skeleton (its script with the preparatory
+steps removed). Every (instance, variant) runs in its own process, killed at the
+timeout (+2 s grace, for clingo's uninterruptible grounding), which then counts as
+a timeout. The variants without reduction (-R, -S-R) run on the first K instances
+only (``--reduced-off-sample``; default all): each takes the full timeout.
+Prints the markdown rows of docs/benchmarks.md ("CLMASP planner").
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import multiprocessing
+import statistics
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+sys.path.insert(0, str(Path(__file__).parent))
+from common import markdown_table
+
+from reduction_lab.planner import instances, pipeline
+from reduction_lab.planner.instances import Instance
+
+VARIANTS = ("full", "-S", "-R", "-S-R")
+
+
+def _child(instance: Instance, variant: str, timeout: float, connection: Any) -> None:
+    try:
+        result = pipeline.plan_instance(instance, None, variant=variant, timeout=timeout)
+        connection.send(result.to_json())
+    except Exception as error:  # reported, not hidden: counts as a failure in the table
+        connection.send(
+            {
+                "instance": instance.id,
+                "variant": variant,
+                "status": "error",
+                "reason": f"{type(error).__name__}: {error}",
+            }
+        )
+    connection.close()
+
+
+def _killed(instance: Instance, variant: str, seconds: float) -> dict[str, Any]:
+    return {
+        "instance": instance.id,
+        "variant": variant,
+        "status": "timeout",
+        "plan": [],
+        "length": 0,
+        "t_asp": {"ground": seconds, "solve": 0.0, "total": seconds},
+        "domain_size": {"reduced": None, "full": len(instance.init_graph["nodes"])},
+        "ground_rules": None,
+        "certified": {"full_program": None, "simulator": None},
+        "reason": f"killed after {seconds:.0f} s (grounding is not interruptible)",
+    }
+
+
+def run(
+    tasks: Sequence[tuple[Instance, str]], timeout: float, jobs: int, out: Path
+) -> list[dict[str, Any]]:
+    """Run the tasks, ``jobs`` processes at a time; append each result to ``out``."""
+    context = multiprocessing.get_context("fork")
+    pending = list(tasks)
+    running: list[tuple[Any, Any, Instance, str, float]] = []
+    results: list[dict[str, Any]] = []
+    with out.open("w", encoding="utf-8") as handle:
+        while pending or running:
+            while pending and len(running) < jobs:
+                instance, variant = pending.pop(0)
+                receiver, sender = context.Pipe(duplex=False)
+                process = context.Process(target=_child, args=(instance, variant, timeout, sender))
+                process.start()
+                sender.close()
+                running.append((process, receiver, instance, variant, time.perf_counter()))
+            time.sleep(0.02)
+            for entry in list(running):
+                process, receiver, instance, variant, began = entry
+                elapsed = time.perf_counter() - began
+                record = None
+                if receiver.poll():
+                    record = receiver.recv()
+                    process.join()
+                elif elapsed > timeout + 2.0 or not process.is_alive():
+                    process.kill()
+                    process.join()
+                    record = _killed(instance, variant, elapsed)
+                if record is not None:
+                    running.remove(entry)
+                    results.append(record)
+                    handle.write(json.dumps(record) + "\n")
+                    handle.flush()
+                    print(
+                        f"{len(results):4d}/{len(tasks)} {variant:5s} {record['status']:10s}"
+                        f" {record.get('t_asp', {}).get('total', 0):7.2f} s "
+                        f"{instance.id}",
+                        file=sys.stderr,
+                        flush=True,
+                    )
+    return results
+
+
+def _quantile(values: Sequence[float], q: float) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
+
+
+def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
+    by_variant: dict[str, list[dict[str, Any]]] = {}
+    for record in results:
+        by_variant.setdefault(record["variant"], []).append(record)
+    rows = []
+    medians: dict[str, float] = {}
+    for variant in VARIANTS:
+        records = by_variant.get(variant, [])
+        if not records:
+            continue
+        solved = [r for r in records if r["status"] == "solved"]
+        certified = [
+            r for r in solved if r["certified"]["full_program"] and r["certified"]["simulator"]
+        ]
+        # a timeout counts as the timeout (a lower bound), as the paper's "> 2 h"
+        times = [
+            min(r["t_asp"]["total"], timeout) if r["status"] != "timeout" else timeout
+            for r in records
+        ]
+        lengths = [r["length"] for r in solved]
+        reduced = [r["domain_size"]["reduced"] for r in records if r["domain_size"]["reduced"]]
+        rules = [r["ground_rules"] for r in solved if r.get("ground_rules")]
+        medians[variant] = statistics.median(times)
+        rows.append(
+            [
+                variant,
+                len(records),
+                f"{100 * len(solved) / len(records):.1f}%",
+                f"{100 * len(certified) / max(1, len(solved)):.1f}%",
+                sum(r["status"] == "timeout" for r in records),
+                f"{statistics.mean(times):.2f}",
+                f"{statistics.median(times):.2f}",
+                f"{_quantile(times, 0.9):.2f}",
+                (
+                    f"({statistics.mean(lengths):.2f}/{statistics.median(lengths):g}/{max(lengths)})"
+                    if lengths
+                    else "-"
+                ),
+                f"{statistics.mean(reduced):.1f}" if reduced else "-",
+                f"{statistics.mean(rules):.0f}" if rules else "-",
+            ]
+        )
+    table = markdown_table(
+        [
+            "variant",
+            "instances",
+            "R_sol",
+            "certified (of solved)",
+            "timeouts",
+            "T_ASP mean s",
+            "median s",
+            "p90 s",
+            "L (mean/median/max)",
+            "mean D*",
+            "mean ground rules",
+        ],
+        rows,
+    )
+    ratios = []
+    full = {r["instance"]: r for r in by_variant.get("full", [])}
+    for variant in ("-S", "-R", "-S-R"):
+        shared = [
+            (full[r["instance"]], r) for r in by_variant.get(variant, []) if r["instance"] in full
+        ]
+        if not shared:
+            continue
+        ratio = [
+            min(o["t_asp"]["total"], timeout) / max(1e-3, f["t_asp"]["total"]) for f, o in shared
+        ]
+        ratios.append(
+            [
+                f"{variant} / Full",
+                len(shared),
+                f"{statistics.median(ratio):.1f}",
+                f"{statistics.mean(ratio):.1f}",
+            ]
+        )
+    table += "\n\n" + markdown_table(
+        ["T_ASP ratio (same instances)", "instances", "median ratio", "mean ratio"], ratios
+    )
+    return table
+
+
+def plot(results: Sequence[dict[str, Any]], timeout: float, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    figure, axis = plt.subplots(figsize=(7, 4))
+    for variant in VARIANTS:
+        times = sorted(
+            min(r["t_asp"]["total"], timeout) if r["status"] == "solved" else float("inf")
+            for r in results
+            if r["variant"] == variant
+        )
+        if not times:
+            continue
+        solved = [t for t in times if t != float("inf")]
+        fraction = [(i + 1) / len(times) for i in range(len(solved))]
+        axis.step(solved, fraction, where="post", label=f"{variant} (n={len(times)})")
+    axis.set_xscale("log")
+    axis.set_xlabel("T_ASP per instance (s, log scale)")
+    axis.set_ylabel("fraction of instances solved")
+    axis.set_ylim(0, 1)
+    axis.axvline(timeout, color="grey", linestyle=":", label=f"timeout {timeout:g} s")
+    axis.legend(loc="lower right")
+    axis.grid(True, which="both", alpha=0.3)
+    figure.tight_layout()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    figure.savefig(path, dpi=120)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--instances", type=Path, required=True)
+    parser.add_argument("--limit", type=int, default=None)
+    parser.add_argument("--timeout", type=float, default=60.0)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--variants", default=",".join(VARIANTS))
+    parser.add_argument("--reduced-off-sample", type=int, default=None)
+    parser.add_argument("--out", type=Path, default=Path("planner_ablation.jsonl"))
+    parser.add_argument("--plot", type=Path, default=None)
+    parser.add_argument(
+        "--summarize-only", action="store_true", help="Only summarize an existing --out file."
+    )
+    args = parser.parse_args()
+    if args.summarize_only:
+        results = [json.loads(line) for line in args.out.read_text().splitlines() if line]
+    else:
+        pipeline.simulator_status()  # configure once; the forked workers inherit it
+        chosen = instances.read_jsonl(args.instances)[: args.limit]
+        variants = args.variants.split(",")
+        tasks = []
+        for index, instance in enumerate(chosen):
+            for variant in variants:
+                off = variant in ("-R", "-S-R")
+                if off and args.reduced_off_sample is not None and index >= args.reduced_off_sample:
+                    continue
+                tasks.append((instance, variant))
+        began = time.perf_counter()
+        results = run(tasks, args.timeout, args.jobs, args.out)
+        print(
+            f"{len(tasks)} runs in {time.perf_counter() - began:.0f} s ({args.jobs} processes)",
+            file=sys.stderr,
+        )
+    print(summarize(results, args.timeout))
+    if args.plot is not None:
+        plot(results, args.timeout, args.plot)
+
+
+if __name__ == "__main__":
+    main()
