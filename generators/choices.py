@@ -39,6 +39,11 @@ class Chooser(Protocol):
         """``True`` with the given probability (shrinks to ``False``)."""
         ...
 
+    def items(self, low: int, high: int, build: Callable[[Chooser], T]) -> list[T]:
+        """Between ``low`` and ``high`` items made by ``build`` (which makes its own choices
+        with the chooser it is given); shrinks by deleting items, as hypothesis' lists do."""
+        ...
+
 
 @dataclass
 class RandomChooser:
@@ -58,6 +63,9 @@ class RandomChooser:
 
     def flag(self, probability: float) -> bool:
         return self.rng.random() < probability
+
+    def items(self, low: int, high: int, build: Callable[[Chooser], T]) -> list[T]:
+        return [build(self) for _ in range(self.integer(low, high))]
 
 
 @dataclass
@@ -79,3 +87,12 @@ class DrawChooser:
             return True
         # 0 shrinks to False; the threshold keeps roughly the intended frequency.
         return self.draw(st.integers(0, 999)) >= 1000 - round(1000 * probability)
+
+    def items(self, low: int, high: int, build: Callable[[Chooser], T]) -> list[T]:
+        # Each item is a strategy of its own inside st.lists, so hypothesis sees item
+        # boundaries and can delete any one item while shrinking.
+        @st.composite
+        def item(draw: st.DrawFn) -> T:
+            return build(DrawChooser(draw))
+
+        return list(self.draw(st.lists(item(), min_size=low, max_size=high)))

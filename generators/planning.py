@@ -242,8 +242,7 @@ def build_problem(chooser: Chooser, max_objects: int = 3, max_horizon: int = 3) 
         relations.append(("holds", ROBOT, held))
     horizon = chooser.integer(1, max_horizon)
     skeleton = tuple(
-        (chooser.choice(ACTIONS), chooser.choice(objects))
-        for _ in range(chooser.integer(1, min(3, horizon)))
+        chooser.items(1, min(3, horizon), lambda c: (c.choice(ACTIONS), c.choice(objects)))
     )
     return PlanningProblem(objects, containers, tuple(relations), tuple(initial), skeleton, horizon)
 

@@ -223,7 +223,7 @@ SMALL = ProgramShape()
 POSITIVE_LOOPS = ProgramShape(
     bias="positive",
     negation_probability=0.25,
-    min_rules=2,
+    min_rules=1,
     max_rules=5,
     min_facts=1,
     max_positive=3,
@@ -234,7 +234,7 @@ POSITIVE_LOOPS = ProgramShape(
 NEGATIVE_CYCLES = ProgramShape(
     bias="negative",
     negation_probability=0.85,
-    min_rules=2,
+    min_rules=1,
     max_rules=5,
     min_facts=1,
     min_intensional=2,
@@ -382,16 +382,22 @@ def build_program(chooser: Chooser, shape: ProgramShape = SMALL) -> ProgramSpec:
     low = min(shape.min_intensional_arity, shape.max_arity)
     arities |= {name: chooser.integer(low, shape.max_arity) for name in intensional}
     context = _Context(chooser, shape, constants, extensional, intensional, arities)
-    facts = [_fact(context) for _ in range(chooser.integer(shape.min_facts, shape.max_facts))]
-    rules: list[Rule] = []
-    count = chooser.integer(shape.min_rules, shape.max_rules)
-    while len(rules) < count:
-        rule = _rule(context)
-        rules.append(rule)
-        if len(rules) < count and shape.bias != "uniform":
+    facts = chooser.items(
+        shape.min_facts, shape.max_facts, lambda c: _fact(replace(context, chooser=c))
+    )
+
+    def rule_group(c: Chooser) -> list[Rule]:
+        # A rule and, under a bias, sometimes its mirror (closing a cycle).
+        local = replace(context, chooser=c)
+        rule = _rule(local)
+        if shape.bias != "uniform":
             mirror = _mirror(rule, shape.bias, context.intensional)
-            if mirror is not None and chooser.flag(shape.bias_probability):
-                rules.append(mirror)
+            if mirror is not None and c.flag(shape.bias_probability):
+                return [rule, mirror]
+        return [rule]
+
+    grouped = chooser.items(shape.min_rules, shape.max_rules, rule_group)
+    rules = [rule for group in grouped for rule in group][: shape.max_rules]
     return ProgramSpec(tuple(dict.fromkeys((*facts, *rules))))
 
 

@@ -91,14 +91,16 @@ def build_formula(
 ) -> Formula:
     """A random CNF with clauses of ``width`` distinct variables (fewer if too few variables)."""
     variables = chooser.integer(1, max_variables)
-    clauses = []
-    for _ in range(chooser.integer(0, max_clauses)):
+
+    def clause(c: Chooser) -> tuple[int, ...]:
         pool = list(range(1, variables + 1))
         chosen = []
         for _ in range(min(width, variables)):
-            v = pool.pop(chooser.integer(0, len(pool) - 1))
-            chosen.append(v if not chooser.flag(0.5) else -v)
-        clauses.append(tuple(sorted(chosen, key=abs)))
+            v = pool.pop(c.integer(0, len(pool) - 1))
+            chosen.append(v if not c.flag(0.5) else -v)
+        return tuple(sorted(chosen, key=abs))
+
+    clauses = chooser.items(0, max_clauses, clause)
     return Formula(variables, tuple(clauses))
 
 

@@ -70,6 +70,14 @@ class Claim:
     """A claim about one fixed input (the example Π′): one sample is enough."""
     sizes: str = ""
     """How big the sampled inputs are (for the report)."""
+    family: str = ""
+    """Claims of one family draw the same samples (same sampler, same seeds), so that a
+    run evaluates them together on each sample and shares the grounding work."""
+
+    @property
+    def stream(self) -> str:
+        """The name the sample seeds are derived from."""
+        return self.family or self.name
 
     def run(self, seed: int, max_rules: int = DEFAULT_MAX_RULES) -> Counterexample | None:
         return self.check(self.sample(seed, max_rules))

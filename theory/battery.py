@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Iterable, Sequence
-from concurrent.futures import Executor, ProcessPoolExecutor
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from typing import Literal
 
@@ -26,7 +26,7 @@ CHUNK = 50
 
 @dataclass(frozen=True)
 class ChunkResult:
-    """What one task found: how many samples failed and the best counterexample."""
+    """What one task found for one claim: how many samples failed and the best counterexample."""
 
     claim: str
     start: int
@@ -35,27 +35,51 @@ class ChunkResult:
     best: tuple[int, int, Counterexample] | None  # (size, index, counterexample)
     errors: int = 0
     first_error: str | None = None
+    busy: float = 0.0
+    """Seconds spent on this claim's samples in the task."""
 
 
-def run_chunk(claim_name: str, seed: int, max_rules: int, start: int, stop: int) -> ChunkResult:
-    """Evaluate samples ``start..stop-1`` of a claim (the unit of parallel work)."""
-    claim = get_claim(claim_name)
-    failures = errors = 0
-    best: tuple[int, int, Counterexample] | None = None
-    first_error = None
+def run_chunk(
+    claim_names: tuple[str, ...], seed: int, max_rules: int, start: int, stop: int
+) -> tuple[ChunkResult, ...]:
+    """Evaluate samples ``start..stop-1`` of a group of claims of one family (the unit of
+    parallel work): each sample is drawn once and every claim of the group checks it."""
+    claims = [get_claim(name) for name in claim_names]
+    failures = dict.fromkeys(claim_names, 0)
+    errors = dict.fromkeys(claim_names, 0)
+    busy = dict.fromkeys(claim_names, 0.0)
+    best: dict[str, tuple[int, int, Counterexample] | None] = dict.fromkeys(claim_names)
+    first_error: dict[str, str | None] = dict.fromkeys(claim_names)
     for index in range(start, stop):
-        try:
-            found = claim.run(sample_seed(seed, claim.name, index), max_rules)
-        except Exception as error:  # a crash is a finding too: counted, reported
-            errors += 1
-            first_error = first_error or f"sample {index}: {type(error).__name__}: {error}"
-            continue
-        if found is not None:
-            failures += 1
-            key = (*rank(found, index), found)
-            if best is None or key[:2] < best[:2]:
-                best = key
-    return ChunkResult(claim.name, start, stop, failures, best, errors, first_error)
+        for claim in claims:
+            began = time.perf_counter()
+            try:
+                found = claim.run(sample_seed(seed, claim.stream, index), max_rules)
+            except Exception as error:  # a crash is a finding too: counted, reported
+                errors[claim.name] += 1
+                message = f"sample {index}: {type(error).__name__}: {error}"
+                first_error[claim.name] = first_error[claim.name] or message
+                found = None
+            busy[claim.name] += time.perf_counter() - began
+            if found is not None:
+                failures[claim.name] += 1
+                key = (*rank(found, index), found)
+                current = best[claim.name]
+                if current is None or key[:2] < current[:2]:
+                    best[claim.name] = key
+    return tuple(
+        ChunkResult(
+            name,
+            start,
+            stop,
+            failures[name],
+            best[name],
+            errors[name],
+            first_error[name],
+            busy[name],
+        )
+        for name in claim_names
+    )
 
 
 @dataclass(frozen=True)
@@ -137,7 +161,18 @@ def merge(claim: Claim, parts: Iterable[ChunkResult], samples: int, seconds: flo
 
 
 Progress = Callable[[str, int], None]
-"""``progress(claim_name, samples_done_now)``: called as chunks finish."""
+"""``progress(claim_name, samples_done_now)``: called as tasks finish."""
+
+
+def groups(claims: Sequence[Claim]) -> list[tuple[Claim, ...]]:
+    """The claims grouped by sample stream (family), in order of first appearance."""
+    by_stream: dict[str, list[Claim]] = {}
+    for claim in claims:
+        by_stream.setdefault(claim.stream, []).append(claim)
+    return [tuple(group) for group in by_stream.values()]
+
+
+Submit = Callable[[tuple[str, ...], int, int], Iterable[tuple[ChunkResult, ...]]]
 
 
 def run_battery(
@@ -149,76 +184,68 @@ def run_battery(
     executor: str | None = None,
     progress: Progress | None = None,
 ) -> list[ClaimResult]:
-    """Run the claims; ``executor`` is ``None`` (local) or ``dask://HOST:PORT``."""
+    """Run the claims; ``executor`` is ``None`` (local processes) or ``dask://HOST:PORT``.
+
+    Claims of one family run together on the same samples; a claim's seconds are the
+    group's wall-clock time, shared out in proportion to the time its checks took.
+    """
     claims = [get_claim(n) for n in (names or list(CLAIMS))]
     if executor is not None:
-        return _run_dask(claims, samples, seed, max_rules, executor, progress)
-    if workers <= 1:
-        results = []
-        for claim in claims:
-            start = time.perf_counter()
-            parts = []
-            for low, high in chunks(plan(claim, samples)):
-                parts.append(run_chunk(claim.name, seed, max_rules, low, high))
-                if progress:
-                    progress(claim.name, high - low)
-            results.append(merge(claim, parts, plan(claim, samples), time.perf_counter() - start))
-        return results
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        return _run_pool(pool, claims, samples, seed, max_rules, workers, progress)
+        from distributed import Client, as_completed
+
+        address = executor.removeprefix("dask://")
+        with Client(f"tcp://{address}", timeout=30) as client:
+
+            def submit_dask(group: tuple[str, ...], count: int, tasks_per: int):
+                futures = [
+                    client.submit(run_chunk, group, seed, max_rules, low, high, pure=False)
+                    for low, high in chunks(count, workers=tasks_per)
+                ]
+                return (future.result() for future in as_completed(futures))
+
+            results = _run_groups(claims, samples, submit_dask, 16, progress)
+    elif workers <= 1:
+
+        def submit_serial(group: tuple[str, ...], count: int, _tasks_per: int):
+            return (run_chunk(group, seed, max_rules, low, high) for low, high in chunks(count))
+
+        results = _run_groups(claims, samples, submit_serial, 1, progress)
+    else:
+        with ProcessPoolExecutor(max_workers=workers) as pool:
+
+            def submit_pool(group: tuple[str, ...], count: int, tasks_per: int):
+                futures = [
+                    pool.submit(run_chunk, group, seed, max_rules, low, high)
+                    for low, high in chunks(count, workers=tasks_per)
+                ]
+                return (future.result() for future in futures)
+
+            results = _run_groups(claims, samples, submit_pool, workers, progress)
+    order = {claim.name: k for k, claim in enumerate(claims)}
+    return sorted(results, key=lambda r: order[r.name])
 
 
-def _run_pool(
-    pool: Executor,
+def _run_groups(
     claims: list[Claim],
     samples: int,
-    seed: int,
-    max_rules: int,
-    workers: int,
+    submit: Submit,
+    parallelism: int,
     progress: Progress | None,
 ) -> list[ClaimResult]:
     results = []
-    for claim in claims:
-        # Claims run one after the other so that each one's seconds are its own.
+    for group in groups(claims):
+        names = tuple(claim.name for claim in group)
+        count = max(plan(claim, samples) for claim in group)
         start = time.perf_counter()
-        futures = [
-            pool.submit(run_chunk, claim.name, seed, max_rules, low, high)
-            for low, high in chunks(plan(claim, samples), workers=workers)
-        ]
-        parts = []
-        for future in futures:
-            part = future.result()
-            parts.append(part)
+        parts: dict[str, list[ChunkResult]] = {name: [] for name in names}
+        for task in submit(names, count, parallelism):
+            for part in task:
+                parts[part.claim].append(part)
             if progress:
-                progress(claim.name, part.stop - part.start)
-        results.append(merge(claim, parts, plan(claim, samples), time.perf_counter() - start))
-    return results
-
-
-def _run_dask(
-    claims: list[Claim],
-    samples: int,
-    seed: int,
-    max_rules: int,
-    executor: str,
-    progress: Progress | None,
-) -> list[ClaimResult]:
-    from distributed import Client, as_completed
-
-    address = executor.removeprefix("dask://")
-    results = []
-    with Client(f"tcp://{address}", timeout=30) as client:
-        for claim in claims:
-            start = time.perf_counter()
-            futures = [
-                client.submit(run_chunk, claim.name, seed, max_rules, low, high, pure=False)
-                for low, high in chunks(plan(claim, samples), workers=16)
-            ]
-            parts = []
-            for future in as_completed(futures):
-                part = future.result()
-                parts.append(part)
-                if progress:
-                    progress(claim.name, part.stop - part.start)
-            results.append(merge(claim, parts, plan(claim, samples), time.perf_counter() - start))
+                progress(names[0], (task[0].stop - task[0].start) * len(names))
+        wall = time.perf_counter() - start
+        total_busy = sum(p.busy for ps in parts.values() for p in ps) or 1.0
+        for claim in group:
+            share = sum(p.busy for p in parts[claim.name]) / total_busy
+            results.append(merge(claim, parts[claim.name], count, wall * share))
     return results

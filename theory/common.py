@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
+from functools import cached_property, lru_cache
 
 from clingo import Symbol
 from reduction_lab.generators.choices import RandomChooser
@@ -20,6 +20,8 @@ from reduction_lab.reductions.instance import ReductionInstance
 from reduction_lab.syntax import Program, parse_program
 
 SHAPE_NAMES: tuple[str, ...] = ("uniform", "positive", "negative")
+PROGRAM_DOMAIN_FAMILY = "program-with-domain"
+"""The family of the claims about a random (Π, D): they share their samples."""
 
 
 def shape_for(seed: int, max_rules: int) -> ProgramShape:
@@ -42,7 +44,9 @@ class Case:
 
     @staticmethod
     def of(sample: ProgramWithDomain) -> Case:
-        return Case(sample.spec.text(), sample.domain)
+        """The case of a sample; the last few are memoised, so that the claims of a family
+        evaluated one after the other on the same sample ground it once."""
+        return _case(sample.spec.text(), sample.domain)
 
     @cached_property
     def program(self) -> Program:
@@ -84,6 +88,11 @@ class Case:
             details={"domain": atoms_text(self.domain), **details},
             size=program_size(self.text) * 10 + len(self.domain),
         )
+
+
+@lru_cache(maxsize=4)
+def _case(text: str, domain: frozenset[Symbol]) -> Case:
+    return Case(text, domain)
 
 
 def domain_text(domain: frozenset[Symbol]) -> str:

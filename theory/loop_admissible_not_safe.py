@@ -16,7 +16,7 @@ from __future__ import annotations
 from reduction_lab.generators.domains import ProgramWithDomain
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample, atoms_text
-from reduction_lab.theory.common import Case, sample_program_with_domain
+from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case, sample_program_with_domain
 
 from reduction_lab.reductions import Property
 
@@ -51,4 +51,5 @@ CLAIM = Claim(
     check=check,
     kind="existential",
     sizes="random programs (three biases), ≤ K rules, ≤ 3 constants, random non-empty D",
+    family=PROGRAM_DOMAIN_FAMILY,
 )

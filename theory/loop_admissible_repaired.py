@@ -31,7 +31,7 @@ from __future__ import annotations
 from reduction_lab.generators.domains import ProgramWithDomain
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample
-from reduction_lab.theory.common import Case, sample_program_with_domain
+from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case, sample_program_with_domain
 
 from reduction_lab.reductions import Property
 
@@ -66,4 +66,5 @@ CLAIM = Claim(
     sample=sample_program_with_domain,
     check=check,
     sizes="random programs (three biases), ≤ K rules, ≤ 3 constants, random non-empty D",
+    family=PROGRAM_DOMAIN_FAMILY,
 )

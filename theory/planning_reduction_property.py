@@ -62,4 +62,5 @@ CLAIM = Claim(
     sample=sample,
     check=check,
     sizes="planning problems: 1-3 objects, horizon 1-3, skeleton of 1-3 actions",
+    family="planning",
 )

@@ -92,6 +92,7 @@ CLAIM = Claim(
     sample=sample,
     check=check,
     sizes="planning problems: 1-3 objects, horizon 1-3, skeleton of 1-3 actions",
+    family="planning",
 )
 
 
@@ -110,4 +111,5 @@ REPAIRED = Claim(
     sample=sample,
     check=check_repaired,
     sizes="planning problems: 1-3 objects, horizon 1-3, skeleton of 1-3 actions",
+    family="planning",
 )
