@@ -171,7 +171,26 @@ SAFE_WITNESS = ProgramWithDomain(
 def test_a_loop_admissible_reduction_that_is_not_safe() -> None:
     found = loop_admissible_not_safe.check(SAFE_WITNESS)
     assert found is not None
-    assert found.details["also admissible and guarded loop-admissible"] == "yes"
+    # Π|_{b} has no answer set at all: admissible and loop-admissible vacuously.
+    assert found.details["also admissible and meets the repaired condition 1*"] == "yes"
+
+
+# A witness where Π|_D has an answer set: {d(b), p} extends to {d(b), p, r}, but the
+# answer set {d(b), q, r} of Π contains no answer set of Π|_{a} (r needs X = b).
+STRONG_WITNESS = ProgramWithDomain(
+    spec("d(b).\np :- not q.\nq :- not p.\n:- q, not r.\nr :- d(X), X != a.\n"),
+    frozenset([A]),
+)
+
+
+def test_a_repaired_loop_admissible_reduction_with_answer_sets_that_is_not_safe() -> None:
+    case = Case.of(STRONG_WITNESS)
+    assert case.holds(Property.LOOP_ADMISSIBLE) and case.holds(Property.ADMISSIBLE)
+    assert loop_admissible_repaired.support_preserving(case)
+    assert not case.holds(Property.SAFE)
+    found = loop_admissible_not_safe.check(STRONG_WITNESS)
+    assert found is not None
+    assert found.details["answer set of Π containing no answer set of Π|_D"] == "{q, r, d(b)}"
 
 
 # --- Property 1: FALSE as encoded in the Listing -------------------------------------------

@@ -7,7 +7,8 @@
 An existential claim: a witness is a (Π, D) with D loop-admissible and not
 safe. Since the literal loop-admissibility does not even imply admissibility
 (:mod:`reduction_lab.theory.loop_admissible_implies_admissible`), a witness
-that is also admissible and *guarded* loop-admissible is ranked first: it shows
+that is also admissible and meets the repaired condition 1*
+(:mod:`reduction_lab.theory.loop_admissible_repaired`) is ranked first: it shows
 the remark for the repaired notion too.
 """
 
@@ -17,6 +18,7 @@ from reduction_lab.generators.domains import ProgramWithDomain
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample, atoms_text
 from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case, sample_program_with_domain
+from reduction_lab.theory.loop_admissible_repaired import support_preserving
 
 from reduction_lab.reductions import Property
 
@@ -28,11 +30,11 @@ def check(sample: ProgramWithDomain) -> Counterexample | None:
     case = Case.of(sample)
     if not case.holds(Property.LOOP_ADMISSIBLE) or case.holds(Property.SAFE):
         return None
-    strong = case.holds(Property.ADMISSIBLE) and case.holds(Property.LOOP_ADMISSIBLE_GUARDED)
+    strong = case.holds(Property.ADMISSIBLE) and support_preserving(case)
     witness = case.counterexample(
         witness="D is loop-admissible but not safe",
         **{
-            "also admissible and guarded loop-admissible": "yes" if strong else "no",
+            "also admissible and meets the repaired condition 1*": "yes" if strong else "no",
             "answer set of Π containing no answer set of Π|_D": atoms_text(
                 reference.uncovered(case.full, case.reduced) or ()
             ),
