@@ -228,3 +228,16 @@ def test_repaired_skeleton_property_holds(problem: PlanningProblem) -> None:
 @example(PlanningProblem(("o1", "o2"), ("o2",), (("in", "o1", "o2"),), (), (("find", "o1"),), 1))
 def test_planning_reduction_property(problem: PlanningProblem) -> None:
     assert planning_reduction_property.check(problem) is None
+
+
+def test_planning_reduction_property_needs_every_looked_at_object_in_r() -> None:
+    # The robot holds o2 (a fluent h(held,o2,0)) but no relation fact links it: D* leaves
+    # o2 out, Π*|_D* does not derive holding(0), and lets the robot grab o1 with a full hand.
+    held = (("found", "o1"), ("held", "o2"))
+    without = PlanningProblem(("o1", "o2"), (), (), held, (("grab", "o1"),), 1)
+    found = planning_reduction_property.check(without)
+    assert found is not None and "is in no answer set of Π*" in found.details["failed"]
+    with_edge = PlanningProblem(
+        ("o1", "o2"), (), (("holds", "r", "o2"),), held, without.skeleton, 1
+    )
+    assert planning_reduction_property.check(with_edge) is None
