@@ -286,3 +286,32 @@ def ground(
     steps = as_steps(plan)
     refined, origin, corrections = refine(steps, scene_classes(graph), backend)
     return SGRResult(resolve(refined, graph), refined, corrections, backend.name, origin)
+
+
+def ground_unrefined(
+    plan: InitialPlan | Sequence[RoughStep | ScriptLine | str] | str, graph: Mapping[str, Any]
+) -> SGRResult:
+    """The paper's ablation -SGR: the initial plan with no term replaced.
+
+    Only what needs no embedding is kept: steps whose action is VirtualHome's (spelling
+    aside) and whose objects are classes of the scene, with the action's arity; every
+    other step is dropped (it cannot be grounded without SGR). Resolution as in
+    :func:`resolve`; ``backend`` is ``none``.
+    """
+    steps = as_steps(plan)
+    classes = scene_classes(graph)
+    kept: list[RoughStep] = []
+    origin: list[int] = []
+    corrections: list[Correction] = []
+    for index, step in enumerate(steps):
+        action = valid_action(step.action)
+        if (
+            action is None
+            or any(o.name not in classes for o in step.objects)
+            or len(step.objects) != ACTION_ARITY[action]
+        ):
+            corrections.append(Correction(index, "drop", step.format(), ""))
+            continue
+        kept.append(RoughStep(action, step.objects))
+        origin.append(index)
+    return SGRResult(resolve(kept, graph), tuple(kept), tuple(corrections), "none", tuple(origin))

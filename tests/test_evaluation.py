@@ -1,0 +1,190 @@
+"""``reduction-lab eval`` on the built-in home: every variant, the rows, tables, plots,
+resuming, workers and a Dask LocalCluster."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import replace
+from pathlib import Path
+
+import pytest
+
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.planner import evaluation, home, llm
+from reduction_lab.planner.instances import write_jsonl
+
+ROW_FIELDS = {"instance", "variant", "status", "plan", "t_asp", "executable", "gcr", "length"}
+
+
+def _homes(count: int) -> list:
+    base = home.home_instance()
+    found, k = [], 0
+    while len(found) < count:
+        candidate = replace(base, id=f"builtin/home{k}@scene0")
+        if not llm.reserved_for_prompting(candidate.id):
+            found.append(candidate)
+        k += 1
+    return found
+
+
+@pytest.fixture
+def instances_file(tmp_path: Path) -> Path:
+    path = tmp_path / "homes.jsonl"
+    write_jsonl(_homes(2), path)
+    return path
+
+
+# No noise: every variant solves the home quickly, so the rows can be compared exactly.
+CONFIG = evaluation.EvalConfig(skeletons="synthetic:none", seed=1, timeout=20.0)
+
+
+def _comparable(rows: list[dict]) -> list[tuple]:
+    return sorted(
+        (r["instance"], r["variant"], r["status"], tuple(r["plan"]), r["gcr"]) for r in rows
+    )
+
+
+def test_every_variant_writes_rows_tables_and_plots(instances_file: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    report = evaluation.run(instances_file, out, CONFIG, evaluation.VARIANTS)
+    rows = evaluation.read_results(out / "results.jsonl")
+    assert report.new_rows == len(rows) == 2 * len(evaluation.VARIANTS)
+    for row in rows:
+        assert set(row) >= ROW_FIELDS
+        for line in row["plan"]:
+            assert line.startswith("[") and line.rstrip().endswith(")")
+    by = {(r["instance"].split("@")[0][-1], r["variant"]): r for r in rows}
+    full = next(r for r in rows if r["variant"] == "full")
+    assert full["status"] == "solved" and full["length"] == len(full["plan"]) > 0
+    asp_free = next(r for r in rows if r["variant"] == "-ASP")
+    assert asp_free["status"] == evaluation.NO_ASP and asp_free["t_asp"] is None
+    assert asp_free["plan"] == asp_free["skeleton"]
+    assert by  # rows are keyed by instance and variant
+    if full["executable"] is not None:  # the simulator is installed
+        assert full["executable"] is True and full["executed_fraction"] == 1.0
+        assert 0.0 <= full["gcr"] <= 1.0
+    tables = (out / "tables.md").read_text()
+    for heading in ("Table 1", "Table 2", "Table 3", "| -SGR-ASP | -ASP | -SGR | Full |"):
+        assert heading in tables
+    assert sorted(p.name for p in report.plots) == ["gcr.png", "r_exec.png", "t_asp.png"]
+    assert all(p.stat().st_size > 1000 for p in report.plots)
+
+
+def test_an_interrupted_run_resumes_where_it_stopped(instances_file: Path, tmp_path: Path) -> None:
+    out = tmp_path / "out"
+    variants = ("full", "-ASP", "-SGR-ASP")
+    evaluation.run(instances_file, out, CONFIG, variants)
+    results = out / "results.jsonl"
+    before = evaluation.read_results(results)
+    # An interrupt during the last write: half a line.
+    text = results.read_text()
+    results.write_text(text[: len(text) - 20])
+    again = evaluation.run(instances_file, out, CONFIG, variants)
+    assert (again.new_rows, again.resumed_rows) == (1, 5)
+    assert _comparable(evaluation.read_results(results)) == _comparable(before)
+    assert evaluation.run(instances_file, out, CONFIG, variants).new_rows == 0
+    with pytest.raises(ReductionLabError, match=r"other settings .*skeletons"):
+        evaluation.run(instances_file, out, replace(CONFIG, skeletons="synthetic:low"), variants)
+
+
+def test_workers_give_the_same_rows(instances_file: Path, tmp_path: Path) -> None:
+    variants = ("full", "-SGR", "-ASP")
+    evaluation.run(instances_file, tmp_path / "a", CONFIG, variants)
+    evaluation.run(instances_file, tmp_path / "b", CONFIG, variants, workers=2)
+    a = evaluation.read_results(tmp_path / "a" / "results.jsonl")
+    b = evaluation.read_results(tmp_path / "b" / "results.jsonl")
+    assert _comparable(a) == _comparable(b)
+
+
+def test_a_dask_local_cluster_gives_the_same_rows(instances_file: Path, tmp_path: Path) -> None:
+    distributed = pytest.importorskip("distributed")
+    variants = ("full", "-ASP")
+    evaluation.run(instances_file, tmp_path / "a", CONFIG, variants)
+    with distributed.LocalCluster(
+        n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        address = cluster.scheduler_address.removeprefix("tcp://")
+        report = evaluation.run(
+            instances_file, tmp_path / "d", CONFIG, variants, executor=f"dask://{address}"
+        )
+    assert report.new_rows == 4
+    a = evaluation.read_results(tmp_path / "a" / "results.jsonl")
+    d = evaluation.read_results(tmp_path / "d" / "results.jsonl")
+    assert _comparable(a) == _comparable(d)
+
+
+def test_summaries_follow_the_metrics() -> None:
+    rows = [
+        {
+            "variant": "full",
+            "status": "solved",
+            "t_asp": 1.0,
+            "length": 4,
+            "gcr": 1.0,
+            "executed_fraction": 1.0,
+            "executable": True,
+        },
+        {
+            "variant": "full",
+            "status": "timeout",
+            "t_asp": 5.0,
+            "length": 0,
+            "gcr": 0.0,
+            "executed_fraction": 0.0,
+            "executable": False,
+        },
+        {
+            "variant": "-ASP",
+            "status": "no_asp",
+            "t_asp": None,
+            "length": 3,
+            "gcr": 0.5,
+            "executed_fraction": 0.5,
+            "executable": False,
+        },
+    ]
+    summary = evaluation.summarize(rows, budget=10.0)
+    assert summary["full"].r_sol == 0.5
+    assert summary["full"].t_asp.mean == 5.5 and summary["full"].t_asp.timeouts == 1
+    assert summary["full"].lengths.max == 4 and summary["full"].lengths.n == 1
+    assert summary["full"].gcr.mean == 0.5 and summary["full"].r_exec_strict == 0.5
+    assert summary["-ASP"].t_asp.n == 0 and summary["-ASP"].lengths.n == 1
+    text = evaluation.tables_markdown(summary, "t")
+    assert ">5.50s" in text and "50.00 ± 50.00%" in text
+
+
+def test_cli_usage_errors_are_one_line(run_cli, tmp_path: Path, instances_file: Path) -> None:
+    for args, message in [
+        (["--variants", "full,-X"], "'-X' is not one of"),
+        (["--skeletons", "gpt"], "--skeletons 'gpt'"),
+        (["--skeletons", "synthetic:medium"], "noise level 'medium'"),
+        (["--executor", "tcp://x"], "dask://HOST:PORT"),
+    ]:
+        result = run_cli(
+            "eval", "--instances", str(instances_file), "--out", str(tmp_path / "o"), *args
+        )
+        assert result.exit_code == 2, (args, result)
+        assert message in result.stderr and len(result.stderr.strip().splitlines()) == 1
+    missing = run_cli(
+        "eval", "--instances", str(tmp_path / "none.jsonl"), "--out", str(tmp_path / "o")
+    )
+    assert missing.exit_code == 2 and "does not exist" in missing.stderr
+
+
+def test_cli_run(run_cli, tmp_path: Path, instances_file: Path) -> None:
+    out = tmp_path / "cli"
+    result = run_cli(
+        "eval",
+        "--instances",
+        str(instances_file),
+        "--out",
+        str(out),
+        "--variants",
+        "full,-ASP",
+        "--limit",
+        "1",
+    )
+    assert result.exit_code == 0, result.stderr
+    assert "evaluated 1 instances" in result.stdout
+    rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
+    assert {r["variant"] for r in rows} == {"full", "-ASP"}
