@@ -236,3 +236,17 @@ def test_accuracy_script_writes_a_report(tmp_path: Path, sample) -> None:
     instances.write_jsonl(sample[:3], path)
     text = sgr_accuracy.report_markdown(path, ["lexical"], ["low"], None)
     assert "| lexical | low |" in text
+
+
+def test_the_clmasp_demo_runs_end_to_end_without_data() -> None:
+    from reduction_lab.planner import clmasp_demo
+
+    lines: list[str] = []
+    clmasp_demo.run(lambda text: lines.append(str(text)))
+    text = "\n".join(lines)
+    assert "object 'refrigerator' -> 'fridge'" in text
+    assert "planner with D*: solved" in text
+    assert "certified against the full program: yes" in text
+    plan = text.split("final plan τ_f (VirtualHome script):\n", 1)[1].split("\n")
+    assert "  [PUTIN] <cup> (4) <fridge> (5)" in plan
+    assert "  [SWITCHON] <lamp> (7)" in plan
