@@ -179,3 +179,18 @@ def test_shortest_plan_first() -> None:
     ctl2.add("step", ["t"], "")
     ctl2.add("check", ["t"], "#external query(t).\n:- query(t).")
     assert incremental.solve(ctl2, t_max=2).status == "unsolvable"
+
+
+def test_a_script_of_movements_only_keeps_its_last_step() -> None:
+    instance = home.home_instance()
+    walking = Instance(
+        "test/walk",
+        0,
+        "Go to the kitchen",
+        "",
+        instance.init_graph,
+        instance.final_graph,
+        ("[WALK] <kitchen> (2)", "[FIND] <fridge> (5)"),
+    )
+    skeleton = ground_truth_skeleton(walking, goal_test=lambda line: False)
+    assert [a.term() for a in skeleton.actions()] == ["find(5)"]

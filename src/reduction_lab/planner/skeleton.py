@@ -549,7 +549,7 @@ def ground_truth_skeleton(
     [SwitchOn], [SwitchOff], [PlugIn], [PlugOut], [Grab], [StandUp], [Sit], [Lie]
     whose direct effect is not part of the task's goal condition (the states and
     relations the ground-truth final graph adds, see :mod:`reduction_lab.planner.goal`).
-    The planner has to put them back.
+    The planner has to put them back. When every step is preparatory, the last one stays.
     """
     from reduction_lab.planner import goal
     from reduction_lab.planner.scripts import parse_script
@@ -563,4 +563,8 @@ def ground_truth_skeleton(
         if line.action not in MOVEMENT_ACTIONS
         and (line.action not in ENABLING_ACTIONS or test(line))
     ]
+    if not kept and lines:
+        # Every step is preparatory (a task such as "go to the bathroom"): the task is
+        # the movement itself, so its last step stays.
+        kept = [lines[-1]]
     return skeleton_from_script(kept)
