@@ -152,3 +152,18 @@ def test_bad_input(run_cli, home_file: str, tmp_path: Path) -> None:
         ),
         f"{script}:1",
     )
+
+
+def test_a_bad_data_dir_is_an_error(run_cli, home_file: str, tmp_path: Path) -> None:
+    assert_clean_error(
+        run_cli(
+            "plan",
+            "--instance",
+            "builtin/home",
+            "--instances",
+            home_file,
+            "--data-dir",
+            str(tmp_path / "missing"),
+        ),
+        "--data-dir",
+    )

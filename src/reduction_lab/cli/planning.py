@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -111,6 +112,12 @@ def _text(result) -> str:  # type: ignore[no-untyped-def]
     show_default=True,
 )
 @click.option(
+    "--data-dir",
+    default=None,
+    help="VirtualHome data, for the simulator's resource files (default: "
+    "$REDUCTION_LAB_DATA_DIR, else ../shared/virtualhome).",
+)
+@click.option(
     "--demo",
     is_flag=True,
     help="Plan the paper's wash example and a built-in home (no data needed).",
@@ -126,10 +133,15 @@ def plan_command(
     timeout: float,
     no_certify: bool,
     output_format: str,
+    data_dir: str | None,
     demo: bool,
 ) -> None:
     """Plan a task with CLMASP: skeleton plan, D*, clingo multi-shot, certificates."""
-    from reduction_lab.planner import home, instances, pipeline
+    from reduction_lab.planner import data, home, instances, pipeline
+
+    if data_dir is not None:
+        data.resolve_data_dir(data_dir)  # a bad --data-dir is an error, not "not checked"
+        os.environ[data.ENV_VAR] = data_dir
 
     if demo:
         home.run(click.echo)
