@@ -474,15 +474,18 @@ def _results(
     import multiprocessing
 
     context = multiprocessing.get_context("spawn")
-    with concurrent.futures.ProcessPoolExecutor(workers, mp_context=context) as processes:
+    processes = concurrent.futures.ProcessPoolExecutor(workers, mp_context=context)
+    try:
         futures = [processes.submit(_job, i, v, config, pool) for i, v in jobs]
-        try:
-            for future in concurrent.futures.as_completed(futures):
-                yield future.result()
-        except BaseException:
-            for future in futures:
-                future.cancel()
-            raise
+        for future in concurrent.futures.as_completed(futures):
+            yield future.result()
+    except BaseException:
+        # Ctrl-C: stop at once; rows written so far stay, a rerun resumes after them.
+        processes.shutdown(wait=False, cancel_futures=True)
+        for process in list(getattr(processes, "_processes", {}).values()):
+            process.terminate()
+        raise
+    processes.shutdown()
 
 
 @dataclass(frozen=True)
