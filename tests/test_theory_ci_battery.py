@@ -1,0 +1,35 @@
+"""CI's run of the whole battery: every claim on a few hundred samples (the planning
+claims, whose programs are grounded in full, on fewer), with the verdicts documented in
+docs/theory-findings.md. A change of verdict here is a finding, not a flaky test: the
+seed is fixed, so the samples are too."""
+
+from __future__ import annotations
+
+from reduction_lab.theory.battery import run_battery
+from reduction_lab.theory.claims import CLAIMS
+
+PLANNING = ["skeleton-property", "skeleton-property-repaired", "planning-reduction-property"]
+EXPECTED = {
+    "lin-zhao": "holds",
+    "example-pi-prime": "holds",
+    "conp-reduction": "holds",
+    "definitions": "holds",
+    "loop-admissible-implies-admissible": "counterexample",
+    "loop-admissible-repaired": "holds",
+    "loop-admissible-not-safe": "witnessed",
+    "skeleton-property": "counterexample",
+    "skeleton-property-repaired": "holds",
+    "planning-reduction-property": "holds",
+}
+
+
+def test_every_claim_on_a_few_hundred_samples() -> None:
+    others = [name for name in CLAIMS if name not in PLANNING]
+    results = run_battery(others, samples=300, seed=0, workers=2)
+    results += run_battery(PLANNING, samples=24, seed=0, workers=2)
+    verdicts = {r.name: r.verdict for r in results}
+    assert verdicts == EXPECTED
+    assert all(r.errors == 0 for r in results), [r.first_error for r in results]
+    for r in results:
+        if r.verdict in ("counterexample", "witnessed"):
+            assert r.counterexample is not None and r.counterexample.program
