@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import sys
+from collections.abc import Iterator
 from pathlib import Path
 
 import click
@@ -46,22 +47,26 @@ def instances_command(data_dir: str | None, scenes: tuple[int, ...], limit: int 
     programs = instances.select_programs(data.load_programs(located), limit, seed)
     if not out.parent.exists():
         raise ReductionLabError(f"--out: directory {out.parent} does not exist")
-    outcomes = []
-    kept = []
-    with _progress(len(programs) * len(chosen), "preparing") as bar:
-        for outcome in instances.generate(located, chosen, limit, seed, processes=jobs):
-            outcomes.append(outcome)
-            if outcome.instance is not None:
-                kept.append(outcome.instance)
-            bar.update(1)
-    instances.write_jsonl(kept, out)
+    outcomes: list[instances.Outcome] = []
+
+    def executable() -> Iterator[instances.Instance]:
+        # Stream: an instance is ~0.7 MB of graphs; keep only the outcomes' reasons.
+        with _progress(len(programs) * len(chosen), "preparing") as bar:
+            for outcome in instances.generate(located, chosen, limit, seed, processes=jobs):
+                outcomes.append(instances.Outcome(outcome.program_id, outcome.scene, None,
+                                                  outcome.reason))
+                bar.update(1)
+                if outcome.instance is not None:
+                    yield outcome.instance
+
+    written = instances.write_jsonl(executable(), out)
     summary = instances.summarize(outcomes)
     for scene, entry in sorted(summary.items()):
         click.echo(f"scene {scene}: {entry['executable']} of {entry['programs']} programs "
                    "executable", err=True)
         for reason, count in entry["reasons"].most_common():
             click.echo(f"    {count:5d}  {reason}", err=True)
-    click.echo(f"wrote {len(kept)} instances to {out}", err=True)
+    click.echo(f"wrote {written} instances to {out}", err=True)
 
 
 @vh.command("agree")

@@ -23,7 +23,7 @@ from reduction_lab.planner.instances import Instance
 from reduction_lab.planner.scripts import ScriptLine, format_script, parse_script, to_node_ids
 
 # Relations compared exactly, and the character's states SITTING/LYING with the rest.
-EXACT_RELATIONS = ("INSIDE", "ON", "HOLDS_RH", "HOLDS_LH", "FACING")
+EXACT_RELATIONS = ("INSIDE", "ON", "HOLDS_RH", "HOLDS_LH")
 
 
 @dataclass(frozen=True)
@@ -143,8 +143,8 @@ def instance_lines(instance: Instance) -> tuple[ScriptLine, ...]:
 def compare(replay: world_model.Replay, expected: world_model.WorldState) -> str | None:
     """``None`` when the model's final state equals the simulator's, else what differs.
 
-    States and INSIDE, ON, HOLDS and FACING are compared exactly; CLOSE too, except
-    for the pairs ``replay.uncertain_close``.
+    States and INSIDE, ON and HOLDS are compared exactly; CLOSE and FACING too, except
+    for the pairs ``replay.uncertain_close`` and ``replay.uncertain_facing``.
     """
     model = replay.final
     if model.states != expected.states:
@@ -157,14 +157,13 @@ def compare(replay: world_model.Replay, expected: world_model.WorldState) -> str
             return (f"{kind} differs: model-only {sorted(ours - theirs)[:3]}, "
                     f"simulator-only {sorted(theirs - ours)[:3]}")
 
-    def tracked(relation: tuple[int, str, int]) -> bool:
-        return (relation[0], relation[2]) not in replay.uncertain_close
-
-    ours = {r for r in model.restricted(["CLOSE"]) if tracked(r)}
-    theirs = {r for r in expected.restricted(["CLOSE"]) if tracked(r)}
-    if ours != theirs:
-        return (f"CLOSE differs: model-only {sorted(ours - theirs)[:3]}, "
-                f"simulator-only {sorted(theirs - ours)[:3]}")
+    for kind, uncertain in (("CLOSE", replay.uncertain_close),
+                            ("FACING", replay.uncertain_facing)):
+        ours = {r for r in model.restricted([kind]) if (r[0], r[2]) not in uncertain}
+        theirs = {r for r in expected.restricted([kind]) if (r[0], r[2]) not in uncertain}
+        if ours != theirs:
+            return (f"{kind} differs: model-only {sorted(ours - theirs)[:3]}, "
+                    f"simulator-only {sorted(theirs - ours)[:3]}")
     return None
 
 

@@ -229,7 +229,7 @@ def summarize(outcomes: Iterable[Outcome]) -> dict[int, dict[str, Any]]:
         entry = summary.setdefault(outcome.scene, {"programs": 0, "executable": 0,
                                                    "reasons": Counter()})
         entry["programs"] += 1
-        if outcome.instance is not None:
+        if outcome.reason == "executable":
             entry["executable"] += 1
         else:
             entry["reasons"][outcome.reason] += 1

@@ -199,7 +199,8 @@ def execute(lines: list[str], graph: dict[str, Any], with_graph: bool = True) ->
         script = scripts.read_script_from_list_string(list(lines))
     except scripts.ScriptParseException as error:
         raise ReductionLabError(f"VirtualHome cannot parse the script: {error}") from error
-    environment_graph = modules["environment"].EnvironmentGraph(copy.deepcopy(graph))
+    # EnvironmentGraph only reads the dictionary (it builds its own node objects).
+    environment_graph = modules["environment"].EnvironmentGraph(graph)
     executor = modules["execution"].ScriptExecutor(environment_graph, name_equivalence())
     try:
         executable, state, states = executor.execute(script, w_graph_list=with_graph)

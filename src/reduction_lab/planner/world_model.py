@@ -76,12 +76,14 @@ class Replay:
     ``uncertain_close`` are the pairs of nodes that may or may not be CLOSE at the end
     (both directions): VirtualHome's [Grab] makes the character close to the first of
     several equally ranked origins of the object in Python set order, which the model
-    does not know, and what follows from that is uncertain too.
+    does not know, and what follows from that is uncertain too. ``uncertain_facing``
+    likewise for FACING (edges of carried objects that a walk would have dropped).
     """
 
     violations: tuple[Violation, ...]
     final: WorldState
     uncertain_close: frozenset[tuple[int, int]] = frozenset()
+    uncertain_facing: frozenset[tuple[int, int]] = frozenset()
 
     @property
     def consistent(self) -> bool:
@@ -212,6 +214,7 @@ def replay(graph: Mapping[str, Any] | GraphFacts, lines: tuple[ScriptLine, ...],
     settable: set[tuple[int, str]] = set()
     maybe_close: set[int] = set()
     maybe_pairs: set[tuple[int, int]] = set()
+    maybe_facing: set[tuple[int, int]] = set()
     robots = {int(line.split("(")[1].split(")")[0]) for line in facts.text.splitlines()
               if line.startswith("robot(")}
     with ctl.solve(yield_=True) as handle:
@@ -226,6 +229,8 @@ def replay(graph: Mapping[str, Any] | GraphFacts, lines: tuple[ScriptLine, ...],
                     maybe_close.add(fluent.arguments[0].number)
                 elif fluent.name == "maybe_oclose":
                     maybe_pairs.add((fluent.arguments[0].number, fluent.arguments[1].number))
+                elif fluent.name == "maybe_facing":
+                    maybe_facing.add((fluent.arguments[0].number, fluent.arguments[1].number))
                 _read_fluent(arguments[0], states, relations)
             elif name == "violated":
                 action, step, reason = arguments
@@ -241,13 +246,13 @@ def replay(graph: Mapping[str, Any] | GraphFacts, lines: tuple[ScriptLine, ...],
     final = WorldState(frozenset(states | static_states), frozenset(relations | static_relations))
     maybe_pairs |= {(r, x) for r in robots for x in maybe_close}
     maybe_pairs |= {(b, a) for a, b in maybe_pairs}
-    return Replay(tuple(violations), final, frozenset(maybe_pairs))
+    return Replay(tuple(violations), final, frozenset(maybe_pairs), frozenset(maybe_facing))
 
 
 def _read_fluent(fluent: clingo.Symbol, states: set[tuple[int, str]],
                  relations: set[tuple[int, str, int]]) -> None:
     arguments = fluent.arguments
-    if fluent.name in ("maybe_close", "maybe_oclose"):
+    if fluent.name in ("maybe_close", "maybe_oclose", "maybe_facing"):
         return
     if fluent.name == "state":
         states.add((arguments[0].number, arguments[1].name.upper()))

@@ -252,6 +252,15 @@ add(maybe_close(B),t) :- ufinds(N,t), not room(N), in_at(N,B,t-1), not room(B).
 add(maybe_close(B),t) :- ufinds(N,t), not room(N), prop(B,body_part), object(B).
 add(maybe_close(X),t) :- ufinds(N,t), prop(N,can_open), in_at(X,N,t-1).
 add(maybe_close(S),t) :- ufinds(N,t), on_at(N,S,t-1).
+% What the character carries stays close either way; a walk would drop the FACING
+% edges of carried objects, a find would not.
+near(H,t) :- ufinds(_,t), robot(C), holding(C,H,t-1).
+del(facing(H,X),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(facing(H,X),t-1).
+del(facing(X,H),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(facing(X,H),t-1).
+add(maybe_facing(H,X),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(facing(H,X),t-1).
+add(maybe_facing(X,H),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(facing(X,H),t-1).
+del(maybe_facing(H,X),t) :- walk_held(H,t), h(maybe_facing(H,X),t-1).
+del(maybe_facing(X,H),t) :- walk_held(H,t), h(maybe_facing(X,H),t-1).
 
 % [PutBack] / [PutIn] / [PutObjBack]: out of the hand, onto/into the destination,
 % both close to it; the grab record is cleared.
