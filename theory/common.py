@@ -50,7 +50,8 @@ class Case:
 
     @cached_property
     def program(self) -> Program:
-        return parse_program(self.text, "<sample>")
+        # The default name: clingo's own "<string>" needs no renaming of locations (faster).
+        return parse_program(self.text)
 
     @cached_property
     def instance(self) -> ReductionInstance:
@@ -60,6 +61,22 @@ class Case:
         full = ground(self.program, None, "exact")
         reduced = ground(self.program, self.domain, "exact")
         return ReductionInstance(self.program, self.domain, universe, "exact", full, reduced)
+
+    def whole(self) -> Case:
+        """The case D = HU(Π), sharing this case's ground program Π|_HU(Π)."""
+        case = Case(self.text, self.instance.universe)
+        instance = self.instance
+        whole = ReductionInstance(
+            instance.program,
+            instance.universe,
+            instance.universe,
+            "exact",
+            instance.full,
+            instance.full,
+        )
+        case.__dict__["program"] = self.program
+        case.__dict__["instance"] = whole
+        return case
 
     @property
     def full(self) -> GroundProgram:

@@ -35,7 +35,7 @@ def check(sample: ProgramWithDomain) -> Counterexample | None:
     if not case.reduced.is_subprogram_of(case.full):
         extra = sorted(set(case.reduced.rules) - set(case.full.rules))[0]
         return case.counterexample(failed=f"Π|_D has the rule {extra}, which Π|_HU(Π) lacks")
-    whole = Case(case.text, case.instance.universe) if case.instance.universe else None
+    whole = case.whole() if case.instance.universe else None
     if whole is not None:
         if not whole.holds(Property.SAFE):
             return whole.counterexample(failed="the checker: HU(Π) is not a safe reduction")

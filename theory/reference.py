@@ -22,6 +22,7 @@ ground programs with clingo.
 from __future__ import annotations
 
 from collections.abc import Iterable
+from functools import lru_cache
 
 from clingo import Symbol
 
@@ -39,7 +40,9 @@ class TooManyLoops(Exception):
     """Condition 2 would enumerate more than :data:`LOOP_LIMIT` loops."""
 
 
+@lru_cache(maxsize=8)
 def all_answer_sets(program: GroundProgram) -> list[frozenset[Symbol]]:
+    """Every answer set, from clingo (memoised: the claims of a family ask repeatedly)."""
     return sorted(answer_sets(program, oracle="clingo"), key=sorted)
 
 
