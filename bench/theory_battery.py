@@ -39,7 +39,7 @@ def main() -> None:
             print(f"| {name} | 1 | {1 / one.seconds:.1f} | {1 / two.seconds:.1f} | (one sample) |")
             continue
         rate1, rate2 = one.samples / one.seconds, two.samples / two.seconds
-        print(f"| {name} | {one.samples} | {rate1:.1f} | {rate2:.1f} | {rate2 / rate1:.2f}× |")
+        print(f"| {name} | {one.samples} | {rate1:.2f} | {rate2:.2f} | {rate2 / rate1:.2f}× |")
 
 
 if __name__ == "__main__":
