@@ -15,6 +15,7 @@ import pytest
 
 from reduction_lab.cli import main
 from reduction_lab.planner import agreement, data, instances, simulator
+from reduction_lab.planner.scripts import parse_script
 
 SAMPLE_PROGRAMS = 80
 SAMPLE_SEED = 5
@@ -34,8 +35,7 @@ def located() -> data.DataDir:
 
 @pytest.fixture(scope="module")
 def sample(located: data.DataDir) -> list[instances.Instance]:
-    outcomes = instances.generate(located, data.SCENES, SAMPLE_PROGRAMS, SAMPLE_SEED,
-                                  processes=2)
+    outcomes = instances.generate(located, data.SCENES, SAMPLE_PROGRAMS, SAMPLE_SEED, processes=2)
     return [o.instance for o in outcomes if o.instance is not None]
 
 
@@ -63,16 +63,26 @@ def test_no_perturbed_script_is_a_false_accept(report: agreement.Report) -> None
 def test_instances_are_deterministic_for_a_seed(located: data.DataDir) -> None:
     def once() -> list[str]:
         outcomes = instances.generate(located, [3], 4, 11)
-        return [json.dumps(o.instance.to_json(), sort_keys=True) if o.instance else o.reason
-                for o in outcomes]
+        return [
+            json.dumps(o.instance.to_json(), sort_keys=True) if o.instance else o.reason
+            for o in outcomes
+        ]
 
     assert once() == once()
 
 
 def test_instance_records_have_the_documented_fields(sample: list[instances.Instance]) -> None:
     record = sample[0].to_json()
-    for key in ("id", "scene", "title", "description", "init_graph", "final_graph",
-                "script", "counts"):
+    for key in (
+        "id",
+        "scene",
+        "title",
+        "description",
+        "init_graph",
+        "final_graph",
+        "script",
+        "counts",
+    ):
         assert key in record
     assert set(record["init_graph"]) >= {"nodes", "edges"}
     assert record["script"][0].startswith("[")
@@ -87,32 +97,40 @@ def _run(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str,
 
 
 @pytest.fixture(scope="module")
-def small_file(sample: list[instances.Instance], tmp_path_factory: pytest.TempPathFactory
-               ) -> Path:
+def small_file(sample: list[instances.Instance], tmp_path_factory: pytest.TempPathFactory) -> Path:
     path = tmp_path_factory.mktemp("vh") / "small.jsonl.gz"
     instances.write_jsonl(sample[:4], path)
     return path
 
 
-def test_cli_agree_prints_the_json_report(small_file: Path,
-                                          capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, _ = _run(["vh", "agree", "--instances", str(small_file), "--perturb", "1"],
-                        capsys)
+def test_cli_agree_prints_the_json_report(
+    small_file: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, out, _ = _run(["vh", "agree", "--instances", str(small_file), "--perturb", "1"], capsys)
     assert code == 0
     result = json.loads(out)
     assert result["replay"]["instances"] == 4
-    assert set(result["perturbation"]) == {"both_accept", "both_reject", "model_only",
-                                           "simulator_only"}
+    assert set(result["perturbation"]) == {
+        "both_accept",
+        "both_reject",
+        "model_only",
+        "simulator_only",
+    }
 
 
 def test_cli_execute_reports_the_first_failing_line(
-        small_file: Path, sample: list[instances.Instance], tmp_path: Path,
-        capsys: pytest.CaptureFixture[str]) -> None:
+    small_file: Path,
+    sample: list[instances.Instance],
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
     instance = sample[0]
     good = tmp_path / "good.txt"
     good.write_text("\n".join(instance.script) + "\n")
-    code, out, _ = _run(["vh", "execute", str(good), "--instance", instance.id,
-                         "--instances", str(small_file)], capsys)
+    code, out, _ = _run(
+        ["vh", "execute", str(good), "--instance", instance.id, "--instances", str(small_file)],
+        capsys,
+    )
     assert code == 0 and out.startswith("executable")
 
     # Grabbing something far away, first thing: the simulator refuses line 1.
@@ -120,36 +138,73 @@ def test_cli_execute_reports_the_first_failing_line(
     name = next(n["class_name"] for n in instance.init_graph["nodes"] if n["id"] == target)
     bad = tmp_path / "bad.txt"
     bad.write_text(f"[Grab] <{name}> ({target})\n")
-    code, out, _ = _run(["vh", "execute", str(bad), "--instance", instance.id,
-                         "--instances", str(small_file)], capsys)
+    code, out, _ = _run(
+        ["vh", "execute", str(bad), "--instance", instance.id, "--instances", str(small_file)],
+        capsys,
+    )
     assert code == 1 and out.startswith("line 1: [GRAB]")
 
 
 @pytest.mark.parametrize(
     ("script", "message"),
-    [("[Fly] <kitchen> (1)\n", "bad.txt:1:2: unknown action [Fly]"),
-     ("[Walk] <kitchen> (99999)\n", "bad.txt:1:1:"),
-     ("[Walk] <kitchen>\n", "bad.txt:1:8: malformed object '<kitchen>'"),
-     ("[StandUp] <kitchen> (1)\n", "bad.txt:1:1: [STANDUP] takes 0 object(s), got 1")],
+    [
+        ("[Fly] <kitchen> (1)\n", "bad.txt:1:2: unknown action [Fly]"),
+        ("[Walk] <kitchen> (99999)\n", "bad.txt:1:1:"),
+        ("[Walk] <kitchen>\n", "bad.txt:1:8: malformed object '<kitchen>'"),
+        ("[StandUp] <kitchen> (1)\n", "bad.txt:1:1: [STANDUP] takes 0 object(s), got 1"),
+    ],
 )
 def test_cli_execute_bad_scripts_are_one_line_errors(
-        small_file: Path, sample: list[instances.Instance], tmp_path: Path,
-        capsys: pytest.CaptureFixture[str], script: str, message: str) -> None:
+    small_file: Path,
+    sample: list[instances.Instance],
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+    script: str,
+    message: str,
+) -> None:
     path = tmp_path / "bad.txt"
     path.write_text(script)
-    code, _, err = _run(["vh", "execute", str(path), "--instance", sample[0].id,
-                         "--instances", str(small_file)], capsys)
+    code, _, err = _run(
+        ["vh", "execute", str(path), "--instance", sample[0].id, "--instances", str(small_file)],
+        capsys,
+    )
     assert code == 2
     assert err.count("\n") == 1 and message in err.replace(str(tmp_path) + "/", "")
 
 
 def test_cli_errors_for_missing_data_and_unknown_instance(
-        small_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
-    code, _, err = _run(["vh", "instances", "--data-dir", str(tmp_path / "nowhere"),
-                         "--out", str(tmp_path / "x.jsonl")], capsys)
+    small_file: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    code, _, err = _run(
+        [
+            "vh",
+            "instances",
+            "--data-dir",
+            str(tmp_path / "nowhere"),
+            "--out",
+            str(tmp_path / "x.jsonl"),
+        ],
+        capsys,
+    )
     assert code == 2 and "--data-dir" in err and err.count("\n") == 1
     script = tmp_path / "s.txt"
     script.write_text("[StandUp]\n")
-    code, _, err = _run(["vh", "execute", str(script), "--instance", "nope",
-                         "--instances", str(small_file)], capsys)
+    code, _, err = _run(
+        ["vh", "execute", str(script), "--instance", "nope", "--instances", str(small_file)], capsys
+    )
     assert code == 2 and "--instance: no instance 'nope'" in err
+
+
+def test_cli_execute_reads_the_class_instance_form(
+        small_file: Path, sample: list[instances.Instance], located: data.DataDir,
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    programs = {p.id: p for p in data.load_programs(located)}
+    instance = sample[0]
+    program = programs[instance.id.split("@")[0]]
+    path = tmp_path / "program.txt"
+    path.write_text(f"{program.title}\n{program.description}\n\n\n" + "\n".join(program.script))
+    code, out, _ = _run(["vh", "execute", str(path), "--instance", instance.id,
+                         "--instances", str(small_file)], capsys)
+    assert code == 0, out
+    ran = [line.node_ids() for line in parse_script("\n".join(out.splitlines()[1:]))]
+    assert ran == [line.node_ids() for line in agreement.instance_lines(instance)]

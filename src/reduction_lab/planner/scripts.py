@@ -9,7 +9,7 @@ the crowd-sourced programs); ``(1.27)`` names both, as VirtualHome's own dumps d
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
@@ -131,12 +131,14 @@ def to_node_ids(
     classes: Mapping[int, str],
     id_mapping: Mapping[tuple[str, int], int],
     filename: str = "<script>",
+    aliases: Callable[[str], Iterable[str]] = lambda name: (),
 ) -> tuple[ScriptLine, ...]:
     """Resolve every object to a node id of the graph whose classes are ``classes``.
 
     ``<cup> (1.27)`` is node 27. ``<cup> (27)`` is node 27 when node 27 exists and is a
-    cup; otherwise it is instance 1 of class cup, looked up in ``id_mapping`` (the
-    instance's mapping from the program's objects to nodes).
+    cup; otherwise it is instance 27 of class cup (or of one of ``aliases("cup")``, the
+    names VirtualHome's preparation may have renamed it to), looked up in
+    ``id_mapping``, the instance's mapping from the program's objects to nodes.
     """
     resolved = []
     for number, line in enumerate(lines, start=1):
@@ -144,10 +146,13 @@ def to_node_ids(
         for obj in line.objects:
             node = obj.node
             if node is None:
+                names = [obj.name, *aliases(obj.name)]
+                mapped = [id_mapping[(n, obj.number)] for n in names
+                          if (n, obj.number) in id_mapping]
                 if classes.get(obj.number) == obj.name:
                     node = obj.number
-                elif (obj.name, obj.number) in id_mapping:
-                    node = id_mapping[(obj.name, obj.number)]
+                elif mapped:
+                    node = mapped[0]
                 elif obj.number in classes:
                     node = obj.number
                 else:

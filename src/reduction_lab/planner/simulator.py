@@ -139,6 +139,31 @@ def name_equivalence() -> dict[str, list[str]]:
     return _modules["utils"].load_name_equivalence()
 
 
+# VirtualHome's preparation maps a room the scene lacks to this one
+# (utils.graph_dict_helper.equivalent_rooms).
+_EQUIVALENT_ROOMS = {"kitchen": "dining_room", "dining_room": "kitchen",
+                     "entrance_hall": "living_room", "home_office": "living_room",
+                     "living_room": "home_office", "kids_bedroom": "bedroom"}
+
+
+def script_aliases(name: str) -> list[str]:
+    """The names VirtualHome's preparation may have renamed a script class to.
+
+    It renames objects to their script names (``build_unity2object_script`` over the
+    class-name equivalence table) and rooms the scene lacks to an equivalent room.
+    """
+    unity2script = _modules["utils"].build_unity2object_script(name_equivalence())
+    names = []
+    renamed = unity2script.get(name.replace("_", ""), unity2script.get(name))
+    if renamed is not None:
+        names.append(str(renamed).lower().replace(" ", "_"))
+    room = name
+    while room in _EQUIVALENT_ROOMS and _EQUIVALENT_ROOMS[room] not in names:
+        room = _EQUIVALENT_ROOMS[room]
+        names.append(room)
+    return [n for n in names if n != name]
+
+
 def prepare(
     program_lines: list[str], precond: list[dict[str, Any]], scene: dict[str, Any], seed: int
 ) -> Preparation:
