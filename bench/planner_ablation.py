@@ -1,7 +1,8 @@
 """CLMASP planner ablation: Full, -S, -R and -S-R on the same instances, in one run.
 
-    python bench/planner_ablation.py --instances FILE.jsonl [--limit N] [--timeout 60]
-        [--jobs 2] [--reduced-off-sample K] [--out results.jsonl] [--plot FIG.png]
+    python bench/planner_ablation.py --instances FILE.jsonl [--per-scene K] [--limit N]
+        [--timeout 60] [--jobs 2] [--reduced-off-sample K] [--out results.jsonl]
+        [--plot FIG.png]
 
 The CLMASP paper's Table "Ablation study on the skeleton plan and loop-admissible
 reduction": T_ASP (grounding + solving), solvability R_sol, plan length L (mean /
@@ -19,6 +20,7 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing
+import random
 import statistics
 import sys
 import time
@@ -232,6 +234,12 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--instances", type=Path, required=True)
     parser.add_argument("--limit", type=int, default=None)
+    parser.add_argument(
+        "--per-scene",
+        type=int,
+        default=None,
+        help="The first K instances of each scene (file order), shuffled with random.Random(0).",
+    )
     parser.add_argument("--timeout", type=float, default=60.0)
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--variants", default=",".join(VARIANTS))
@@ -246,7 +254,14 @@ def main() -> None:
         results = [json.loads(line) for line in args.out.read_text().splitlines() if line]
     else:
         pipeline.simulator_status()  # configure once; the forked workers inherit it
-        chosen = instances.read_jsonl(args.instances)[: args.limit]
+        chosen = instances.read_jsonl(args.instances)
+        if args.per_scene is not None:
+            by_scene: dict[int, list[Instance]] = {}
+            for instance in chosen:
+                by_scene.setdefault(instance.scene, []).append(instance)
+            chosen = [i for scene in sorted(by_scene) for i in by_scene[scene][: args.per_scene]]
+            random.Random(0).shuffle(chosen)
+        chosen = chosen[: args.limit]
         variants = args.variants.split(",")
         tasks = []
         for index, instance in enumerate(chosen):
