@@ -16,11 +16,18 @@ from reduction_lab.planner import data, simulator, world_model
 from reduction_lab.planner.scripts import parse_script
 
 
-def _node(node_id: int, class_name: str, category: str, properties: list[str],
-          states: list[str]) -> dict[str, Any]:
-    return {"id": node_id, "class_name": class_name, "category": category,
-            "properties": properties, "states": states, "prefab_name": None,
-            "bounding_box": None}
+def _node(
+    node_id: int, class_name: str, category: str, properties: list[str], states: list[str]
+) -> dict[str, Any]:
+    return {
+        "id": node_id,
+        "class_name": class_name,
+        "category": category,
+        "properties": properties,
+        "states": states,
+        "prefab_name": None,
+        "bounding_box": None,
+    }
 
 
 def _edges(*triples: tuple[int, str, int]) -> list[dict[str, Any]]:
@@ -33,16 +40,29 @@ GRAPH: dict[str, Any] = {
         _node(2, "kitchen", "Rooms", [], []),
         _node(3, "kitchentable", "Furniture", ["SURFACES"], []),
         _node(4, "cup", "Props", ["GRABBABLE", "RECIPIENT"], ["CLEAN"]),
-        _node(5, "fridge", "Appliances", ["CAN_OPEN", "CONTAINERS", "HAS_PLUG"],
-              ["CLOSED", "PLUGGED_IN"]),
+        _node(
+            5,
+            "fridge",
+            "Appliances",
+            ["CAN_OPEN", "CONTAINERS", "HAS_PLUG"],
+            ["CLOSED", "PLUGGED_IN"],
+        ),
         _node(6, "bedroom", "Rooms", [], []),
         _node(7, "lamp", "Lamps", ["HAS_SWITCH"], ["OFF"]),
         _node(8, "chair", "Furniture", ["SITTABLE", "MOVABLE"], []),
     ],
     "edges": _edges(
-        (1, "INSIDE", 6), (3, "INSIDE", 2), (4, "INSIDE", 2), (4, "ON", 3),
-        (5, "INSIDE", 2), (7, "INSIDE", 6), (8, "INSIDE", 2),
-        (4, "CLOSE", 3), (3, "CLOSE", 4), (8, "CLOSE", 3), (3, "CLOSE", 8),
+        (1, "INSIDE", 6),
+        (3, "INSIDE", 2),
+        (4, "INSIDE", 2),
+        (4, "ON", 3),
+        (5, "INSIDE", 2),
+        (7, "INSIDE", 6),
+        (8, "INSIDE", 2),
+        (4, "CLOSE", 3),
+        (3, "CLOSE", 4),
+        (8, "CLOSE", 3),
+        (3, "CLOSE", 8),
     ),
 }
 
@@ -56,8 +76,11 @@ GOOD = """[WALK] <cup> (4)
 
 # (script, 0-based line of the first violation, its reasons)
 BAD = [
-    ("[WALK] <cup> (4)\n[GRAB] <cup> (4)\n[PUTIN] <cup> (4) <fridge> (5)\n",
-     2, {"not_close", "not_open"}),
+    (
+        "[WALK] <cup> (4)\n[GRAB] <cup> (4)\n[PUTIN] <cup> (4) <fridge> (5)\n",
+        2,
+        {"not_close", "not_open"},
+    ),
     ("[GRAB] <cup> (4)\n", 0, {"not_close"}),
     ("[WALK] <fridge> (5)\n[PUTIN] <cup> (4) <fridge> (5)\n", 1, {"not_holding", "not_open"}),
     ("[WALK] <lamp> (7)\n[SWITCHOFF] <lamp> (7)\n", 1, {"state_missing"}),
@@ -69,9 +92,18 @@ BAD = [
 
 def test_graph_facts_in_the_papers_style() -> None:
     facts = world_model.graph_facts(GRAPH).text.splitlines()
-    for fact in ("is(1,character).", "robot(1).", "object(4).", "room(2).",
-                 "prop(4,grabbable).", "prop(5,can_open).", "state(5,closed).",
-                 "relation(in,4,2).", "relation(on,4,3).", "relation(close,4,3)."):
+    for fact in (
+        "is(1,character).",
+        "robot(1).",
+        "object(4).",
+        "room(2).",
+        "prop(4,grabbable).",
+        "prop(5,can_open).",
+        "state(5,closed).",
+        "relation(in,4,2).",
+        "relation(on,4,3).",
+        "relation(close,4,3).",
+    ):
         assert fact in facts
 
 
@@ -103,10 +135,12 @@ def test_replay_rejects_with_the_reason(script: str, line: int, reasons: set[str
 def _solve_with_constraints(script: str) -> bool:
     lines = parse_script(script)
     facts = world_model.graph_facts(GRAPH)
-    ctl = world_model.control(facts.text, world_model.occurs_facts(lines),
-                              encodings=("domain", "step", "replay", "enforce"))
-    ctl.ground([("base", []), *(("step", [clingo.Number(t)])
-                                for t in range(1, len(lines) + 1))])
+    ctl = world_model.control(
+        facts.text,
+        world_model.occurs_facts(lines),
+        encodings=("domain", "step", "replay", "enforce"),
+    )
+    ctl.ground([("base", []), *(("step", [clingo.Number(t)]) for t in range(1, len(lines) + 1))])
     return bool(ctl.solve().satisfiable)
 
 
@@ -118,8 +152,10 @@ def test_constraints_agree_with_violations(script: str) -> None:
 
 def _plan(goal: str, horizon: int) -> list[str]:
     """Incremental planning with the world model: base, then step(t) and check(t)."""
-    ctl = world_model.control(world_model.graph_facts(GRAPH).text, encodings=(
-        "domain", "step", "candidates", "generate", "enforce"))
+    ctl = world_model.control(
+        world_model.graph_facts(GRAPH).text,
+        encodings=("domain", "step", "candidates", "generate", "enforce"),
+    )
     ctl.add("check", ["t"], f"#external query(t). :- query(t), not {goal}.")
     ctl.ground([("base", [])])
     for t in range(1, horizon + 1):
@@ -130,16 +166,23 @@ def _plan(goal: str, horizon: int) -> list[str]:
         with ctl.solve(yield_=True) as handle:
             model = handle.model()
             if model is not None:
-                occurs = sorted((s.arguments[1].number, s.arguments[0]) for s in
-                                model.symbols(atoms=True) if s.name == "occurs")
+                occurs = sorted(
+                    (s.arguments[1].number, s.arguments[0])
+                    for s in model.symbols(atoms=True)
+                    if s.name == "occurs"
+                )
                 return [_line(action) for _, action in occurs]
     return []
 
 
 def _line(action: clingo.Symbol) -> str:
     classes = {n["id"]: n["class_name"] for n in GRAPH["nodes"]}
-    return " ".join([f"[{action.name.upper()}]",
-                     *(f"<{classes[a.number]}> ({a.number})" for a in action.arguments)])
+    return " ".join(
+        [
+            f"[{action.name.upper()}]",
+            *(f"<{classes[a.number]}> ({a.number})" for a in action.arguments),
+        ]
+    )
 
 
 def test_incremental_planning_finds_the_shortest_plan() -> None:
