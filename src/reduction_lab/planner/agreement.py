@@ -183,7 +183,7 @@ def replay_instance(instance: Instance, facts: world_model.GraphFacts) -> Replay
     return ReplayResult(instance.id, instance.scene, actions, True, "")
 
 
-PERTURBATIONS = ("drop_find", "drop_walk", "drop_open_before_putin", "drop_switchon",
+PERTURBATIONS = ("drop_find", "drop_walk", "drop_open_before_put", "drop_switchon",
                  "drop_grab", "drop_any", "swap_adjacent")
 
 
@@ -195,9 +195,11 @@ def perturb(lines: tuple[ScriptLine, ...], kind: str,
                "drop_grab": "GRAB"}
     if kind in targets:
         choices = [i for i in indices if lines[i].action == targets[kind]]
-    elif kind == "drop_open_before_putin":
+    elif kind == "drop_open_before_put":
+        # The programs have no [PutIn]: they put things into containers with [PutBack].
         choices = [i for i in indices if lines[i].action == "OPEN"
-                   and any(line.action == "PUTIN" and line.node_ids()[1:] == lines[i].node_ids()
+                   and any(line.action in ("PUTIN", "PUTBACK")
+                           and line.node_ids()[1:] == lines[i].node_ids()
                            for line in lines[i + 1:])]
     elif kind == "drop_any":
         choices = indices
