@@ -46,8 +46,12 @@ def test_same_seed_same_results_whatever_the_workers() -> None:
     assert _summary(serial) == _summary(parallel)
     by_name = {r.name: r for r in serial}
     assert by_name["example-pi-prime"].samples == 1
-    assert by_name["loop-admissible-not-safe"].verdict == "witnessed"
     assert by_name["lin-zhao"].verdict == "holds"
+    # A claim with many failing samples: the same smallest counterexample either way.
+    (one,) = run_battery(["skeleton-property"], samples=16, seed=0, workers=1)
+    (two,) = run_battery(["skeleton-property"], samples=16, seed=0, workers=2)
+    assert one.verdict == "counterexample" and one.failures >= 1
+    assert _summary([one]) == _summary([two])
 
 
 def test_verify_json_output_and_exit_code() -> None:
