@@ -13,10 +13,10 @@ import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import markdown_table, timed  # noqa: E402
+from common import markdown_table, timed
+from reduction_lab.generators import random_program
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
-from reduction_lab.generators import random_program
 from reduction_lab.grounding import ground
 from reduction_lab.loops import count_loops
 from reduction_lab.semantics import AnswerSetSolver, clingo_answer_sets
@@ -38,7 +38,9 @@ def ring_with_choices(n: int) -> str:
     """A ring of positive dependencies with chords, each atom also supported by a choice."""
     rules = [f"p({i}) :- p({(i + 1) % n})." for i in range(n)]
     rules += [f"p({i}) :- p({(i + 3) % n})." for i in range(0, n, 2)]
-    rules += [f"{{ s({i}) }}. p({i}) :- s({i}), not b({i}). b({i}) :- not p({i})." for i in range(0, n, 4)]
+    rules += [
+        f"{{ s({i}) }}. p({i}) :- s({i}), not b({i}). b({i}) :- not p({i})." for i in range(0, n, 4)
+    ]
     rules += [":- s(I), s(J), I < J."]  # at most one choice: a handful of answer sets
     return "\n".join(rules)
 
@@ -92,8 +94,15 @@ def main() -> None:
         program = ground(random_program(seed, "negative", max_rules=8, max_constants=4))
         rows.append(row(f"random negative seed={seed}", program))
     header = [
-        "program", "ground rules", "answer sets", "clingo ms", "SAT ms", "SAT / clingo",
-        "SAT calls", "loop formulas added", "loops in G_Π",
+        "program",
+        "ground rules",
+        "answer sets",
+        "clingo ms",
+        "SAT ms",
+        "SAT / clingo",
+        "SAT calls",
+        "loop formulas added",
+        "loops in G_Π",
     ]
     print(markdown_table(header, rows))
 

@@ -18,7 +18,7 @@ from pathlib import Path
 import clingo
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import markdown_table, timed  # noqa: E402
+from common import markdown_table, timed
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
 from reduction_lab.errors import GroundingLimitError
@@ -61,7 +61,7 @@ def row(family: str, size: int, text: str) -> list[object]:
     program = parse_program(text)
     _atoms, base_seconds = timed(lambda: clingo_baseline(text), repeat=3)
     guarded, clingo_seconds = timed(lambda: ground(program, mode="clingo"))
-    graph, graph_seconds = timed(
+    _components, graph_seconds = timed(
         lambda: strongly_connected_components(dependency_graph(guarded))
     )
     try:
@@ -94,9 +94,18 @@ def main() -> None:
     rows = [row("transitive closure", n, transitive_closure(n)) for n in closure_sizes]
     rows += [row("planning (objects)", n, planning(n)) for n in planning_sizes]
     header = [
-        "family", "n", "clingo ground (baseline)",
-        "clingo-mode rules", "s", "rules/s", "vs baseline", "G_Π + SCCs s",
-        "exact rules", "s", "rules/s", "vs baseline",
+        "family",
+        "n",
+        "clingo ground (baseline)",
+        "clingo-mode rules",
+        "s",
+        "rules/s",
+        "vs baseline",
+        "G_Π + SCCs s",
+        "exact rules",
+        "s",
+        "rules/s",
+        "vs baseline",
     ]
     print(markdown_table(header, rows))
 
