@@ -32,7 +32,10 @@ except ImportError:  # pragma: no cover - only while the planning modules are mi
     _EXTRA = []
 
 CLAIMS: dict[str, Claim] = {module.CLAIM.name: module.CLAIM for module in _MODULES}
-CLAIMS |= {claim.name: claim for claim in _EXTRA}
+for _claim in _EXTRA:  # a repaired claim right after the claim it repairs
+    _items = list(CLAIMS.items())
+    _at = next(k for k, (name, _c) in enumerate(_items) if _claim.name.startswith(name)) + 1
+    CLAIMS = dict([*_items[:_at], (_claim.name, _claim), *_items[_at:]])
 """Every claim by name."""
 
 
