@@ -148,9 +148,22 @@ def test_loop_admissible_implies_admissible_check_runs(sample: ProgramWithDomain
 # --- the repaired theorem ----------------------------------------------------------------
 
 
+# The checker's counterexample through case 4 of the proof (docs/definitions.md): the
+# loop {p, q} of both Π and Π|_D meets I_D and I′.
+CASE_4 = ProgramWithDomain(
+    spec("p :- not z.\np :- q.\nq :- p, x(X).\nx(X) :- w(X).\nw(b).\nz :- w(X).\ns(a).\n"),
+    frozenset([A]),
+)
+
+
+def test_loop_admissible_does_not_imply_admissible_through_case_4_either() -> None:
+    assert loop_admissible_implies_admissible.check(CASE_4) is not None
+
+
 @FAST
 @given(pairs)
 @example(SMALLEST_LOOP_ADMISSIBLE_NOT_ADMISSIBLE)
+@example(CASE_4)
 def test_repaired_theorem_holds(sample: ProgramWithDomain) -> None:
     assert loop_admissible_repaired.check(sample) is None
 
