@@ -67,7 +67,7 @@ def main() -> None:
         markdown_table(
             [
                 "instance",
-                "|D*| / objects",
+                "D* / objects",
                 "rules over D*",
                 "rules over all",
                 "ratio",
