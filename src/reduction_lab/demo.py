@@ -51,8 +51,11 @@ def run(echo: Callable[[str], object]) -> None:
         report = check_all(program, frozenset(domain))
         verdicts = ", ".join(f"{result.property}: {result.verdict}" for result in report.results)
         echo(f"is D a reduction of Π′? {verdicts}")
-    # The CLMASP planner (issue 6): the paper's wash example and a built-in home.
-    from reduction_lab.planner import home
+    # The CLMASP planner (issue 6): the paper's wash example and a built-in home;
+    # then the whole pipeline (issue 7): synthetic skeleton, SGR, planner, certificates.
+    from reduction_lab.planner import clmasp_demo, home
 
     echo("")
     home.run(echo)
+    echo("")
+    clmasp_demo.run(echo)
