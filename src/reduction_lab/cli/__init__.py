@@ -22,14 +22,14 @@ def main_group() -> None:
 
 def _register_commands() -> None:
     # Imported for their side effect of adding commands to main_group.
-    from reduction_lab.cli import engine  # noqa: F401
-
-    for optional in ("reductions", "theory", "vh", "planning", "evaluation"):
-        try:
-            __import__(f"reduction_lab.cli.{optional}")
-        except ModuleNotFoundError as error:
-            if error.name != f"reduction_lab.cli.{optional}":
-                raise
+    from reduction_lab.cli import (  # noqa: F401
+        engine,
+        evaluation,
+        planning,
+        reductions,
+        theory,
+        vh,
+    )
 
 
 def main(argv: list[str] | None = None) -> None:
