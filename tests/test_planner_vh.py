@@ -3,7 +3,8 @@
 Needs the VirtualHome data (``../shared/virtualhome`` or ``$REDUCTION_LAB_DATA_DIR``)
 and the simulator (``virtualhome==2.3.0``); skips cleanly without them. The instances
 are prepared here, into a temporary file, by VirtualHome's own ``check_script``
-(a few programs drawn on each of the six scenes). Timings are not checked.
+(20 programs drawn, on each of the six scenes: about 30 instances, 90 s on two
+cores). Timings are not checked.
 """
 
 from __future__ import annotations
@@ -23,11 +24,11 @@ def sample(tmp_path_factory: pytest.TempPathFactory) -> list[instances.Instance]
     reason = simulator.available()
     if reason is not None:
         pytest.skip(reason)
-    outcomes = instances.generate(located, data.SCENES, limit=6, seed=7)
+    outcomes = instances.generate(located, data.SCENES, limit=20, seed=7)
     path = tmp_path_factory.mktemp("vh") / "sample.jsonl"
     instances.write_jsonl((o.instance for o in outcomes if o.instance is not None), path)
     chosen = instances.read_jsonl(path)
-    if len(chosen) < 10:
+    if len(chosen) < 20:
         pytest.fail(f"only {len(chosen)} instances prepared")
     return chosen
 
@@ -81,3 +82,8 @@ def _term(line: str) -> str:
     name = parsed.action.lower()
     ids = parsed.node_ids()
     return f"{name}({','.join(map(str, ids))})" if ids else name
+
+
+def test_the_sample_is_a_few_dozen_instances(sample) -> None:  # type: ignore[no-untyped-def]
+    assert len(sample) >= 20
+    assert len({instance.scene for instance in sample}) >= 4
