@@ -43,15 +43,21 @@ def main() -> None:
     if path is None or not path.exists():
         path = path or Path(f"vh_instances_{args.limit or 'all'}_{args.seed}.jsonl.gz")
         start = time.perf_counter()
-        outcomes = list(instances.generate(located, data.SCENES, args.limit, args.seed,
-                                           processes=args.jobs))
+        outcomes = list(
+            instances.generate(located, data.SCENES, args.limit, args.seed, processes=args.jobs)
+        )
         prepare_seconds = time.perf_counter() - start
         instances.write_jsonl((o.instance for o in outcomes if o.instance is not None), path)
         summary = instances.summarize(outcomes)
 
     start = time.perf_counter()
-    report = agreement.run(instances.iter_jsonl(path), args.perturb, args.seed,
-                           processes=args.jobs, data_dir=str(located.root))
+    report = agreement.run(
+        instances.iter_jsonl(path),
+        args.perturb,
+        args.seed,
+        processes=args.jobs,
+        data_dir=str(located.root),
+    )
     agree_seconds = time.perf_counter() - start
     result = report.to_json()
     args.out.write_text(json.dumps(result, indent=2) + "\n")
@@ -59,23 +65,46 @@ def main() -> None:
     replay = result["replay"]
     print(f"instances: {path} ({replay['instances']})")
     if summary is not None and prepare_seconds is not None:
-        rows = [(scene, entry["programs"], entry["executable"],
-                 entry["reasons"].get("unparsable", 0),
-                 entry["programs"] - entry["executable"] - entry["reasons"].get("unparsable", 0))
-                for scene, entry in sorted(summary.items())]
-        print(markdown_table(["scene", "programs", "executable", "unparsable",
-                              "not executable / error"], rows))
+        rows = [
+            (
+                scene,
+                entry["programs"],
+                entry["executable"],
+                entry["reasons"].get("unparsable", 0),
+                entry["programs"] - entry["executable"] - entry["reasons"].get("unparsable", 0),
+            )
+            for scene, entry in sorted(summary.items())
+        ]
+        print(
+            markdown_table(
+                ["scene", "programs", "executable", "unparsable", "not executable / error"], rows
+            )
+        )
         print(f"\npreparation: {prepare_seconds:.0f} s with {args.jobs} processes")
-    rows = [(scene, c["instances"], c.get("agree", 0),
-             f"{100 * c.get('agree', 0) / c['instances']:.1f}%")
-            for scene, c in result["replay_per_scene"].items()]
-    rows.append(("all", replay["instances"], replay["agree"],
-                 f"{100 * replay['agree'] / max(replay['instances'], 1):.1f}%"))
+    rows = [
+        (
+            scene,
+            c["instances"],
+            c.get("agree", 0),
+            f"{100 * c.get('agree', 0) / c['instances']:.1f}%",
+        )
+        for scene, c in result["replay_per_scene"].items()
+    ]
+    rows.append(
+        (
+            "all",
+            replay["instances"],
+            replay["agree"],
+            f"{100 * replay['agree'] / max(replay['instances'], 1):.1f}%",
+        )
+    )
     print(markdown_table(["scene", "instances", "replay agrees", "rate"], rows))
     confusion = result["perturbation"]
     print("\n" + markdown_table(list(confusion), [list(confusion.values())]))
-    print(f"\nagreement: {agree_seconds:.0f} s with {args.jobs} processes "
-          f"({args.perturb} perturbations per instance); report in {args.out}")
+    print(
+        f"\nagreement: {agree_seconds:.0f} s with {args.jobs} processes "
+        f"({args.perturb} perturbations per instance); report in {args.out}"
+    )
 
 
 if __name__ == "__main__":

@@ -196,15 +196,21 @@ def test_cli_errors_for_missing_data_and_unknown_instance(
 
 
 def test_cli_execute_reads_the_class_instance_form(
-        small_file: Path, sample: list[instances.Instance], located: data.DataDir,
-        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    small_file: Path,
+    sample: list[instances.Instance],
+    located: data.DataDir,
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+) -> None:
     programs = {p.id: p for p in data.load_programs(located)}
     instance = sample[0]
     program = programs[instance.id.split("@")[0]]
     path = tmp_path / "program.txt"
     path.write_text(f"{program.title}\n{program.description}\n\n\n" + "\n".join(program.script))
-    code, out, _ = _run(["vh", "execute", str(path), "--instance", instance.id,
-                         "--instances", str(small_file)], capsys)
+    code, out, _ = _run(
+        ["vh", "execute", str(path), "--instance", instance.id, "--instances", str(small_file)],
+        capsys,
+    )
     assert code == 0, out
     ran = [line.node_ids() for line in parse_script("\n".join(out.splitlines()[1:]))]
     assert ran == [line.node_ids() for line in agreement.instance_lines(instance)]

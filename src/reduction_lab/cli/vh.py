@@ -22,23 +22,47 @@ def vh() -> None:
 def _progress(total: int, description: str):  # type: ignore[no-untyped-def]
     from tqdm import tqdm
 
-    return tqdm(total=total, desc=description, file=sys.stderr, leave=False,
-                disable=not sys.stderr.isatty() and total < 50)
+    return tqdm(
+        total=total,
+        desc=description,
+        file=sys.stderr,
+        leave=False,
+        disable=not sys.stderr.isatty() and total < 50,
+    )
 
 
 @vh.command("instances")
-@click.option("--data-dir", default=None, help="VirtualHome data (default: "
-              "$REDUCTION_LAB_DATA_DIR, else ../shared/virtualhome).")
-@click.option("--scene", "scenes", type=int, multiple=True,
-              help="Scene number 1-6 (repeatable; default: all six).")
-@click.option("--limit", type=click.IntRange(min=1), default=None,
-              help="Map only this many programs, drawn with --seed.")
+@click.option(
+    "--data-dir",
+    default=None,
+    help="VirtualHome data (default: $REDUCTION_LAB_DATA_DIR, else ../shared/virtualhome).",
+)
+@click.option(
+    "--scene",
+    "scenes",
+    type=int,
+    multiple=True,
+    help="Scene number 1-6 (repeatable; default: all six).",
+)
+@click.option(
+    "--limit",
+    type=click.IntRange(min=1),
+    default=None,
+    help="Map only this many programs, drawn with --seed.",
+)
 @click.option("--seed", type=int, default=0, show_default=True)
-@click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
-              help="Worker processes.")
+@click.option(
+    "--jobs", type=click.IntRange(min=1), default=1, show_default=True, help="Worker processes."
+)
 @click.option("--out", "out", type=click.Path(dir_okay=False, path_type=Path), required=True)
-def instances_command(data_dir: str | None, scenes: tuple[int, ...], limit: int | None,
-                      seed: int, jobs: int, out: Path) -> None:
+def instances_command(
+    data_dir: str | None,
+    scenes: tuple[int, ...],
+    limit: int | None,
+    seed: int,
+    jobs: int,
+    out: Path,
+) -> None:
     """Map programs onto scenes with VirtualHome's check_script; keep executable ones."""
     from reduction_lab.planner import data, instances
 
@@ -53,8 +77,9 @@ def instances_command(data_dir: str | None, scenes: tuple[int, ...], limit: int 
         # Stream: an instance is ~0.7 MB of graphs; keep only the outcomes' reasons.
         with _progress(len(programs) * len(chosen), "preparing") as bar:
             for outcome in instances.generate(located, chosen, limit, seed, processes=jobs):
-                outcomes.append(instances.Outcome(outcome.program_id, outcome.scene, None,
-                                                  outcome.reason))
+                outcomes.append(
+                    instances.Outcome(outcome.program_id, outcome.scene, None, outcome.reason)
+                )
                 bar.update(1)
                 if outcome.instance is not None:
                     yield outcome.instance
@@ -62,36 +87,62 @@ def instances_command(data_dir: str | None, scenes: tuple[int, ...], limit: int 
     written = instances.write_jsonl(executable(), out)
     summary = instances.summarize(outcomes)
     for scene, entry in sorted(summary.items()):
-        click.echo(f"scene {scene}: {entry['executable']} of {entry['programs']} programs "
-                   "executable", err=True)
+        click.echo(
+            f"scene {scene}: {entry['executable']} of {entry['programs']} programs executable",
+            err=True,
+        )
         for reason, count in entry["reasons"].most_common():
             click.echo(f"    {count:5d}  {reason}", err=True)
     click.echo(f"wrote {written} instances to {out}", err=True)
 
 
 @vh.command("agree")
-@click.option("--instances", "instances_file", required=True,
-              type=click.Path(dir_okay=False, path_type=Path))
-@click.option("--perturb", type=click.IntRange(min=0), default=3, show_default=True,
-              help="Perturbed scripts per instance.")
+@click.option(
+    "--instances", "instances_file", required=True, type=click.Path(dir_okay=False, path_type=Path)
+)
+@click.option(
+    "--perturb",
+    type=click.IntRange(min=0),
+    default=3,
+    show_default=True,
+    help="Perturbed scripts per instance.",
+)
 @click.option("--seed", type=int, default=0, show_default=True)
-@click.option("--format", "output_format", type=click.Choice(["text", "json"]),
-              default="json", show_default=True)
-@click.option("--jobs", type=click.IntRange(min=1), default=1, show_default=True,
-              help="Worker processes.")
-@click.option("--data-dir", default=None, help="VirtualHome data (for the simulator's "
-              "resource files).")
-def agree_command(instances_file: Path, perturb: int, seed: int, output_format: str,
-                  jobs: int, data_dir: str | None) -> None:
+@click.option(
+    "--format",
+    "output_format",
+    type=click.Choice(["text", "json"]),
+    default="json",
+    show_default=True,
+)
+@click.option(
+    "--jobs", type=click.IntRange(min=1), default=1, show_default=True, help="Worker processes."
+)
+@click.option(
+    "--data-dir", default=None, help="VirtualHome data (for the simulator's resource files)."
+)
+def agree_command(
+    instances_file: Path,
+    perturb: int,
+    seed: int,
+    output_format: str,
+    jobs: int,
+    data_dir: str | None,
+) -> None:
     """Replay and perturbation agreement of the world model with VirtualHome."""
     from reduction_lab.planner import agreement, instances
 
     total = instances.count_jsonl(instances_file)
     agreement.configure_simulator(data_dir)
     with _progress(total, "agreement") as bar:
-        report = agreement.run(instances.iter_jsonl(instances_file), perturb, seed,
-                               progress=lambda: bar.update(1), processes=jobs,
-                               data_dir=data_dir)
+        report = agreement.run(
+            instances.iter_jsonl(instances_file),
+            perturb,
+            seed,
+            progress=lambda: bar.update(1),
+            processes=jobs,
+            data_dir=data_dir,
+        )
     if output_format == "json":
         click.echo(json.dumps(report.to_json(), indent=2))
     else:
@@ -101,12 +152,15 @@ def agree_command(instances_file: Path, perturb: int, seed: int, output_format: 
 @vh.command("execute")
 @click.argument("script_file", type=click.Path(dir_okay=False, path_type=Path))
 @click.option("--instance", "instance_id", required=True, help="Instance id.")
-@click.option("--instances", "instances_file", required=True,
-              type=click.Path(dir_okay=False, path_type=Path))
-@click.option("--data-dir", default=None, help="VirtualHome data (for the simulator's "
-              "resource files).")
-def execute_command(script_file: Path, instance_id: str, instances_file: Path,
-                    data_dir: str | None) -> None:
+@click.option(
+    "--instances", "instances_file", required=True, type=click.Path(dir_okay=False, path_type=Path)
+)
+@click.option(
+    "--data-dir", default=None, help="VirtualHome data (for the simulator's resource files)."
+)
+def execute_command(
+    script_file: Path, instance_id: str, instances_file: Path, data_dir: str | None
+) -> None:
     """Run a script in VirtualHome's simulator; print the first failing line and why."""
     from reduction_lab.planner import agreement, instances
 

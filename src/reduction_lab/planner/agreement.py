@@ -74,8 +74,10 @@ class Report:
                 counts["model_only"] += 1
             else:
                 counts["simulator_only"] += 1
-        return {key: counts[key] for key in
-                ("both_accept", "both_reject", "model_only", "simulator_only")}
+        return {
+            key: counts[key]
+            for key in ("both_accept", "both_reject", "model_only", "simulator_only")
+        }
 
     def to_json(self) -> dict[str, Any]:
         per_action: dict[str, Counter[str]] = {}
@@ -93,17 +95,21 @@ class Report:
             "replay": {
                 "instances": len(self.replays),
                 "agree": sum(r.agree for r in self.replays),
-                "disagreements": [{"id": r.id, "why": r.why} for r in self.replays
-                                  if not r.agree],
+                "disagreements": [{"id": r.id, "why": r.why} for r in self.replays if not r.agree],
             },
             "perturbation": self.confusion(),
             "replay_per_scene": {str(s): dict(c) for s, c in sorted(per_scene.items())},
             "replay_per_action": {a: dict(c) for a, c in sorted(per_action.items())},
             "perturbation_per_kind": {k: dict(c) for k, c in sorted(kinds.items())},
             "model_only": [
-                {"id": p.id, "kind": p.kind, "script": list(p.script),
-                 "simulator": p.simulator_reason}
-                for p in self.perturbations if p.model_accepts and not p.simulator_accepts
+                {
+                    "id": p.id,
+                    "kind": p.kind,
+                    "script": list(p.script),
+                    "simulator": p.simulator_reason,
+                }
+                for p in self.perturbations
+                if p.model_accepts and not p.simulator_accepts
             ],
         }
 
@@ -154,16 +160,19 @@ def compare(replay: world_model.Replay, expected: world_model.WorldState) -> str
     for kind in EXACT_RELATIONS:
         ours, theirs = model.restricted([kind]), expected.restricted([kind])
         if ours != theirs:
-            return (f"{kind} differs: model-only {sorted(ours - theirs)[:3]}, "
-                    f"simulator-only {sorted(theirs - ours)[:3]}")
+            return (
+                f"{kind} differs: model-only {sorted(ours - theirs)[:3]}, "
+                f"simulator-only {sorted(theirs - ours)[:3]}"
+            )
 
-    for kind, uncertain in (("CLOSE", replay.uncertain_close),
-                            ("FACING", replay.uncertain_facing)):
+    for kind, uncertain in (("CLOSE", replay.uncertain_close), ("FACING", replay.uncertain_facing)):
         ours = {r for r in model.restricted([kind]) if (r[0], r[2]) not in uncertain}
         theirs = {r for r in expected.restricted([kind]) if (r[0], r[2]) not in uncertain}
         if ours != theirs:
-            return (f"{kind} differs: model-only {sorted(ours - theirs)[:3]}, "
-                    f"simulator-only {sorted(theirs - ours)[:3]}")
+            return (
+                f"{kind} differs: model-only {sorted(ours - theirs)[:3]}, "
+                f"simulator-only {sorted(theirs - ours)[:3]}"
+            )
     return None
 
 
@@ -174,8 +183,7 @@ def replay_instance(instance: Instance, facts: world_model.GraphFacts) -> Replay
     replay = world_model.replay(facts, lines)
     if replay.violations:
         first = replay.violations[0]
-        why = (f"model rejects line {first.line + 1} {instance.script[first.line]}: "
-               f"{first.reason}")
+        why = f"model rejects line {first.line + 1} {instance.script[first.line]}: {first.reason}"
         return ReplayResult(instance.id, instance.scene, actions, False, why)
     difference = compare(replay, world_model.WorldState.from_graph(instance.final_graph))
     if difference is not None:
@@ -183,24 +191,41 @@ def replay_instance(instance: Instance, facts: world_model.GraphFacts) -> Replay
     return ReplayResult(instance.id, instance.scene, actions, True, "")
 
 
-PERTURBATIONS = ("drop_find", "drop_walk", "drop_open_before_put", "drop_switchon",
-                 "drop_grab", "drop_any", "swap_adjacent")
+PERTURBATIONS = (
+    "drop_find",
+    "drop_walk",
+    "drop_open_before_put",
+    "drop_switchon",
+    "drop_grab",
+    "drop_any",
+    "swap_adjacent",
+)
 
 
-def perturb(lines: tuple[ScriptLine, ...], kind: str,
-            rng: random.Random) -> tuple[ScriptLine, ...] | None:
+def perturb(
+    lines: tuple[ScriptLine, ...], kind: str, rng: random.Random
+) -> tuple[ScriptLine, ...] | None:
     """One perturbation of ``kind``, or ``None`` when it does not apply to ``lines``."""
     indices = list(range(len(lines)))
-    targets = {"drop_find": "FIND", "drop_walk": "WALK", "drop_switchon": "SWITCHON",
-               "drop_grab": "GRAB"}
+    targets = {
+        "drop_find": "FIND",
+        "drop_walk": "WALK",
+        "drop_switchon": "SWITCHON",
+        "drop_grab": "GRAB",
+    }
     if kind in targets:
         choices = [i for i in indices if lines[i].action == targets[kind]]
     elif kind == "drop_open_before_put":
         # The programs have no [PutIn]: they put things into containers with [PutBack].
-        choices = [i for i in indices if lines[i].action == "OPEN"
-                   and any(line.action in ("PUTIN", "PUTBACK")
-                           and line.node_ids()[1:] == lines[i].node_ids()
-                           for line in lines[i + 1:])]
+        choices = [
+            i
+            for i in indices
+            if lines[i].action == "OPEN"
+            and any(
+                line.action in ("PUTIN", "PUTBACK") and line.node_ids()[1:] == lines[i].node_ids()
+                for line in lines[i + 1 :]
+            )
+        ]
     elif kind == "drop_any":
         choices = indices
     elif kind == "swap_adjacent":
@@ -208,17 +233,18 @@ def perturb(lines: tuple[ScriptLine, ...], kind: str,
         if not choices:
             return None
         i = rng.choice(choices)
-        return (*lines[:i], lines[i + 1], lines[i], *lines[i + 2:])
+        return (*lines[:i], lines[i + 1], lines[i], *lines[i + 2 :])
     else:
         raise ReductionLabError(f"unknown perturbation {kind!r}")
     if not choices or len(lines) < 2:
         return None
     i = rng.choice(choices)
-    return (*lines[:i], *lines[i + 1:])
+    return (*lines[:i], *lines[i + 1 :])
 
 
-def perturbations(lines: tuple[ScriptLine, ...], count: int,
-                  rng: random.Random) -> list[tuple[str, tuple[ScriptLine, ...]]]:
+def perturbations(
+    lines: tuple[ScriptLine, ...], count: int, rng: random.Random
+) -> list[tuple[str, tuple[ScriptLine, ...]]]:
     """Up to ``count`` distinct perturbed scripts, kinds drawn with ``rng``."""
     result: list[tuple[str, tuple[ScriptLine, ...]]] = []
     seen = {lines}
@@ -244,11 +270,22 @@ def check_instance(instance: Instance, perturb_count: int, seed: int) -> Instanc
         model = world_model.replay(facts, lines)
         text = [line.format() for line in lines]
         execution = simulator.execute(text, instance.init_graph, with_graph=False)
-        model_reason = ("" if model.consistent else
-                        f"line {model.violations[0].line + 1}: {model.violations[0].reason}")
-        results.append(PerturbationResult(instance.id, kind, tuple(text), model.consistent,
-                                          execution.executable, model_reason,
-                                          execution.message))
+        model_reason = (
+            ""
+            if model.consistent
+            else f"line {model.violations[0].line + 1}: {model.violations[0].reason}"
+        )
+        results.append(
+            PerturbationResult(
+                instance.id,
+                kind,
+                tuple(text),
+                model.consistent,
+                execution.executable,
+                model_reason,
+                execution.message,
+            )
+        )
     return InstanceResult(replay, tuple(results))
 
 
@@ -260,9 +297,14 @@ def _check_job(job: tuple[Instance, int, int]) -> InstanceResult:
     return check_instance(*job)
 
 
-def run(instances: Iterable[Instance], perturb_count: int, seed: int,
-        progress: Callable[[], None] | None = None, processes: int = 1,
-        data_dir: str | None = None) -> Report:
+def run(
+    instances: Iterable[Instance],
+    perturb_count: int,
+    seed: int,
+    progress: Callable[[], None] | None = None,
+    processes: int = 1,
+    data_dir: str | None = None,
+) -> Report:
     """Both checks over ``instances`` (read lazily), in parallel when ``processes`` > 1."""
     replays: list[ReplayResult] = []
     perturbed: list[PerturbationResult] = []
@@ -274,8 +316,13 @@ def run(instances: Iterable[Instance], perturb_count: int, seed: int,
     return Report(tuple(replays), tuple(perturbed))
 
 
-def _results(instances: Iterable[Instance], perturb_count: int, seed: int, processes: int,
-             data_dir: str | None) -> Iterator[InstanceResult]:
+def _results(
+    instances: Iterable[Instance],
+    perturb_count: int,
+    seed: int,
+    processes: int,
+    data_dir: str | None,
+) -> Iterator[InstanceResult]:
     jobs = ((instance, perturb_count, seed) for instance in instances)
     if processes <= 1:
         yield from map(_check_job, jobs)
@@ -301,13 +348,16 @@ def execute_file(instance: Instance, path: Path) -> ExecuteResult:
         raise ReductionLabError(f"{path}: no script lines")
     classes = {int(n["id"]): str(n["class_name"]) for n in instance.init_graph["nodes"]}
     mapping = {(c, i): n for c, i, n in instance.id_mapping}
-    resolved = to_node_ids(lines, classes, mapping, filename=str(path),
-                           aliases=simulator.script_aliases)
+    resolved = to_node_ids(
+        lines, classes, mapping, filename=str(path), aliases=simulator.script_aliases
+    )
     execution = simulator.execute([line.format() for line in resolved], instance.init_graph)
     if execution.executable:
-        return ExecuteResult(True, f"executable: all {len(resolved)} lines ran\n"
-                             + format_script(resolved).rstrip())
+        return ExecuteResult(
+            True, f"executable: all {len(resolved)} lines ran\n" + format_script(resolved).rstrip()
+        )
     assert execution.failed_line is not None
     failing = resolved[execution.failed_line]
-    return ExecuteResult(False, f"line {execution.failed_line + 1}: {failing.format()}: "
-                         f"{execution.message}")
+    return ExecuteResult(
+        False, f"line {execution.failed_line + 1}: {failing.format()}: {execution.message}"
+    )

@@ -53,9 +53,13 @@ class Instance:
 
     def to_json(self) -> dict[str, Any]:
         return {
-            "id": self.id, "scene": self.scene, "title": self.title,
-            "description": self.description, "init_graph": self.init_graph,
-            "final_graph": self.final_graph, "script": list(self.script),
+            "id": self.id,
+            "scene": self.scene,
+            "title": self.title,
+            "description": self.description,
+            "init_graph": self.init_graph,
+            "final_graph": self.final_graph,
+            "script": list(self.script),
             "counts": self.counts(),
             "id_mapping": [list(entry) for entry in self.id_mapping],
         }
@@ -63,12 +67,14 @@ class Instance:
     @staticmethod
     def from_json(record: dict[str, Any]) -> Instance:
         return Instance(
-            id=str(record["id"]), scene=int(record["scene"]), title=str(record["title"]),
+            id=str(record["id"]),
+            scene=int(record["scene"]),
+            title=str(record["title"]),
             description=str(record.get("description", "")),
-            init_graph=record["init_graph"], final_graph=record["final_graph"],
+            init_graph=record["init_graph"],
+            final_graph=record["final_graph"],
             script=tuple(str(line) for line in record["script"]),
-            id_mapping=tuple((str(c), int(i), int(n)) for c, i, n in
-                             record.get("id_mapping", [])),
+            id_mapping=tuple((str(c), int(i), int(n)) for c, i, n in record.get("id_mapping", [])),
         )
 
 
@@ -117,8 +123,12 @@ def _init_worker(data_root: str, scenes: tuple[int, ...]) -> None:
 
 def _prepare_one(job: tuple[Program, int, int]) -> Outcome:
     program, scene, seed = job
-    preparation = simulator.prepare(list(program.script), program.precond,
-                                    _worker_scenes[scene], instance_seed(seed, scene, program.id))
+    preparation = simulator.prepare(
+        list(program.script),
+        program.precond,
+        _worker_scenes[scene],
+        instance_seed(seed, scene, program.id),
+    )
     if preparation.status != "executable":
         reason = preparation.status
         if preparation.status == "not_executable":
@@ -128,16 +138,21 @@ def _prepare_one(job: tuple[Program, int, int]) -> Outcome:
         return Outcome(program.id, scene, None, reason)
     assert preparation.init_graph is not None and preparation.final_graph is not None
     instance = Instance(
-        id=f"{program.id}@scene{scene}", scene=scene, title=program.title,
-        description=program.description, init_graph=preparation.init_graph,
-        final_graph=preparation.final_graph, script=preparation.script_lines,
+        id=f"{program.id}@scene{scene}",
+        scene=scene,
+        title=program.title,
+        description=program.description,
+        init_graph=preparation.init_graph,
+        final_graph=preparation.final_graph,
+        script=preparation.script_lines,
         id_mapping=preparation.id_mapping,
     )
     return Outcome(program.id, scene, instance, "executable")
 
 
-def generate(located: DataDir, scenes: Iterable[int], limit: int | None, seed: int,
-             processes: int = 1) -> Iterator[Outcome]:
+def generate(
+    located: DataDir, scenes: Iterable[int], limit: int | None, seed: int, processes: int = 1
+) -> Iterator[Outcome]:
     """Prepare the selected programs on each scene, in order (scene, then program id)."""
     scenes = tuple(scenes)
     for scene in scenes:
@@ -226,8 +241,9 @@ def summarize(outcomes: Iterable[Outcome]) -> dict[int, dict[str, Any]]:
     """Per scene: how many programs were tried, how many executed, why the others did not."""
     summary: dict[int, dict[str, Any]] = {}
     for outcome in outcomes:
-        entry = summary.setdefault(outcome.scene, {"programs": 0, "executable": 0,
-                                                   "reasons": Counter()})
+        entry = summary.setdefault(
+            outcome.scene, {"programs": 0, "executable": 0, "reasons": Counter()}
+        )
         entry["programs"] += 1
         if outcome.reason == "executable":
             entry["executable"] += 1

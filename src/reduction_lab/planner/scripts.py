@@ -17,14 +17,51 @@ from reduction_lab.errors import ReductionLabError, SourceLocation
 # The actions of VirtualHome's evolving-graph executor (``scripts.Action``) and the
 # number of objects each takes. LOOKAT_MEDIUM is an alias of LOOKAT in VirtualHome.
 ACTION_ARITY: Mapping[str, int] = {
-    "CLOSE": 1, "DRINK": 1, "FIND": 1, "WALK": 1, "GRAB": 1, "LOOKAT": 1,
-    "LOOKAT_SHORT": 1, "LOOKAT_MEDIUM": 1, "LOOKAT_LONG": 1, "OPEN": 1, "POINTAT": 1,
-    "PUTBACK": 2, "PUTIN": 2, "PUTOBJBACK": 1, "RUN": 1, "SIT": 1, "STANDUP": 0,
-    "SWITCHOFF": 1, "SWITCHON": 1, "TOUCH": 1, "TURNTO": 1, "WATCH": 1, "WIPE": 1,
-    "PUTON": 1, "PUTOFF": 1, "GREET": 1, "DROP": 1, "READ": 1, "LIE": 1, "POUR": 2,
-    "TYPE": 1, "PUSH": 1, "PULL": 1, "MOVE": 1, "WASH": 1, "RINSE": 1, "SCRUB": 1,
-    "SQUEEZE": 1, "PLUGIN": 1, "PLUGOUT": 1, "CUT": 1, "EAT": 1, "SLEEP": 0,
-    "WAKEUP": 0, "RELEASE": 1,
+    "CLOSE": 1,
+    "DRINK": 1,
+    "FIND": 1,
+    "WALK": 1,
+    "GRAB": 1,
+    "LOOKAT": 1,
+    "LOOKAT_SHORT": 1,
+    "LOOKAT_MEDIUM": 1,
+    "LOOKAT_LONG": 1,
+    "OPEN": 1,
+    "POINTAT": 1,
+    "PUTBACK": 2,
+    "PUTIN": 2,
+    "PUTOBJBACK": 1,
+    "RUN": 1,
+    "SIT": 1,
+    "STANDUP": 0,
+    "SWITCHOFF": 1,
+    "SWITCHON": 1,
+    "TOUCH": 1,
+    "TURNTO": 1,
+    "WATCH": 1,
+    "WIPE": 1,
+    "PUTON": 1,
+    "PUTOFF": 1,
+    "GREET": 1,
+    "DROP": 1,
+    "READ": 1,
+    "LIE": 1,
+    "POUR": 2,
+    "TYPE": 1,
+    "PUSH": 1,
+    "PULL": 1,
+    "MOVE": 1,
+    "WASH": 1,
+    "RINSE": 1,
+    "SCRUB": 1,
+    "SQUEEZE": 1,
+    "PLUGIN": 1,
+    "PLUGOUT": 1,
+    "CUT": 1,
+    "EAT": 1,
+    "SLEEP": 0,
+    "WAKEUP": 0,
+    "RELEASE": 1,
 }
 
 _LINE = re.compile(r"^\s*\[(?P<action>[A-Za-z_]+)\](?P<rest>.*)$")
@@ -54,8 +91,9 @@ class ScriptLine:
     def format(self) -> str:
         """The line in VirtualHome's node-id form."""
         parts = [f"[{self.action}]"]
-        parts += [f"<{o.name}> ({o.node if o.node is not None else o.number})"
-                  for o in self.objects]
+        parts += [
+            f"<{o.name}> ({o.node if o.node is not None else o.number})" for o in self.objects
+        ]
         return " ".join(parts)
 
 
@@ -147,8 +185,9 @@ def to_node_ids(
             node = obj.node
             if node is None:
                 names = [obj.name, *aliases(obj.name)]
-                mapped = [id_mapping[(n, obj.number)] for n in names
-                          if (n, obj.number) in id_mapping]
+                mapped = [
+                    id_mapping[(n, obj.number)] for n in names if (n, obj.number) in id_mapping
+                ]
                 if classes.get(obj.number) == obj.name:
                     node = obj.number
                 elif mapped:

@@ -141,9 +141,14 @@ def name_equivalence() -> dict[str, list[str]]:
 
 # VirtualHome's preparation maps a room the scene lacks to this one
 # (utils.graph_dict_helper.equivalent_rooms).
-_EQUIVALENT_ROOMS = {"kitchen": "dining_room", "dining_room": "kitchen",
-                     "entrance_hall": "living_room", "home_office": "living_room",
-                     "living_room": "home_office", "kids_bedroom": "bedroom"}
+_EQUIVALENT_ROOMS = {
+    "kitchen": "dining_room",
+    "dining_room": "kitchen",
+    "entrance_hall": "living_room",
+    "home_office": "living_room",
+    "living_room": "home_office",
+    "kids_bedroom": "bedroom",
+}
 
 
 def script_aliases(name: str) -> list[str]:
@@ -190,14 +195,22 @@ def prepare(
     except Exception as error:  # the preparation's own asserts and KeyErrors
         return Preparation("error", f"{type(error).__name__}: {error}", None, None, (), ())
     if message is None:
-        return Preparation("unparsable", "script cannot be parsed by VirtualHome", None, None,
-                           (), ())
+        return Preparation(
+            "unparsable", "script cannot be parsed by VirtualHome", None, None, (), ()
+        )
     lines = tuple(_format_line(line) for line in script)
-    mapping = tuple(sorted((name, int(inst), int(node)) for (name, inst), node
-                           in id_mapping.items()))
+    mapping = tuple(
+        sorted((name, int(inst), int(node)) for (name, inst), node in id_mapping.items())
+    )
     if final_state is None or not graph_states or "is not executable" in message:
-        return Preparation("not_executable", message, graph_states[0] if graph_states else None,
-                           None, lines, mapping)
+        return Preparation(
+            "not_executable",
+            message,
+            graph_states[0] if graph_states else None,
+            None,
+            lines,
+            mapping,
+        )
     return Preparation("executable", message, graph_states[0], graph_states[-1], lines, mapping)
 
 
@@ -231,14 +244,16 @@ def execute(lines: list[str], graph: dict[str, Any], with_graph: bool = True) ->
         executable, state, states = executor.execute(script, w_graph_list=with_graph)
     except Exception as error:  # an executor's own crash on this line
         if not with_graph:
-            return Execution(False, None, f"simulator raised {type(error).__name__}: {error}",
-                             {})
+            return Execution(False, None, f"simulator raised {type(error).__name__}: {error}", {})
         failed = _crashed_line(modules, environment_graph, script)
-        return Execution(False, failed, f"simulator raised {type(error).__name__}: {error}",
-                         {})
+        return Execution(False, failed, f"simulator raised {type(error).__name__}: {error}", {})
     if not with_graph:
-        return Execution(bool(executable), None,
-                         "executable" if executable else executor.info.get_error_string(), {})
+        return Execution(
+            bool(executable),
+            None,
+            "executable" if executable else executor.info.get_error_string(),
+            {},
+        )
     if executable:
         return Execution(True, None, "executable", state.to_dict())
     return Execution(False, len(states) - 1, executor.info.get_error_string(), state.to_dict())

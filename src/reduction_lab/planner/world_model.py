@@ -27,12 +27,20 @@ ENCODINGS = ("domain", "step", "enforce", "generate", "candidates", "replay")
 
 # Graph relation type -> name in relation/3 facts (the paper writes relation(in,5,2)).
 RELATION_NAMES: Mapping[str, str] = {
-    "INSIDE": "in", "ON": "on", "CLOSE": "close", "FACING": "facing",
-    "BETWEEN": "between", "HOLDS_RH": "holds_rh", "HOLDS_LH": "holds_lh",
+    "INSIDE": "in",
+    "ON": "on",
+    "CLOSE": "close",
+    "FACING": "facing",
+    "BETWEEN": "between",
+    "HOLDS_RH": "holds_rh",
+    "HOLDS_LH": "holds_lh",
 }
 # Fluent name -> graph relation type, for reading a state back as a graph.
 FLUENT_RELATIONS: Mapping[str, str] = {
-    "in": "INSIDE", "on": "ON", "close": "CLOSE", "facing": "FACING",
+    "in": "INSIDE",
+    "on": "ON",
+    "close": "CLOSE",
+    "facing": "FACING",
 }
 _IDENTIFIER = re.compile(r"^[a-z][A-Za-z0-9_]*$")
 
@@ -47,11 +55,13 @@ class WorldState:
     @staticmethod
     def from_graph(graph: Mapping[str, Any]) -> WorldState:
         """The states and relations of a VirtualHome graph (BETWEEN is static, left out)."""
-        states = frozenset((int(n["id"]), str(s).upper()) for n in graph["nodes"]
-                           for s in n.get("states", []))
+        states = frozenset(
+            (int(n["id"]), str(s).upper()) for n in graph["nodes"] for s in n.get("states", [])
+        )
         relations = frozenset(
             (int(e["from_id"]), str(e["relation_type"]).upper(), int(e["to_id"]))
-            for e in graph["edges"] if str(e["relation_type"]).upper() != "BETWEEN"
+            for e in graph["edges"]
+            if str(e["relation_type"]).upper() != "BETWEEN"
         )
         return WorldState(states, relations)
 
@@ -95,8 +105,10 @@ def load_encoding(name: str) -> str:
     """The text of a packaged encoding, by name (``domain``, ``step``, ...)."""
     if name not in ENCODINGS:
         raise ReductionLabError(f"unknown encoding {name!r}; known: {', '.join(ENCODINGS)}")
-    return resources.files("reduction_lab.planner").joinpath(f"encodings/{name}.lp").read_text(
-        encoding="utf-8"
+    return (
+        resources.files("reduction_lab.planner")
+        .joinpath(f"encodings/{name}.lp")
+        .read_text(encoding="utf-8")
     )
 
 
@@ -170,8 +182,12 @@ def occurs_facts(lines: Iterable[ScriptLine]) -> str:
     return "".join(f"occurs({action_term(line)},{t}).\n" for t, line in enumerate(lines, 1))
 
 
-def control(facts_text: str, extra: str = "", encodings: Iterable[str] = ("domain", "step"),
-            arguments: Iterable[str] = ()) -> clingo.Control:
+def control(
+    facts_text: str,
+    extra: str = "",
+    encodings: Iterable[str] = ("domain", "step"),
+    arguments: Iterable[str] = (),
+) -> clingo.Control:
     """A clingo control with the graph facts, ``extra`` text and the named encodings."""
     ctl = clingo.Control(["--warn=none", *arguments])
     ctl.add("base", [], facts_text)
@@ -189,12 +205,22 @@ _REPLAY_SHOW = """
 #show h(F,T) : h(F,T), horizon(T).
 """
 
-_RELATION_KIND = {"in": "INSIDE", "on": "ON", "close": "CLOSE", "facing": "FACING",
-                  "holds_rh": "HOLDS_RH", "holds_lh": "HOLDS_LH", "between": "BETWEEN"}
+_RELATION_KIND = {
+    "in": "INSIDE",
+    "on": "ON",
+    "close": "CLOSE",
+    "facing": "FACING",
+    "holds_rh": "HOLDS_RH",
+    "holds_lh": "HOLDS_LH",
+    "between": "BETWEEN",
+}
 
 
-def replay(graph: Mapping[str, Any] | GraphFacts, lines: tuple[ScriptLine, ...],
-           objects: Iterable[int] | None = None) -> Replay:
+def replay(
+    graph: Mapping[str, Any] | GraphFacts,
+    lines: tuple[ScriptLine, ...],
+    objects: Iterable[int] | None = None,
+) -> Replay:
     """Fix ``lines`` as ``occurs`` facts and solve the world model.
 
     The program without ``enforce.lp`` is stratified, so it has one answer set; the
@@ -204,8 +230,11 @@ def replay(graph: Mapping[str, Any] | GraphFacts, lines: tuple[ScriptLine, ...],
     """
     facts = graph if isinstance(graph, GraphFacts) else graph_facts(graph, objects)
     horizon = len(lines)
-    ctl = control(facts.text, occurs_facts(lines) + f"horizon({horizon}).\n" + _REPLAY_SHOW,
-                  encodings=("domain", "step", "replay"))
+    ctl = control(
+        facts.text,
+        occurs_facts(lines) + f"horizon({horizon}).\n" + _REPLAY_SHOW,
+        encodings=("domain", "step", "replay"),
+    )
     ctl.ground([("base", []), *(("step", [clingo.Number(t)]) for t in range(1, horizon + 1))])
     violations: list[Violation] = []
     states: set[tuple[int, str]] = set()
@@ -215,8 +244,11 @@ def replay(graph: Mapping[str, Any] | GraphFacts, lines: tuple[ScriptLine, ...],
     maybe_close: set[int] = set()
     maybe_pairs: set[tuple[int, int]] = set()
     maybe_facing: set[tuple[int, int]] = set()
-    robots = {int(line.split("(")[1].split(")")[0]) for line in facts.text.splitlines()
-              if line.startswith("robot(")}
+    robots = {
+        int(line.split("(")[1].split(")")[0])
+        for line in facts.text.splitlines()
+        if line.startswith("robot(")
+    }
     with ctl.solve(yield_=True) as handle:
         model = handle.model()
         if model is None:
@@ -236,8 +268,9 @@ def replay(graph: Mapping[str, Any] | GraphFacts, lines: tuple[ScriptLine, ...],
                 action, step, reason = arguments
                 violations.append(Violation(step.number - 1, str(action), str(reason)))
             elif name == "changeable":
-                changeable.add((arguments[1].number, _RELATION_KIND[arguments[0].name],
-                                arguments[2].number))
+                changeable.add(
+                    (arguments[1].number, _RELATION_KIND[arguments[0].name], arguments[2].number)
+                )
             elif name == "settable":
                 settable.add((arguments[0].number, arguments[1].name.upper()))
     violations.sort(key=lambda v: (v.line, v.reason))
@@ -249,8 +282,9 @@ def replay(graph: Mapping[str, Any] | GraphFacts, lines: tuple[ScriptLine, ...],
     return Replay(tuple(violations), final, frozenset(maybe_pairs), frozenset(maybe_facing))
 
 
-def _read_fluent(fluent: clingo.Symbol, states: set[tuple[int, str]],
-                 relations: set[tuple[int, str, int]]) -> None:
+def _read_fluent(
+    fluent: clingo.Symbol, states: set[tuple[int, str]], relations: set[tuple[int, str, int]]
+) -> None:
     arguments = fluent.arguments
     if fluent.name in ("maybe_close", "maybe_oclose", "maybe_facing"):
         return
