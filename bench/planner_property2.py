@@ -101,7 +101,13 @@ def main() -> None:
                 for prop, verdict in record["verdicts"].items():
                     counts[f"{prop}:{verdict}"] += 1
                 counts["vacuous"] += record["vacuous"]
-                counts["reduced"] += record["domain_size"] < record["universe_size"]
+                reduced = record["domain_size"] < record["universe_size"]
+                counts["reduced"] += reduced
+                if reduced and not record["vacuous"]:
+                    counts["informative"] += 1
+                    counts["informative holds"] += all(
+                        v == "holds" for v in record["verdicts"].values()
+                    )
     rows = []
     for name, counts in tally.items():
         rows.append(
