@@ -54,7 +54,8 @@ def constants_of(symbol: Symbol) -> Iterable[Symbol]:
             yield from constants_of(argument)
 
 
-def _has_variable(term: ast.AST) -> bool:
+def has_variable(term: ast.AST) -> bool:
+    """Whether an AST node contains a variable."""
     found = False
 
     class Finder(ast.Transformer):
@@ -76,7 +77,7 @@ def _constant_terms(term: ast.AST) -> Iterable[ast.AST]:
         for argument in term.arguments:
             yield from _constant_terms(argument)
         return
-    if kind in (_T.UnaryOperation, _T.BinaryOperation, _T.Interval) and _has_variable(term):
+    if kind in (_T.UnaryOperation, _T.BinaryOperation, _T.Interval) and has_variable(term):
         for key in ("argument", "left", "right"):
             if key in term.keys():  # noqa: SIM118 (a clingo AST node, not a dict)
                 yield from _constant_terms(getattr(term, key))

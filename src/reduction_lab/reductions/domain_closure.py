@@ -32,7 +32,7 @@ import clingo
 from clingo import Symbol, SymbolType, ast
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.herbrand import herbrand_universe, is_constant
+from reduction_lab.herbrand import has_variable, herbrand_universe, is_constant
 from reduction_lab.reductions.instance import validate_domain
 from reduction_lab.syntax import Program
 
@@ -49,19 +49,6 @@ def parse_relation(text: str) -> Signature:
     if int(arity) != 2:
         raise ReductionLabError(f"--relation: '{text}' is not a binary relation (arity 2)")
     return (name, 2)
-
-
-def _has_variable(node: ast.AST) -> bool:
-    found = False
-
-    class Finder(ast.Transformer):
-        def visit_Variable(self, term: ast.AST) -> ast.AST:
-            nonlocal found
-            found = True
-            return term
-
-    Finder()(node)
-    return found
 
 
 def _head_signatures(rule: ast.AST) -> list[Signature]:
@@ -90,7 +77,7 @@ def _is_fact(rule: ast.AST) -> bool:
         rule.head.ast_type == _T.Literal
         and len(rule.body) == 0
         and rule.head.atom.ast_type == _T.SymbolicAtom
-        and not _has_variable(rule)
+        and not has_variable(rule)
     )
 
 
