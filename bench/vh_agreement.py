@@ -13,15 +13,31 @@ report, with every disagreement and every false accept, to ``--out``.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 import time
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 from common import markdown_table
 
 from reduction_lab.planner import agreement, data, instances, simulator
+
+
+def _progress_printer(stage: str) -> Callable[[], None]:
+    """Print a line to stderr every 100 items: a full-data run takes hours."""
+    count = 0
+    start = time.perf_counter()
+
+    def tick() -> None:
+        nonlocal count
+        count += 1
+        if count % 100 == 0:
+            print(f"{stage}: {count} in {time.perf_counter() - start:.0f} s", file=sys.stderr)
+
+    return tick
 
 
 def main() -> None:
@@ -43,12 +59,25 @@ def main() -> None:
     if path is None or not path.exists():
         path = path or Path(f"vh_instances_{args.limit or 'all'}_{args.seed}.jsonl.gz")
         start = time.perf_counter()
-        outcomes = list(
-            instances.generate(located, data.SCENES, args.limit, args.seed, processes=args.jobs)
-        )
+        # Streamed: the full data set prepares to ~6,500 instances of ~0.7 MB each, far too
+        # many to hold in memory; only the reasons are kept for the summary.
+        reasons: list[instances.Outcome] = []
+        prepared = _progress_printer("preparation")
+
+        def executable() -> Iterator[instances.Instance]:
+            for outcome in instances.generate(
+                located, data.SCENES, args.limit, args.seed, processes=args.jobs
+            ):
+                reasons.append(dataclasses.replace(outcome, instance=None))
+                prepared()
+                if outcome.instance is not None:
+                    yield outcome.instance
+
+        partial = path.with_name(path.stem + ".partial" + path.suffix)
+        instances.write_jsonl(executable(), partial)
+        partial.replace(path)
         prepare_seconds = time.perf_counter() - start
-        instances.write_jsonl((o.instance for o in outcomes if o.instance is not None), path)
-        summary = instances.summarize(outcomes)
+        summary = instances.summarize(reasons)
 
     start = time.perf_counter()
     report = agreement.run(
@@ -57,6 +86,7 @@ def main() -> None:
         args.seed,
         processes=args.jobs,
         data_dir=str(located.root),
+        progress=_progress_printer("agreement"),
     )
     agree_seconds = time.perf_counter() - start
     result = report.to_json()

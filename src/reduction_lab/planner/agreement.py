@@ -10,6 +10,7 @@ executable must execute").
 
 from __future__ import annotations
 
+import itertools
 import random
 from collections import Counter
 from collections.abc import Callable, Iterable, Iterator
@@ -331,7 +332,11 @@ def _results(
 
     context = multiprocessing.get_context("spawn")
     with context.Pool(processes, _init_worker, (data_dir,)) as pool:
-        yield from pool.imap(_check_job, jobs, chunksize=2)
+        # Pool.imap would drain ``jobs`` at once, reading every instance (~0.7 MB each)
+        # into memory; feeding it in bounded batches keeps a full-data run in a few GB.
+        batch_size = 16 * processes
+        while batch := list(itertools.islice(jobs, batch_size)):
+            yield from pool.imap(_check_job, batch, chunksize=2)
 
 
 @dataclass(frozen=True)
