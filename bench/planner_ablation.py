@@ -13,6 +13,12 @@ timeout (+2 s grace, for clingo's uninterruptible grounding), which then counts 
 a timeout. The variants without reduction (-R, -S-R) run on the first K instances
 only (``--reduced-off-sample``; default all): each takes the full timeout.
 Prints the markdown rows of docs/benchmarks.md ("CLMASP planner").
+
+``--resume`` continues an interrupted run: the (instance, variant) pairs already in
+``--out`` are skipped and new records are appended. Every record carries the commit and
+the timeout it ran with, and a resume refuses to mix records of another commit or
+timeout, so the file stays one run of one planner (a run of -R and -S-R on 200+
+instances takes about 7 CPU-hours: 2 x 216 x 60 s, so it may span several sittings).
 """
 
 from __future__ import annotations
@@ -22,6 +28,7 @@ import json
 import multiprocessing
 import random
 import statistics
+import subprocess
 import sys
 import time
 from collections.abc import Sequence
@@ -68,15 +75,56 @@ def _killed(instance: Instance, variant: str, seconds: float) -> dict[str, Any]:
     }
 
 
+def current_commit() -> str:
+    """The checkout's commit, with ``+dirty`` when tracked files differ from it."""
+    root = Path(__file__).resolve().parent.parent
+    commit = subprocess.run(
+        ["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True
+    ).stdout.strip()
+    dirty = subprocess.run(
+        ["git", "status", "--porcelain", "--untracked-files=no"],
+        cwd=root,
+        capture_output=True,
+        text=True,
+    ).stdout.strip()
+    return (commit or "unknown") + ("+dirty" if dirty else "")
+
+
+def read_results(path: Path) -> list[dict[str, Any]]:
+    """The complete records of ``path``; a truncated last line (a killed run) is dropped."""
+    records = []
+    lines = path.read_text(encoding="utf-8").splitlines()
+    for number, line in enumerate(lines, start=1):
+        if not line.strip():
+            continue
+        try:
+            records.append(json.loads(line))
+        except json.JSONDecodeError:
+            if number != len(lines):
+                raise SystemExit(f"{path}:{number}: not a JSON record") from None
+            print(f"{path}:{number}: dropping a truncated last record", file=sys.stderr)
+    return records
+
+
 def run(
-    tasks: Sequence[tuple[Instance, str]], timeout: float, jobs: int, out: Path
+    tasks: Sequence[tuple[Instance, str]],
+    timeout: float,
+    jobs: int,
+    out: Path,
+    stamp: dict[str, Any],
+    done: Sequence[dict[str, Any]] = (),
 ) -> list[dict[str, Any]]:
-    """Run the tasks, ``jobs`` processes at a time; append each result to ``out``."""
+    """Run the tasks, ``jobs`` processes at a time; write ``done`` and then each new
+    result to ``out`` (rewritten through a temporary file first, so a truncated line
+    of an earlier run disappears), each record stamped with ``stamp``."""
     context = multiprocessing.get_context("fork")
     pending = list(tasks)
     running: list[tuple[Any, Any, Instance, str, float]] = []
-    results: list[dict[str, Any]] = []
-    with out.open("w", encoding="utf-8") as handle:
+    results: list[dict[str, Any]] = list(done)
+    staging = out.with_name(out.name + ".tmp")
+    staging.write_text("".join(json.dumps(record) + "\n" for record in done), encoding="utf-8")
+    staging.replace(out)
+    with out.open("a", encoding="utf-8") as handle:
         while pending or running:
             while pending and len(running) < jobs:
                 instance, variant = pending.pop(0)
@@ -98,12 +146,14 @@ def run(
                     process.join()
                     record = _killed(instance, variant, elapsed)
                 if record is not None:
+                    record = {**record, **stamp}
                     running.remove(entry)
                     results.append(record)
                     handle.write(json.dumps(record) + "\n")
                     handle.flush()
                     print(
-                        f"{len(results):4d}/{len(tasks)} {variant:5s} {record['status']:10s}"
+                        f"{len(results):4d}/{len(tasks) + len(done)} {variant:5s}"
+                        f" {record['status']:10s}"
                         f" {record.get('t_asp', {}).get('total', 0):7.2f} s "
                         f"{instance.id}",
                         file=sys.stderr,
@@ -249,10 +299,28 @@ def main() -> None:
     parser.add_argument(
         "--summarize-only", action="store_true", help="Only summarize an existing --out file."
     )
+    parser.add_argument(
+        "--resume",
+        action="store_true",
+        help="Keep the records in --out (same commit and timeout) and run only the rest.",
+    )
     args = parser.parse_args()
     if args.summarize_only:
-        results = [json.loads(line) for line in args.out.read_text().splitlines() if line]
+        results = read_results(args.out)
     else:
+        stamp = {"commit": current_commit(), "timeout": args.timeout}
+        done: list[dict[str, Any]] = []
+        if args.resume and args.out.exists():
+            done = read_results(args.out)
+            for record in done:
+                mismatch = [key for key in stamp if record.get(key) != stamp[key]]
+                if mismatch:
+                    raise SystemExit(
+                        f"--resume: {args.out} has a record of {record['instance']} "
+                        f"{record['variant']} with another {mismatch[0]} "
+                        f"({record.get(mismatch[0])!r}, now {stamp[mismatch[0]]!r})"
+                    )
+        finished = {(record["instance"], record["variant"]) for record in done}
         pipeline.simulator_status()  # configure once; the forked workers inherit it
         chosen = instances.read_jsonl(args.instances)
         if args.per_scene is not None:
@@ -269,9 +337,10 @@ def main() -> None:
                 off = variant in ("-R", "-S-R")
                 if off and args.reduced_off_sample is not None and index >= args.reduced_off_sample:
                     continue
-                tasks.append((instance, variant))
+                if (instance.id, variant) not in finished:
+                    tasks.append((instance, variant))
         began = time.perf_counter()
-        results = run(tasks, args.timeout, args.jobs, args.out)
+        results = run(tasks, args.timeout, args.jobs, args.out, stamp, done)
         print(
             f"{len(tasks)} runs in {time.perf_counter() - began:.0f} s ({args.jobs} processes)",
             file=sys.stderr,
