@@ -15,7 +15,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from reduction_lab.errors import ReductionLabError
+from reduction_lab.errors import ReductionLabError, SourceLocation
 from reduction_lab.planner.scripts import parse_script
 from reduction_lab.planner.skeleton import (
     Act,
@@ -27,6 +27,7 @@ from reduction_lab.planner.skeleton import (
     Spec,
     Subtask,
     parse_skeleton,
+    resolve_script_objects,
     satisfies,
     skeleton_from_script,
 )
@@ -98,6 +99,59 @@ def test_script_lines_keep_their_node_ids() -> None:
     lines = parse_script("[PUTIN] <cup> (27) <sink> (41)\n[STANDUP]\n")
     skeleton = skeleton_from_script(lines)
     assert [a.term() for a in skeleton.actions()] == ["putin(27,41)", "standup"]
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "[WALK] <kitchen> (1); [PUTIN] <cup> (1) <fridge> (1)",
+        "[WALK] <kitchen> (1)\n[PUTIN] <cup> (1) <fridge> (1)\n",
+        "[WALK] <kitchen> (1);[PUTIN] <cup> (1) <fridge> (1);",
+        "walk(2); [PUTIN] <cup> (1) <fridge> (1)  % mixed forms",
+        '["[WALK] <kitchen> (1)", "[PUTIN] <cup> (1) <fridge> (1)"]',
+    ],
+)
+def test_script_lines_joined_by_semicolons_or_lines_resolve_alike(text: str) -> None:
+    # (n) is the program's instance number where node n is not of that class
+    classes = {1: "character", 2: "kitchen", 4: "cup", 5: "fridge"}
+    mapping = {("kitchen", 1): 2, ("cup", 1): 4, ("fridge", 1): 5}
+    skeleton = resolve_script_objects(parse_skeleton(text), classes, mapping)
+    assert [a.term() for a in skeleton.actions()] == ["walk(2)", "putin(4,5)"]
+    assert [a.names for a in skeleton.actions()][1] == ("cup", "fridge")
+    # node ids stay node ids; a resolved skeleton resolves to itself
+    again = resolve_script_objects(parse_skeleton("[FIND] <cup> (4); find(5)"), classes, mapping)
+    assert [a.term() for a in again.actions()] == ["find(4)", "find(5)"]
+    assert resolve_script_objects(skeleton, classes, mapping).flat() == skeleton.flat()
+
+
+@pytest.mark.parametrize(
+    ("text", "fragment", "line", "column"),
+    [
+        ("[WALK] <kitchen> (1); [FIND] <cup>", "malformed object '<cup>'", 1, 30),
+        ("[WALK] <kitchen> (1); [FIND]", "[FIND] takes 1 object(s), got 0", 1, 23),
+        ("[WALK] <kitchen> (1); [JUMP] <cup> (4)", "unknown action [JUMP]", 1, 24),
+        ("find(4)\n  [FIND] <cup> (4) <x>", "malformed object '<x>'", 2, 20),
+        ("find(4); [FIND] cup (4)", "malformed object 'cup (4)'", 1, 17),
+    ],
+)
+def test_malformed_script_items_name_line_and_column(
+    text: str, fragment: str, line: int, column: int
+) -> None:
+    with pytest.raises(ReductionLabError) as raised:
+        parse_skeleton(text, "--skeleton")
+    assert fragment in str(raised.value)
+    assert raised.value.location == SourceLocation("--skeleton", line, column)
+
+
+def test_unresolvable_script_objects_name_the_item() -> None:
+    skeleton = parse_skeleton("find(4); [GRAB] <cup> (77)", "--skeleton")
+    with pytest.raises(ReductionLabError) as raised:
+        resolve_script_objects(skeleton, {4: "cup"}, {})
+    assert str(raised.value).startswith("--skeleton:1:10: object <cup> (77)")
+
+
+def test_a_fluent_item_alone_is_not_json() -> None:
+    assert parse_skeleton("{state(2,clean)}").flat() == (Spec(Fluent("state(2,clean)")),)
 
 
 def test_satisfaction_follows_the_definition() -> None:

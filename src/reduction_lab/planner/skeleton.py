@@ -33,7 +33,7 @@ from __future__ import annotations
 import json
 import re
 from collections.abc import Callable, Iterable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any, Union
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
@@ -52,12 +52,24 @@ ENABLING_ACTIONS = frozenset(
 
 
 @dataclass(frozen=True)
+class ScriptSource:
+    """A script-line item as written, and where (for errors when resolving it)."""
+
+    line: ScriptLine
+    location: SourceLocation
+
+
+@dataclass(frozen=True)
 class Act:
     """An action name: a VirtualHome action (upper case) with node ids, ``find(2)``."""
 
     action: str
     args: tuple[int, ...]
     names: tuple[str, ...] = field(default=(), compare=False)  # class names, for display
+    # The script line this item was read from, while its ``<class> (n)`` objects are not
+    # resolved against an instance yet (see resolve_script_objects); ``args`` reads the
+    # numbers as node ids until then.
+    source: ScriptSource | None = field(default=None, compare=False)
 
     def term(self) -> str:
         """The world model's action term, ``putin(27,41)``."""
@@ -170,16 +182,20 @@ class Skeleton:
         """Every node id the skeleton mentions (actions and fluents)."""
         found: set[int] = set()
         for part in self.flat():
-            if isinstance(part, Act):
-                found.update(part.args)
-            else:
-                found.update(_formula_objects(part.formula))
+            found.update(part_objects(part))
         return frozenset(found)
 
     def __str__(self) -> str:
         lines = [f"define {name}: {'; '.join(map(str, items))}" for name, items in self.subtasks]
         lines.append("; ".join(map(str, self.items)))
         return "\n".join(lines)
+
+
+def part_objects(part: Part) -> frozenset[int]:
+    """The node ids an action or a fluent specification mentions."""
+    if isinstance(part, Act):
+        return frozenset(part.args)
+    return frozenset(_formula_objects(part.formula))
 
 
 def _formula_objects(formula: Formula) -> set[int]:
@@ -249,7 +265,7 @@ def parse_skeleton(
     """A skeleton from the text syntax, from JSON text, or from decoded JSON."""
     if isinstance(source, str):
         stripped = source.strip()
-        if stripped[:1] in "{[" and not re.match(r"^\[[A-Za-z_]+\]", stripped):
+        if _looks_like_json(stripped):
             try:
                 decoded = json.loads(stripped)
             except json.JSONDecodeError as error:
@@ -260,6 +276,13 @@ def parse_skeleton(
             return _from_json(decoded, filename)
         return _from_text(source, filename)
     return _from_json(source, filename)
+
+
+def _looks_like_json(text: str) -> bool:
+    """A JSON list or object, not a script line ``[WALK] ...`` or a fluent item ``{f}``."""
+    if text.startswith("["):
+        return not re.match(r"^\[[A-Za-z_]+\]", text)
+    return bool(re.match(r'^\{\s*["}]', text))
 
 
 def _from_text(text: str, filename: str) -> Skeleton:
@@ -310,8 +333,13 @@ def parse_item(text: str, location: SourceLocation | None = None) -> Item:
     """One skeleton item: a script line, an action term, ``{formula}`` or a subtask name."""
     location = location or SourceLocation("<skeleton>", 1, 1)
     if text.startswith("["):
-        line = parse_line(text, location.filename, location.line)
-        return skeleton_from_script([line]).items[0]
+        try:
+            line = parse_line(text, location.filename, location.line)
+        except ReductionLabError as error:
+            raise _shifted(error, location) from None
+        (act,) = skeleton_from_script([line]).items
+        assert isinstance(act, Act)
+        return replace(act, source=ScriptSource(line, location))
     if text.startswith("{"):
         if not text.endswith("}"):
             raise ReductionLabError("fluent specification without closing '}'", location)
@@ -338,6 +366,16 @@ def parse_item(text: str, location: SourceLocation | None = None) -> Item:
             location,
         )
     return Subtask(name)
+
+
+def _shifted(error: ReductionLabError, location: SourceLocation) -> ReductionLabError:
+    """An error located in an item's own text, relocated to where the item starts."""
+    if error.location is None:
+        return ReductionLabError(error.message, location)
+    column = location.column + error.location.column - 1
+    return ReductionLabError(
+        error.message, SourceLocation(location.filename, location.line, column)
+    )
 
 
 def _parse_args(text: str, location: SourceLocation) -> tuple[int, ...]:
@@ -524,6 +562,46 @@ def skeleton_from_script(lines: Sequence[ScriptLine]) -> Skeleton:
             Act(line.action, line.node_ids(), tuple(o.name for o in line.objects)) for line in lines
         )
     )
+
+
+def resolve_script_objects(
+    skeleton: Skeleton,
+    classes: Mapping[int, str],
+    id_mapping: Mapping[tuple[str, int], int],
+) -> Skeleton:
+    """Resolve the ``<class> (n)`` objects of script-line items against an instance.
+
+    ``classes`` maps the graph's node ids to class names and ``id_mapping`` the
+    program's (class, instance number) to node ids; the rule is
+    :func:`reduction_lab.planner.scripts.to_node_ids` (``(n)`` is node n when node n is
+    of that class, else instance n of the class). Items that are not script lines
+    (``find(2)``, fluents) already name node ids and stay. Errors name the item's file
+    (or flag), line and column.
+    """
+    from reduction_lab.planner.scripts import to_node_ids
+
+    def resolve(item: Item) -> Item:
+        if not isinstance(item, Act) or item.source is None:
+            return item
+        where = item.source.location
+        try:
+            (line,) = to_node_ids([item.source.line], classes, id_mapping, where.filename)
+        except ReductionLabError as error:
+            raise ReductionLabError(error.message, where) from None
+        (act,) = skeleton_from_script([line]).items
+        return act
+
+    return Skeleton(
+        tuple(resolve(item) for item in skeleton.items),
+        tuple((name, tuple(resolve(i) for i in body)) for name, body in skeleton.subtasks),
+    )
+
+
+def resolve_for_instance(skeleton: Skeleton, instance: Any) -> Skeleton:
+    """:func:`resolve_script_objects` against an instance's graph and id mapping."""
+    classes = {int(n["id"]): str(n.get("class_name", "")) for n in instance.init_graph["nodes"]}
+    mapping = {(c, i): n for c, i, n in instance.id_mapping}
+    return resolve_script_objects(skeleton, classes, mapping)
 
 
 def as_skeleton(value: Skeleton | Sequence[ScriptLine] | Sequence[Item] | str) -> Skeleton:
