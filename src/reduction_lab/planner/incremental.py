@@ -10,7 +10,10 @@ skipped solver calls could only have failed.
 
 Grounding and solving are timed apart. Solving runs asynchronously and is
 cancelled when the time is up, which gives ``timeout``, never ``unsolvable``;
-grounding cannot be interrupted, so the deadline is checked between groundings.
+grounding cannot be interrupted, so the deadline is checked between groundings. A
+hard deadline needs a process that can be killed: the planner runs this loop in a
+forked child (:mod:`reduction_lab.planner.bounded`) and learns where it was from the
+:class:`Phase` reports of ``on_phase``.
 """
 
 from __future__ import annotations
@@ -20,6 +23,22 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import clingo
+
+
+@dataclass(frozen=True)
+class Phase:
+    """What the loop starts next, with the time spent so far (a progress report)."""
+
+    kind: str  # "ground" | "solve"
+    horizon: int  # the t of step(t)/check(t) or of the solver call; 0 with base
+    part: str  # "base", "step(3)", "length 3"
+    t_ground: float
+    t_solve: float
+    ground_rules: int
+
+    def describe(self) -> str:
+        """``grounding step(3)`` or ``solving for length 3``."""
+        return f"grounding {self.part}" if self.kind == "ground" else f"solving for {self.part}"
 
 
 @dataclass(frozen=True)
@@ -49,16 +68,29 @@ def solve(
     t_max: int = 30,
     timeout: float = 60.0,
     extract: Callable[[clingo.Model], tuple[clingo.Symbol, ...]] | None = None,
+    on_phase: Callable[[Phase], None] | None = None,
 ) -> Outcome:
-    """Run Algorithm 1 on a control with ``base``, ``step(t)`` and ``check(t)`` added."""
+    """Run Algorithm 1 on a control with ``base``, ``step(t)`` and ``check(t)`` added.
+
+    ``on_phase`` is called before each grounding and each solver call.
+    """
     start = time.perf_counter()
     deadline = start + timeout
     t_ground = t_solve = 0.0
     rules = 0
     extract = extract or occurs_by_step
 
+    def announce(kind: str, horizon: int, part: str) -> None:
+        if on_phase is not None:
+            on_phase(Phase(kind, horizon, part, t_ground, t_solve, rules))
+
     def ground(parts: list[tuple[str, list[clingo.Symbol]]]) -> None:
         nonlocal t_ground, rules
+        name, arguments = parts[0]
+        if arguments:
+            announce("ground", arguments[0].number, f"{name}({arguments[0].number})")
+        else:
+            announce("ground", 0, name)
         began = time.perf_counter()
         ctl.ground(parts)
         t_ground += time.perf_counter() - began
@@ -93,6 +125,7 @@ def solve(
             found.append(extract(model))
             return False  # the first model is a shortest plan: stop
 
+        announce("solve", t, f"length {t}")
         began = time.perf_counter()
         with ctl.solve(async_=True, on_model=on_model) as handle:
             finished = handle.wait(max(0.0, deadline - time.perf_counter()))

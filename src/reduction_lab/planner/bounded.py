@@ -1,0 +1,161 @@
+"""Run a task under a hard deadline in a forked child process (the process edge).
+
+clingo's grounding cannot be interrupted from Python, and its solver's cancel does not
+interrupt every phase (preprocessing), so a deadline checked between steps can be
+overrun by a whole grounding step (over every object of a VirtualHome scene, 60-115 s).
+:func:`run_bounded` therefore runs the task in a child process forked from this one
+(nothing is re-imported, the task and its arguments are inherited, not pickled), reads
+the task's progress reports and its result from a pipe, and kills the child when the
+deadline passes. The result and the reports are pickled, so they should be small
+immutable values.
+
+The fork start method is used where it exists (Linux, macOS). Where it does not, or in
+a daemonic process (which may not have children, e.g. a ``multiprocessing.Pool``
+worker), the task runs in this process and the deadline is only as good as the task's
+own checks (:attr:`Finished.isolated` is ``False``).
+
+The caller must not hold clingo state that a fork would copy half-way (a
+``clingo.Control`` solving in a thread): the planner creates every Control inside the
+child.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import ctypes
+import multiprocessing
+import os
+import signal
+import sys
+import time
+import traceback
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, Generic, TypeVar
+
+from reduction_lab.errors import ReductionLabError
+
+T = TypeVar("T")
+P = TypeVar("P")
+
+# How long after the deadline the child is killed: the task's own cooperative deadline
+# (e.g. an asynchronous solve cancelled at the deadline) gets this long to report a
+# precise result first.
+KILL_GRACE = 0.25
+
+Report = Callable[[Any], None]
+
+
+@dataclass(frozen=True)
+class Finished(Generic[T]):
+    """The task returned ``value`` after ``elapsed`` seconds."""
+
+    value: T
+    elapsed: float
+    isolated: bool = True
+
+
+@dataclass(frozen=True)
+class Killed(Generic[P]):
+    """The deadline passed first: the child was killed after ``elapsed`` seconds.
+
+    ``last`` is the task's last progress report (``None`` if it sent none) and
+    ``since_last`` the seconds between that report and the kill.
+    """
+
+    elapsed: float
+    last: P | None
+    since_last: float
+
+
+def isolation_available() -> bool:
+    """Whether tasks can run in a forked child here (fork exists, not a daemon)."""
+    return (
+        "fork" in multiprocessing.get_all_start_methods()
+        and not multiprocessing.current_process().daemon
+    )
+
+
+def run_bounded(
+    task: Callable[[Report], T], timeout: float, *, isolate: bool = True
+) -> Finished[T] | Killed[Any]:
+    """Run ``task(report)`` and return its value, or :class:`Killed` after ``timeout`` s.
+
+    ``report(value)`` sends a progress value to this process (the last one is kept for
+    :class:`Killed`). The child is killed ``KILL_GRACE`` seconds after the deadline, so
+    this returns at most about ``timeout + KILL_GRACE`` seconds after it was called
+    (plus the time to reap a killed process, milliseconds). An exception of the task
+    is raised here (a :class:`ReductionLabError` as it is, anything else as a
+    ``RuntimeError`` with the child's traceback).
+    """
+    started = time.perf_counter()
+    if not (isolate and isolation_available()):
+        value = task(lambda _progress: None)
+        return Finished(value, time.perf_counter() - started, isolated=False)
+    context = multiprocessing.get_context("fork")
+    receiver, sender = context.Pipe(duplex=False)
+    for stream in (sys.stdout, sys.stderr):
+        with contextlib.suppress(Exception):
+            stream.flush()  # or the child would write the parent's buffered output again
+    process = context.Process(target=_child, args=(task, sender, os.getpid()), daemon=True)
+    process.start()
+    sender.close()
+    deadline = started + timeout + KILL_GRACE
+    last: Any = None
+    last_at = started
+    try:
+        while True:
+            remaining = deadline - time.perf_counter()
+            if remaining <= 0 or not receiver.poll(remaining):
+                killed_at = time.perf_counter()
+                return Killed(killed_at - started, last, killed_at - last_at)
+            try:
+                kind, payload = receiver.recv()
+            except EOFError:
+                process.join()
+                raise RuntimeError(
+                    f"the planning process ended without a result (exit code {process.exitcode})"
+                ) from None
+            if kind == "progress":
+                last, last_at = payload, time.perf_counter()
+            elif kind == "done":
+                return Finished(payload, time.perf_counter() - started)
+            else:
+                raise payload
+    finally:
+        if process.is_alive():
+            process.kill()
+        process.join()
+        receiver.close()
+
+
+def _child(task: Callable[[Report], Any], sender: Any, parent: int) -> None:
+    """The child's side: run the task, send its reports, its result or its error."""
+    _die_with_parent(parent)
+    try:
+        value = task(lambda progress: sender.send(("progress", progress)))
+        message: tuple[str, Any] = ("done", value)
+    except ReductionLabError as error:
+        message = ("error", ReductionLabError(str(error)))
+    except BaseException as error:  # a bug: the parent raises it with this traceback
+        message = ("error", RuntimeError(f"in the planning process: {error!r}\n{_trace()}"))
+    try:
+        sender.send(message)
+    finally:
+        sender.close()
+
+
+def _trace() -> str:
+    return "".join(traceback.format_exc())
+
+
+def _die_with_parent(parent: int) -> None:
+    """Linux: have the kernel kill this child when its parent dies (e.g. killed itself)."""
+    if not sys.platform.startswith("linux"):
+        return
+    with contextlib.suppress(OSError, AttributeError):
+        libc = ctypes.CDLL("libc.so.6", use_errno=True)
+        pr_set_pdeathsig = 1
+        libc.prctl(pr_set_pdeathsig, signal.SIGKILL)
+        if os.getppid() != parent:  # the parent died before prctl took effect
+            os._exit(1)
