@@ -1,0 +1,133 @@
+"""A cheap precheck of a skeleton: items that no trajectory can ever satisfy.
+
+The planner's search cannot tell "no plan up to T_max" from a skeleton that asks the
+impossible except by trying every horizon at every widening level of D*, which for an
+impossible item runs until T_max or the timeout. Some impossibilities follow from
+facts that never change, and are found at once:
+
+* an item names a node id that is not in the scene;
+* an action item whose *static* preconditions fail: ``action_of(A)`` of
+  ``encodings/domain.lp`` (an [Open] needs ``CAN_OPEN`` or the class desk/window,
+  a [Grab] something holdable, ...) reads only object properties, classes and the
+  initial HOLDS edges, which no action changes, and ``step.lp`` makes ``occurs(A,t)``
+  without ``action_of(A)`` a violation (``not_applicable``). An action item is
+  satisfied only by a step that executes it, so no trajectory of the world model
+  satisfies the skeleton, over D* or over all objects;
+* more action items than T_max allows: each needs a step of its own.
+
+Nothing else is judged here (states and relations that change are left to the
+search), so ``unsolvable`` from this check is exact, not a guess.
+
+``action_of`` is decided by clingo on the facts of the action's own objects and the
+character (every ``action_of`` rule reads only those). When that says *not applicable*,
+the verdict is confirmed on the facts of the whole scene before it is reported, so a
+rule of ``domain.lp`` that one day reads other objects cannot make the precheck wrong,
+only slower.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from reduction_lab.planner import world_model
+from reduction_lab.planner.skeleton import Act, Skeleton, part_objects
+
+
+@dataclass(frozen=True)
+class Impossible:
+    """Why item ``item`` (1-based, of the flattened skeleton) can never be satisfied."""
+
+    item: int
+    text: str  # the item, ``open(7)``
+    why: str
+
+    def __str__(self) -> str:
+        return f"skeleton item {self.item} {self.text}: {self.why}"
+
+
+def missing_objects(skeleton: Skeleton, graph: Mapping[str, Any]) -> tuple[Impossible, ...]:
+    """The items that name node ids not in the scene (pure)."""
+    ids = {int(n["id"]) for n in graph["nodes"]}
+    found = []
+    for index, part in enumerate(skeleton.flat(), start=1):
+        missing = sorted(part_objects(part) - ids)
+        if missing:
+            which = ", ".join(map(str, missing))
+            found.append(Impossible(index, str(part), f"node id {which} is not in the scene"))
+    return tuple(found)
+
+
+def too_long(skeleton: Skeleton, tmax: int) -> str:
+    """Why T_max is too small for the skeleton's action items, or ``""``."""
+    actions = len(skeleton.actions())
+    if actions <= tmax:
+        return ""
+    return (
+        f"the skeleton has {actions} action items, each needs a step of its own: "
+        f"no plan of length <= T_max = {tmax}"
+    )
+
+
+def applicable(
+    terms: Iterable[str], graph: Mapping[str, Any], objects: Iterable[int] | None
+) -> set[str]:
+    """The action terms with ``action_of`` in the world model over the given objects."""
+    terms = sorted(set(terms))
+    if not terms:
+        return set()
+    facts = world_model.graph_facts(graph, objects)
+    candidates = "".join(f"candidate({term}).\n" for term in terms) + "#show action_of/1.\n"
+    ctl = world_model.control(facts.text, candidates, encodings=("domain",))
+    ctl.ground([("base", [])])
+    found: set[str] = set()
+    with ctl.solve(yield_=True) as handle:
+        model = handle.model()
+        if model is not None:
+            found = {str(s.arguments[0]) for s in model.symbols(shown=True)}
+    return found
+
+
+def inapplicable_actions(skeleton: Skeleton, graph: Mapping[str, Any]) -> tuple[Impossible, ...]:
+    """The action items whose static preconditions fail in the scene (uses clingo)."""
+    acts = [(i, p) for i, p in enumerate(skeleton.flat(), start=1) if isinstance(p, Act)]
+    if not acts:
+        return ()
+    terms = {act.term() for _, act in acts}
+    objects = {a for _, act in acts for a in act.args}
+    suspect = terms - applicable(terms, graph, objects)
+    if suspect:
+        suspect -= applicable(suspect, graph, None)  # confirmed on the whole scene
+    nodes = {int(n["id"]): n for n in graph["nodes"]}
+    found = []
+    for index, act in acts:
+        if act.term() in suspect:
+            found.append(Impossible(index, act.term(), _why(act, nodes)))
+    return tuple(found)
+
+
+def _why(act: Act, nodes: Mapping[int, Mapping[str, Any]]) -> str:
+    described = []
+    for node_id in dict.fromkeys(act.args):
+        node = nodes[node_id]
+        props = ", ".join(sorted(str(p).upper() for p in node.get("properties", [])))
+        having = f"has properties {props}" if props else "has no properties"
+        described.append(f"<{node.get('class_name', '?')}> ({node_id}) {having}")
+    subject = "; ".join(described) if described else "the character"
+    return (
+        f"[{act.action}] is never applicable: {subject}, and the world model's static "
+        f"preconditions of [{act.action}] (action_of in domain.lp) do not hold for them; "
+        "properties and classes never change"
+    )
+
+
+def impossible(skeleton: Skeleton, graph: Mapping[str, Any], tmax: int) -> str:
+    """Why the skeleton can never be satisfied within T_max by static facts, or ``""``."""
+    missing = missing_objects(skeleton, graph)
+    if missing:
+        return "; ".join(map(str, missing))
+    length = too_long(skeleton, tmax)
+    if length:
+        return length
+    return "; ".join(map(str, inapplicable_actions(skeleton, graph)))
