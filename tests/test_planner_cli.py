@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import dataclasses
 import json
+import time
 from pathlib import Path
 
 import pytest
 
-from reduction_lab.planner import home, instances
+from reduction_lab.planner import data, home, instances, pipeline
 
 
 @pytest.fixture
@@ -167,3 +169,131 @@ def test_a_bad_data_dir_is_an_error(run_cli, home_file: str, tmp_path: Path) -> 
         ),
         "--data-dir",
     )
+
+
+@pytest.fixture
+def numbered_home_file(tmp_path: Path) -> str:
+    """The home with a program's instance numbers: <cup> (1) is node 4, and so on."""
+    mapping = (("kitchen", 1, 2), ("cup", 1, 4), ("fridge", 1, 5), ("lamp", 1, 7))
+    instance = dataclasses.replace(home.home_instance(), id_mapping=mapping)
+    path = tmp_path / "numbered.jsonl"
+    instances.write_jsonl([instance], path)
+    return str(path)
+
+
+@pytest.mark.parametrize(
+    "skeleton",
+    [
+        "[PUTIN] <cup> (1) <fridge> (1); [SWITCHON] <lamp> (1)",
+        "[PUTIN] <cup> (1) <fridge> (1)\\n[SWITCHON] <lamp> (1)",  # a literal \n
+        "[PUTIN] <cup> (1) <fridge> (1)\n[SWITCHON] <lamp> (1)\n",
+        "putin(4,5); [SWITCHON] <lamp> (1)",
+        "[PUTIN] <cup> (4) <fridge> (5); switchon(7)",  # node ids work too
+    ],
+)
+def test_skeleton_script_lines_joined_by_semicolons_or_newlines(
+    run_cli, numbered_home_file: str, skeleton: str
+) -> None:
+    result = run_cli(
+        "plan",
+        "--instance",
+        "builtin/home",
+        "--instances",
+        numbered_home_file,
+        "--skeleton",
+        skeleton,
+        "--format",
+        "json",
+    )
+    assert result.exit_code == 0, result.stderr
+    record = json.loads(result.stdout)
+    assert record["status"] == "solved" and record["ended"] == "plan"
+    assert record["plan"][-1] == "[SWITCHON] <lamp> (7)"
+    assert "[PUTIN] <cup> (4) <fridge> (5)" in record["plan"]
+
+
+@pytest.mark.parametrize(
+    ("skeleton", "fragments"),
+    [
+        ("[WALK] <kitchen> (1); [FIND] <cup>", ("--skeleton:1:30:", "malformed object")),
+        ("[WALK] <kitchen> (1); [FIND]", ("--skeleton:1:23:", "[FIND] takes 1 object")),
+        ("find(4); [GRAB] <cup> (77)", ("--skeleton:1:10:", "<cup> (77)")),
+        ("find(4)\\n[GRAB] <cup> (77)", ("--skeleton:2:1:", "<cup> (77)")),
+        ("find(4); [JUMP] <cup> (1)", ("--skeleton:1:11:", "unknown action [JUMP]")),
+        ("   ", ("--skeleton", "empty")),
+    ],
+)
+def test_malformed_skeleton_text_is_one_line_with_the_position(
+    run_cli, numbered_home_file: str, skeleton: str, fragments: tuple[str, ...]
+) -> None:
+    result = run_cli(
+        "plan", "--instance", "builtin/home", "--instances", numbered_home_file,
+        "--skeleton", skeleton,
+    )  # fmt: skip
+    assert_clean_error(result, *fragments)
+
+
+def test_an_impossible_skeleton_step_is_unsolvable_at_once(run_cli, home_file: str) -> None:
+    began = time.perf_counter()
+    result = run_cli(
+        "plan", "--instance", "builtin/home", "--instances", home_file,
+        "--skeleton", "[SWITCHON] <lamp> (7); [OPEN] <lamp> (7)", "--format", "json",
+    )  # fmt: skip
+    assert time.perf_counter() - began < 10
+    assert result.exit_code == 1
+    record = json.loads(result.stdout)
+    assert record["status"] == "unsolvable" and record["ended"] == "precheck"
+    assert "skeleton item 2 open(7): [OPEN] is never applicable" in record["reason"]
+    assert record["t_asp"]["total"] == 0.0
+    text = run_cli(
+        "plan", "--instance", "builtin/home", "--instances", home_file, "--skeleton", "grab(99)"
+    )  # fmt: skip
+    assert text.exit_code == 1
+    assert "ended: precheck" in text.stdout
+    assert "skeleton item 1 grab(99): node id 99 is not in the scene" in text.stdout
+
+
+@pytest.fixture(scope="module")
+def scene_file(tmp_path_factory: pytest.TempPathFactory) -> tuple[str, dict]:
+    """A task on VirtualHome's scene 1 (about 350 objects), no preparation needed."""
+    located = data.data_dir_available()
+    if located is None:
+        pytest.skip("VirtualHome data directory not found (../shared/virtualhome)")
+    graph = data.load_scene(located, 1)
+    instance = instances.Instance("scene1/task", 1, "a task", "", graph, graph, ())
+    path = tmp_path_factory.mktemp("scene") / "scene1.jsonl"
+    instances.write_jsonl([instance], path)
+    return str(path), graph
+
+
+def test_timeout_is_honoured_while_grounding_over_every_object(run_cli, scene_file) -> None:  # type: ignore[no-untyped-def]
+    path, graph = scene_file
+    switch = next(int(n["id"]) for n in graph["nodes"] if "HAS_SWITCH" in n.get("properties", []))
+    began = time.perf_counter()
+    result = run_cli(
+        "plan", "--instance", "scene1/task", "--instances", path,
+        "--skeleton", f"switchon({switch})", "--no-reduction", "--timeout", "3",
+        "--format", "json",
+    )  # fmt: skip
+    wall = time.perf_counter() - began
+    assert result.exit_code == 1, result.stderr
+    record = json.loads(result.stdout)
+    assert record["status"] == "timeout" and record["ended"] == "deadline", record
+    assert record["reason"].startswith("stopped at the deadline (3 s) while grounding")
+    assert wall < 3 + pipeline.TIMEOUT_SLACK
+    assert record["t_asp"]["total"] <= record["t_wall"] < 3 + pipeline.TIMEOUT_SLACK
+    assert record["domain_size"]["reduced"] == record["domain_size"]["full"] == len(graph["nodes"])
+
+
+def test_an_impossible_step_on_a_real_scene_is_unsolvable_at_once(run_cli, scene_file) -> None:  # type: ignore[no-untyped-def]
+    path, graph = scene_file
+    room = next(int(n["id"]) for n in graph["nodes"] if n.get("category") == "Rooms")
+    began = time.perf_counter()
+    result = run_cli(
+        "plan", "--instance", "scene1/task", "--instances", path,
+        "--skeleton", f"pour({room},{room})", "--timeout", "30", "--format", "json",
+    )  # fmt: skip
+    assert time.perf_counter() - began < 10
+    record = json.loads(result.stdout)
+    assert record["status"] == "unsolvable" and record["ended"] == "precheck"
+    assert f"skeleton item 1 pour({room},{room}): [POUR] is never applicable" in record["reason"]

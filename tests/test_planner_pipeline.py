@@ -9,7 +9,7 @@ import time
 import clingo
 import pytest
 
-from reduction_lab.planner import certify, goal, home, incremental, pipeline, reducer
+from reduction_lab.planner import certify, goal, home, incremental, pipeline, precheck, reducer
 from reduction_lab.planner.instances import Instance
 from reduction_lab.planner.scripts import parse_script
 from reduction_lab.planner.skeleton import Act, ground_truth_skeleton, parse_skeleton
@@ -133,12 +133,43 @@ def test_the_full_program_certificate_rejects_a_bad_plan() -> None:
 def test_unknown_objects_in_a_skeleton_are_unsolvable_with_the_reason() -> None:
     result = pipeline.plan_instance(home.home_instance(), [Act("GRAB", (999,))])
     assert result.status == "unsolvable" and "999" in result.reason
+    assert result.ended == "precheck"
+    assert "skeleton item 1 grab(999): node id 999 is not in the scene" in result.reason
 
 
-def test_an_impossible_skeleton_is_unsolvable_up_to_tmax() -> None:
-    # a lamp cannot be opened: not even over all objects
-    result = pipeline.plan_instance(home.home_instance(), parse_skeleton("open(7)"), tmax=3)
-    assert result.status == "unsolvable"
+def test_a_statically_impossible_step_is_unsolvable_at_once() -> None:
+    # a lamp (node 7) has no CAN_OPEN: [OPEN] can never apply, at no level of D*
+    began = time.perf_counter()
+    result = pipeline.plan_instance(
+        home.home_instance(), parse_skeleton("switchon(7); open(7)"), tmax=40
+    )
+    assert time.perf_counter() - began < 5
+    assert result.status == "unsolvable" and result.ended == "precheck"
+    assert result.widenings == 0 and result.t_asp == 0.0
+    assert result.reason.startswith("skeleton item 2 open(7): [OPEN] is never applicable")
+    assert "<lamp> (7) has properties" in result.reason and "HAS_SWITCH" in result.reason
+    # two objects: a room cannot be poured (node 1 is a room)
+    result = pipeline.plan_instance(home.home_instance(), parse_skeleton("pour(1,1)"))
+    assert result.ended == "precheck" and "skeleton item 1 pour(1,1)" in result.reason
+
+
+def test_the_precheck_only_judges_static_facts() -> None:
+    # the fridge can be opened (it is closed now); the cup cannot be opened at all
+    assert precheck.inapplicable_actions(parse_skeleton("open(5)"), home.home_graph()) == ()
+    found = precheck.inapplicable_actions(parse_skeleton("open(5); open(4)"), home.home_graph())
+    assert [(i.item, i.text) for i in found] == [(2, "open(4)")]
+    # more action items than T_max: each needs a step of its own
+    assert "3 action items" in precheck.impossible(
+        parse_skeleton("open(5); putin(4,5); switchon(7)"), home.home_graph(), tmax=2
+    )
+    # a state that no action makes true right now is left to the search
+    assert precheck.impossible(parse_skeleton("{state(7,open)}"), home.home_graph(), 5) == ""
+
+
+def test_no_plan_up_to_tmax_tries_every_level() -> None:
+    # switching on the lamp needs a walk first: not within one step, at no level
+    result = pipeline.plan_instance(home.home_instance(), parse_skeleton("switchon(7)"), tmax=1)
+    assert result.status == "unsolvable" and result.ended == "tmax"
     assert result.widenings >= 1  # every level was tried
 
 

@@ -6,11 +6,17 @@ import json
 import os
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import click
 
 from reduction_lab.cli import main_group
 from reduction_lab.errors import ReductionLabError
+
+if TYPE_CHECKING:
+    from reduction_lab.planner.instances import Instance
+    from reduction_lab.planner.pipeline import PlanResult
+    from reduction_lab.planner.skeleton import Skeleton
 
 
 def _variant(no_skeleton: bool, no_reduction: bool) -> str:
@@ -19,30 +25,29 @@ def _variant(no_skeleton: bool, no_reduction: bool) -> str:
     ]
 
 
-def _read_skeleton(value: str, instance):  # type: ignore[no-untyped-def]
-    """``--skeleton`` as a file or as text; script lines may use instance numbers."""
-    from reduction_lab.planner import scripts, skeleton
+def _read_skeleton(value: str, instance: Instance) -> Skeleton:
+    """``--skeleton`` as a file or as text.
+
+    Items are separated by ``;`` or by lines, in any mixture of the forms (action terms
+    ``find(2)``, script lines ``[FIND] <cup> (5)``, fluents, subtasks, or JSON). The
+    ``<class> (n)`` objects of script lines are resolved against the instance (node ids
+    or the program's instance numbers); action terms name node ids. Errors name the
+    file, or ``--skeleton`` for text, with line and column.
+    """
+    from reduction_lab.planner import skeleton
 
     path = Path(value)
     if path.is_file():
         text, filename = path.read_text(encoding="utf-8"), str(path)
     else:
         text, filename = value.replace("\\n", "\n"), "--skeleton"
-    stripped = [
-        line
-        for line in text.splitlines()
-        if line.strip() and not line.strip().startswith(("#", "%"))
-    ]
-    if stripped and all(line.strip().startswith("[") and ";" not in line for line in stripped):
-        # A VirtualHome script: resolve <class> (n) against the instance's objects.
-        lines = scripts.parse_script(text, filename)
-        classes = {int(n["id"]): str(n["class_name"]) for n in instance.init_graph["nodes"]}
-        mapping = {(c, i): n for c, i, n in instance.id_mapping}
-        return skeleton.skeleton_from_script(scripts.to_node_ids(lines, classes, mapping, filename))
-    return skeleton.parse_skeleton(text, filename)
+    if not text.strip():
+        raise ReductionLabError(f"{filename}: the skeleton is empty")
+    parsed = skeleton.parse_skeleton(text, filename)
+    return skeleton.resolve_for_instance(parsed, instance)
 
 
-def _text(result) -> str:  # type: ignore[no-untyped-def]
+def _text(result: PlanResult) -> str:
     def mark(value: bool | None) -> str:
         return "not checked" if value is None else ("yes" if value else "NO")
 
@@ -61,6 +66,7 @@ def _text(result) -> str:  # type: ignore[no-untyped-def]
         f"certified: full program {mark(result.certified_full_program)}, "
         f"simulator {mark(result.certified_simulator)}"
     )
+    lines.append(f"ended: {result.ended} after {result.t_wall:.3f} s")
     if result.reason:
         lines.append(f"reason: {result.reason}")
     return "\n".join(lines)
@@ -79,7 +85,8 @@ def _text(result) -> str:  # type: ignore[no-untyped-def]
     "--skeleton",
     "skeleton_value",
     default=None,
-    help="Skeleton plan: a file or text (`find(2); wash(2)`, script lines, JSON); "
+    help="Skeleton plan: a file or text, items joined by ';' or newlines "
+    "(`find(2); wash(2)`, `[WALK] <kitchen> (11); [FIND] <cup> (5)`, JSON); "
     "default: the ground-truth skeleton of the instance.",
 )
 @click.option("--no-skeleton", is_flag=True, help="Plan for the task's goal condition (-S).")
@@ -101,7 +108,8 @@ def _text(result) -> str:  # type: ignore[no-untyped-def]
     type=click.FloatRange(min=0, min_open=True),
     default=60.0,
     show_default=True,
-    help="Seconds allowed for grounding and solving.",
+    help="Seconds allowed for the run (search, widening, certificates); it is stopped "
+    "at the deadline and returns within about 1 s of it with status timeout.",
 )
 @click.option("--no-certify", is_flag=True, help="Skip the certificates.")
 @click.option(
