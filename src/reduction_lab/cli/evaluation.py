@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import os
+import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, NoReturn
 
 import click
 
@@ -100,16 +102,13 @@ def eval_command(
     llm_model: str | None,
     llm_cache: Path | None,
 ) -> None:
-    """Every variant on every instance: results.jsonl, tables.md and plots/."""
+    """Every variant on every instance: results.jsonl, tables.md and plots/.
+
+    Resumes: the pairs already in OUT/results.jsonl are skipped. Ctrl-C stops at once
+    (exit 130), leaving whole rows only; rerunning the same command continues.
+    """
     from rich.console import Console
-    from rich.progress import (
-        BarColumn,
-        MofNCompleteColumn,
-        Progress,
-        TextColumn,
-        TimeElapsedColumn,
-        TimeRemainingColumn,
-    )
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from reduction_lab.planner import evaluation
 
@@ -129,30 +128,101 @@ def eval_command(
         instances=str(instances_path),
     )
     console = Console(stderr=True)
-    with Progress(
+    counts = {"total": 0, "done": 0}
+    # Started once the work is known (after the checks), so that an error is one line.
+    bar = Progress(
         TextColumn("eval"),
         BarColumn(),
         MofNCompleteColumn(),
-        TimeElapsedColumn(),
-        TextColumn("left"),
-        TimeRemainingColumn(),
+        TextColumn("{task.fields[resumed]}"),
+        _time_left_column(),
         console=console,
         transient=False,
-    ) as bar:
+    )
 
-        def progress(total: int) -> Any:
-            task = bar.add_task("eval", total=total)
-            return lambda _row: bar.advance(task)
+    def progress(total: int, done_before: int) -> Any:
+        counts.update(total=total, done=done_before)
+        bar.start()
+        resumed = f"({done_before} resumed)" if done_before else ""
+        task = bar.add_task(
+            "eval", total=total, completed=done_before, resumed=resumed, before=done_before
+        )
 
-        try:
-            report = evaluation.run(
-                instances_path, out, config, chosen, limit, workers, executor, progress
-            )
-        except KeyboardInterrupt:
-            bar.stop()
-            raise click.exceptions.Abort() from None
+        def advance(_row: dict[str, Any]) -> None:
+            counts["done"] += 1
+            bar.advance(task)
+
+        return advance
+
+    def notice(text: str) -> None:
+        console.print(
+            f"reduction-lab: notice: {text}", markup=False, highlight=False, soft_wrap=True
+        )
+
+    try:
+        report = evaluation.run(
+            instances_path, out, config, chosen, limit, workers, executor, progress, notice
+        )
+    except KeyboardInterrupt:
+        _stop(bar)
+        _interrupted(out, counts["done"], counts["total"])
+    finally:
+        _stop(bar)
     click.echo(
         f"evaluated {report.evaluated} instances ({report.reserved} reserved for prompting), "
         f"{report.new_rows} new rows, {report.resumed_rows} from before; "
         f"{report.tables}, {len(report.plots)} plots in {out / 'plots'}"
     )
+
+
+def _stop(bar: Any) -> None:
+    """Stop the bar if it was started (stopping prints a line even when it was not)."""
+    if bar.live.is_started:
+        bar.stop()
+
+
+def _interrupted(out: Path, done: int, total: int) -> NoReturn:
+    """Ctrl-C: one line, exit 130. A job abandoned in its thread (clingo's C code does
+    not return before its budget) would hold the interpreter's exit back: the process
+    then ends at once (results.jsonl is closed, no other output is open)."""
+    from reduction_lab.planner import evaluation
+
+    where = out / evaluation.RESULTS
+    message = (
+        f"reduction-lab: interrupted: {done} of {total} (instance, variant) pairs in {where}; "
+        "the same command resumes"
+        if total
+        else "reduction-lab: interrupted"
+    )
+    click.echo(message, err=True)
+    if evaluation.abandoned_jobs():
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(130)
+    raise click.exceptions.Exit(130)
+
+
+def _time_left_column() -> Any:
+    """A progress column ``left H:MM:SS`` estimated from the pairs finished in this
+    session only (resumed pairs took no time now), by
+    :func:`reduction_lab.planner.evaluation.time_left`; rich's own column estimates from
+    the last 30 s, which says nothing while every pair takes longer than that."""
+    from rich.progress import ProgressColumn, Task
+    from rich.text import Text
+
+    from reduction_lab.planner import evaluation
+
+    class TimeLeftColumn(ProgressColumn):
+        def render(self, task: Task) -> Text:
+            before = int(task.fields.get("before", 0))
+            total = int(task.total or 0)
+            seconds = evaluation.time_left(
+                task.elapsed or 0.0, int(task.completed) - before, total - int(task.completed)
+            )
+            if seconds is None:
+                return Text("left -:--:--", style="progress.remaining")
+            minutes, secs = divmod(round(seconds), 60)
+            hours, minutes = divmod(minutes, 60)
+            return Text(f"left {hours}:{minutes:02d}:{secs:02d}", style="progress.remaining")
+
+    return TimeLeftColumn()

@@ -13,16 +13,24 @@ Variants (Tables 2 and 3):
 - ``-SGR-ASP``: the initial plan executed as written (as far as it can be grounded).
 
 Per instance and variant a row: ``{"instance", "variant", "status", "plan", "t_asp",
-"executable", "gcr", "length", ...}``; plans are VirtualHome script lines with node ids,
-executed by VirtualHome's evolving-graph simulator (R_exec) from the initial graph; GCR
-compares the graph it leaves (after the last executed line) with the goal graph.
+"executable", "gcr", "length", ..., "instance_digest"}``; plans are VirtualHome script
+lines with node ids, executed by VirtualHome's evolving-graph simulator (R_exec) from
+the initial graph; GCR compares the graph it leaves (after the last executed line)
+with the goal graph.
 """
 
 from __future__ import annotations
 
+import hashlib
+import io
 import json
 import math
-from collections.abc import Iterable, Mapping, Sequence
+import os
+import signal
+import sys
+import threading
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -332,6 +340,13 @@ def tables_markdown(summaries: Mapping[str, VariantSummary], title: str) -> str:
     return "\n".join(out) + "\n"
 
 
+def _save_figure(figure: Any, path: Path) -> None:
+    """A PNG written whole or not at all (rendered in memory, then an atomic rename)."""
+    buffer = io.BytesIO()
+    figure.savefig(buffer, format="png", dpi=120)
+    write_atomic(path, buffer.getvalue())
+
+
 def plot(
     rows: Sequence[Mapping[str, Any]], summaries: Mapping[str, VariantSummary], directory: Path
 ) -> list[Path]:
@@ -356,7 +371,7 @@ def plot(
         axis.set_title("ASP planning time per variant")
         path = directory / "t_asp.png"
         figure.tight_layout()
-        figure.savefig(path, dpi=120)
+        _save_figure(figure, path)
         plt.close(figure)
         written.append(path)
     names = list(summaries)
@@ -377,57 +392,255 @@ def plot(
         axis.set_title(f"{label} per variant (mean ± std)")
         path = directory / filename
         figure.tight_layout()
-        figure.savefig(path, dpi=120)
+        _save_figure(figure, path)
         plt.close(figure)
         written.append(path)
     return written
 
 
 # --------------------------------------------------------------------------- runs
+#
+# A run owns its --out directory (a lock file), records its settings in run.json and
+# appends one line per (instance, variant) to results.jsonl, each line written whole by
+# one system call with Ctrl-C held back meanwhile. Rerunning the same command skips the
+# pairs already there; a last line without its newline (a hard kill during a write) is
+# dropped with a notice; tables.md and plots/ are written to a temporary file and renamed.
+
+RESULTS = "results.jsonl"
+MANIFEST = "run.json"
+LOCK = ".lock"
+TEMPORARY = ".tmp"
+TIMING_FIELDS = frozenset({"t_asp"})
+"""Row fields measured by the clock: the only ones two runs of the same settings may
+disagree on (everything else is a function of the instance, the variant and the run's
+settings)."""
+
+SETTING_FLAGS = {
+    "skeletons": "--skeletons",
+    "embeddings": "--embeddings",
+    "seed": "--seed",
+    "timeout": "--timeout",
+    "tmax": "--tmax",
+    "certify": "--certify/--no-certify",
+    "llm_base_url": "--llm-base-url",
+    "llm_model": "--llm-model",
+}
+"""The flag of each setting recorded in ``run.json``."""
+
+JOB_THREAD = "reduction-lab-eval-job"
+
+
+def without_timing(row: Mapping[str, Any]) -> dict[str, Any]:
+    """A row without its :data:`TIMING_FIELDS`: what an identical rerun reproduces."""
+    return {key: value for key, value in row.items() if key not in TIMING_FIELDS}
+
+
+def instance_fingerprint(instance: Instance) -> str:
+    """A digest of everything an instance's rows depend on (its script, id mapping and
+    both graphs): instances prepared with another ``vh instances --seed`` keep their ids
+    but not their fingerprints."""
+    text = json.dumps(
+        [
+            instance.id,
+            instance.scene,
+            list(instance.script),
+            [list(m) for m in instance.id_mapping],
+            instance.init_graph,
+            instance.final_graph,
+        ],
+        separators=(",", ":"),
+        sort_keys=True,
+    )
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
+
+
+def write_atomic(path: Path, data: str | bytes) -> None:
+    """Write a file whole or not at all: a temporary file beside it, flushed to disk,
+    then renamed over ``path`` (an interrupt leaves the old file or the new one)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    temporary = path.with_name(f".{path.name}.{os.getpid()}{TEMPORARY}")
+    payload = data.encode("utf-8") if isinstance(data, str) else data
+    try:
+        with temporary.open("wb") as handle:
+            handle.write(payload)
+            handle.flush()
+            os.fsync(handle.fileno())
+        os.replace(temporary, path)
+    except OSError as error:
+        raise ReductionLabError(f"{path}: {error.strerror}") from None
+    finally:
+        temporary.unlink(missing_ok=True)
+
+
+def _remove_temporaries(out: Path) -> None:
+    """Temporary files a hard kill left behind (only one run holds ``out``: all stale)."""
+    for directory in (out, out / "plots"):
+        if directory.is_dir():
+            for path in directory.glob(f".*{TEMPORARY}"):
+                path.unlink(missing_ok=True)
+
+
+@contextmanager
+def _exclusive(out: Path) -> Iterator[None]:
+    """Hold ``out/.lock`` for the run: a second run on the same ``--out`` is refused
+    (two writers would duplicate rows). The kernel releases the lock however the
+    process ends."""
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        descriptor = os.open(out / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError as error:
+        raise ReductionLabError(f"--out {out}: {error.strerror}") from None
+    try:
+        try:
+            import fcntl
+        except ImportError:  # not POSIX: no lock
+            yield
+            return
+        try:
+            fcntl.flock(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            raise ReductionLabError(
+                f"--out {out}: another reduction-lab eval is running on it; "
+                "wait for it to end or use another --out"
+            ) from None
+        yield
+    finally:
+        os.close(descriptor)
+
+
+def drop_truncated_tail(path: Path) -> str | None:
+    """Cut a last line left without its newline (a hard kill during its write); returns a
+    one-line notice saying so, or ``None`` when the file ends cleanly."""
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
+        return None
+    except OSError as error:
+        raise ReductionLabError(f"{path}: {error.strerror}") from None
+    if not data or data.endswith(b"\n"):
+        return None
+    keep = data.rfind(b"\n") + 1
+    with path.open("r+b") as handle:
+        handle.truncate(keep)
+        handle.flush()
+        os.fsync(handle.fileno())
+    line = data.count(b"\n", 0, keep) + 1
+    return (
+        f"{path}:{line}: dropped a truncated last line ({len(data) - keep} bytes, "
+        "cut short by an interrupted write); its pair is evaluated again"
+    )
 
 
 def read_results(path: Path) -> list[dict[str, Any]]:
-    """The rows of a results file; a last line cut off by an interrupt is ignored."""
-    if not path.is_file():
+    """The rows of a results file; a line that is not a row is an error naming it.
+
+    A last line without its newline is a write in progress or cut short, and is not
+    read (:func:`run` drops it first, with a notice).
+    """
+    try:
+        data = path.read_bytes()
+    except FileNotFoundError:
         return []
+    except OSError as error:
+        raise ReductionLabError(f"{path}: {error.strerror}") from None
+    lines = data.split(b"\n")
+    lines.pop()  # b"" after the last newline, or the unterminated tail
     rows = []
-    lines = path.read_text(encoding="utf-8").splitlines()
     for number, line in enumerate(lines, start=1):
         if not line.strip():
             continue
         try:
-            rows.append(json.loads(line))
-        except json.JSONDecodeError as error:
-            if number == len(lines):
-                break
-            raise ReductionLabError(f"{path}:{number}: not a result row") from error
+            row = json.loads(line)
+        except ValueError:
+            raise ReductionLabError(
+                f"{path}:{number}: not a result row (not JSON); "
+                "repair or remove the line, or use another --out"
+            ) from None
+        if not (
+            isinstance(row, dict)
+            and isinstance(row.get("instance"), str)
+            and isinstance(row.get("variant"), str)
+        ):
+            raise ReductionLabError(
+                f"{path}:{number}: not a result row (no instance and variant); "
+                "repair or remove the line, or use another --out"
+            )
+        rows.append(row)
     return rows
 
 
+def _show(key: str, value: Any) -> str:
+    if key == "certify":
+        return "--certify" if value else "--no-certify"
+    if value is None:
+        return f"{SETTING_FLAGS.get(key, key)} unset"
+    if isinstance(value, float):
+        value = f"{value:g}"
+    return f"{SETTING_FLAGS.get(key, key)} {value}"
+
+
 def check_run(directory: Path, config: EvalConfig) -> None:
-    """Refuse to resume a run of other settings in the same ``--out``."""
-    path = directory / "run.json"
+    """Record the run's settings in ``run.json``, or check them against the recorded ones.
+
+    Rows made with other settings (skeleton source and noise level, seed, budget, tmax,
+    SGR backend, certification, LLM) are not comparable with new ones, so resuming with
+    other settings is refused, naming the flag; ``--limit`` and ``--variants`` may change.
+    """
+    path = directory / MANIFEST
     identity = config.identity()
-    if path.is_file():
-        recorded = json.loads(path.read_text(encoding="utf-8"))
-        if recorded != identity:
-            changed = sorted(k for k in identity if recorded.get(k) != identity[k])
+    if not path.exists():
+        results = directory / RESULTS
+        if results.is_file() and results.stat().st_size > 0:
             raise ReductionLabError(
-                f"--out {directory} holds a run with other settings ({', '.join(changed)}); "
-                "use another --out"
+                f"--out {directory}: {RESULTS} without {MANIFEST}, so the settings of its "
+                "rows are unknown; use another --out"
             )
-    else:
-        directory.mkdir(parents=True, exist_ok=True)
-        llm.write_atomic(path, json.dumps(identity, indent=1))
+        write_atomic(path, json.dumps(identity, indent=1) + "\n")
+        return
+    try:
+        recorded = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as error:
+        raise ReductionLabError(
+            f"{path}: not a run manifest of reduction-lab eval ({type(error).__name__}); "
+            "use another --out"
+        ) from None
+    if not isinstance(recorded, dict):
+        raise ReductionLabError(
+            f"{path}: not a run manifest of reduction-lab eval; use another --out"
+        )
+    keys = list(identity) + [k for k in recorded if k not in identity]
+    changed = [k for k in keys if k not in recorded or recorded.get(k) != identity.get(k)]
+    if changed:
+        differences = "; ".join(
+            f"{_show(k, identity.get(k))} here, {_show(k, recorded.get(k))} there" for k in changed
+        )
+        raise ReductionLabError(
+            f"--out {directory} holds a run with other settings ({differences}; see {path}): "
+            "its rows are not comparable; rerun with its settings or use another --out"
+        )
+
+
+def _check_fingerprints(
+    rows: Iterable[Mapping[str, Any]], chosen: Sequence[Instance], instances_path: Path
+) -> None:
+    """Refuse to resume rows of an instance that has changed under the same id."""
+    recorded = {r["instance"]: r.get("instance_digest") for r in rows if r.get("instance_digest")}
+    for instance in chosen:
+        digest = recorded.get(instance.id)
+        if digest is not None and digest != instance_fingerprint(instance):
+            raise ReductionLabError(
+                f"--instances {instances_path}: {instance.id} is not the instance its rows "
+                "in --out were made from (its script or graphs differ); use another --out"
+            )
 
 
 def _job(
     instance: Instance, variant: str, config: EvalConfig, pool: Sequence[Instance]
 ) -> dict[str, Any]:
     try:
-        return evaluate(instance, variant, config, pool)
+        row = evaluate(instance, variant, config, pool)
     except ReductionLabError as error:
-        return {
+        row = {
             "instance": instance.id,
             "variant": variant,
             "status": "error",
@@ -439,15 +652,67 @@ def _job(
             "length": 0,
             "reason": str(error),
         }
+    row["instance_digest"] = instance_fingerprint(instance)
+    return row
 
 
-def _repair(path: Path) -> None:
-    """Cut a last line that an interrupt left without its newline."""
-    if not path.is_file():
-        return
-    data = path.read_bytes()
-    if data and not data.endswith(b"\n"):
-        path.write_bytes(data[: data.rfind(b"\n") + 1])
+def _init_worker() -> None:
+    """Start of a worker process: Ctrl-C is the parent's to handle (it stops the workers;
+    a terminal sends SIGINT to the whole process group), and on Linux a worker dies with
+    its parent, so that a hard kill of the run leaves no orphan computing."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    if sys.platform.startswith("linux"):
+        try:
+            import ctypes
+
+            ctypes.CDLL(None).prctl(1, int(signal.SIGKILL))  # PR_SET_PDEATHSIG
+        except (OSError, AttributeError):
+            pass
+
+
+def _in_thread(function: Callable[..., dict[str, Any]], *args: Any) -> dict[str, Any]:
+    """``function(*args)`` in a daemon thread, waited for so that Ctrl-C interrupts the
+    wait at once: clingo grounds and solves in C code, during which the main thread
+    would not see a KeyboardInterrupt before the planner's budget ran out. An
+    interrupted job is abandoned (:func:`abandoned_jobs`)."""
+    outcome: list[tuple[bool, Any]] = []
+    finished = threading.Event()
+
+    def target() -> None:
+        try:
+            outcome.append((True, function(*args)))
+        except BaseException as error:  # handed to the caller
+            outcome.append((False, error))
+        finally:
+            finished.set()
+
+    threading.Thread(target=target, name=JOB_THREAD, daemon=True).start()
+    while not finished.wait(0.25):
+        pass
+    ok, value = outcome[0]
+    if not ok:
+        raise value
+    return value  # type: ignore[no-any-return]
+
+
+def abandoned_jobs() -> int:
+    """Jobs of this process that an interrupt left running in their threads (the CLI
+    then ends the process at once rather than wait for them)."""
+    return sum(1 for t in threading.enumerate() if t.name == JOB_THREAD and t.is_alive())
+
+
+def _stop_processes(processes: Any) -> None:
+    """Cancel what has not started and end the workers now (terminate, then kill)."""
+    children = list((getattr(processes, "_processes", None) or {}).values())
+    processes.shutdown(wait=False, cancel_futures=True)
+    for child in children:
+        if child.is_alive():
+            child.terminate()
+    for child in children:
+        child.join(5)
+        if child.is_alive():
+            child.kill()
+            child.join(5)
 
 
 def _results(
@@ -456,36 +721,84 @@ def _results(
     pool: Sequence[Instance],
     workers: int,
     executor: str | None,
-) -> Iterable[dict[str, Any]]:
+) -> Iterator[dict[str, Any]]:
     if executor is not None:
         from distributed import Client, as_completed
 
         address = executor.removeprefix("dask://")
         with Client(f"tcp://{address}", timeout=30) as client:
             futures = [client.submit(_job, i, v, config, pool, pure=False) for i, v in jobs]
-            for future in as_completed(futures):
-                yield future.result()
+            try:
+                for future in as_completed(futures):
+                    yield future.result()
+            except BaseException:
+                client.cancel(futures)
+                raise
         return
     if workers <= 1:
         for instance, variant in jobs:
-            yield _job(instance, variant, config, pool)
+            yield _in_thread(_job, instance, variant, config, pool)
         return
     import concurrent.futures
     import multiprocessing
 
     context = multiprocessing.get_context("spawn")
-    processes = concurrent.futures.ProcessPoolExecutor(workers, mp_context=context)
+    processes = concurrent.futures.ProcessPoolExecutor(
+        workers, mp_context=context, initializer=_init_worker
+    )
     try:
         futures = [processes.submit(_job, i, v, config, pool) for i, v in jobs]
         for future in concurrent.futures.as_completed(futures):
             yield future.result()
+    except concurrent.futures.process.BrokenProcessPool:
+        _stop_processes(processes)
+        raise ReductionLabError(
+            "--workers: a worker process died (killed, or out of memory); "
+            "the rows written so far stay, the same command resumes"
+        ) from None
     except BaseException:
-        # Ctrl-C: stop at once; rows written so far stay, a rerun resumes after them.
-        processes.shutdown(wait=False, cancel_futures=True)
-        for process in list(getattr(processes, "_processes", {}).values()):
-            process.terminate()
+        # Ctrl-C (or the consumer gave up): stop at once; rows written so far stay.
+        _stop_processes(processes)
         raise
     processes.shutdown()
+
+
+@contextmanager
+def _interrupts_deferred() -> Iterator[None]:
+    """Hold Ctrl-C back while a row is written, so that the row is written whole; the
+    interrupt is raised right after."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    received: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda number, _frame: received.append(number))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        if received and previous is not signal.SIG_IGN:
+            if callable(previous):
+                previous(signal.SIGINT, None)
+            else:
+                raise KeyboardInterrupt
+
+
+def _append(descriptor: int, data: bytes) -> None:
+    with _interrupts_deferred():
+        view = memoryview(data)
+        while view:
+            view = view[os.write(descriptor, view) :]
+
+
+def time_left(elapsed: float, finished: int, remaining: int) -> float | None:
+    """Seconds left, from the pairs finished in this session only (pairs resumed from an
+    earlier run took no time now): ``elapsed / finished * remaining``; ``None`` before
+    the first pair finishes."""
+    if remaining <= 0:
+        return 0.0
+    if finished <= 0 or elapsed <= 0:
+        return None
+    return elapsed / finished * remaining
 
 
 @dataclass(frozen=True)
@@ -508,12 +821,16 @@ def run(
     limit: int | None = None,
     workers: int = 1,
     executor: str | None = None,
-    progress: Any = None,
+    progress: Callable[[int, int], Callable[[dict[str, Any]], None] | None] | None = None,
+    notice: Callable[[str], None] | None = None,
 ) -> RunReport:
     """Evaluate ``variants`` on the instances of ``instances_path`` (those not reserved for
     prompting, the first ``limit``), appending rows to ``out/results.jsonl``; resumes.
 
-    ``progress(total)`` returns a callable advanced once per finished job (or ``None``).
+    ``progress(total, done_before)`` (pairs in all, pairs found from an earlier run)
+    returns a callable advanced once per finished pair (or ``None``); ``notice`` gets
+    one-line notices (a truncated last line dropped). A KeyboardInterrupt leaves
+    ``results.jsonl`` with whole lines only and every other output as it was.
     """
     from reduction_lab.planner.instances import iter_jsonl
 
@@ -523,32 +840,49 @@ def run(
     if not chosen:
         raise ReductionLabError(f"--instances: {instances_path} has no instance to evaluate")
     skeleton_source(config, pool if config.skeletons == "llm" else ())  # fail early
-    check_run(out, config)
-    results = out / "results.jsonl"
-    _repair(results)
-    done = {(r["instance"], r["variant"]) for r in read_results(results)}
-    jobs = [(i, v) for i in chosen for v in variants if (i.id, v) not in done]
-    resumed = sum(1 for i in chosen for v in variants if (i.id, v) in done)
-    advance = progress(len(jobs)) if progress is not None else None
-    new = 0
-    job_pool = pool if config.skeletons == "llm" else []
-    with results.open("a", encoding="utf-8") as handle:
-        for row in _results(jobs, config, job_pool, workers, executor):
-            handle.write(json.dumps(row, separators=(",", ":")) + "\n")
-            handle.flush()
-            new += 1
-            if advance is not None:
-                advance(row)
-    wanted = {i.id for i in chosen}
-    rows = [
-        r for r in read_results(results) if r["instance"] in wanted and r["variant"] in variants
-    ]
-    summaries = summarize(rows, config.timeout)
-    title = (
-        f"CLMASP evaluation: {len(chosen)} instances of {instances_path.name}, "
-        f"skeletons {config.skeletons}, SGR backend {config.embeddings}"
-    )
-    tables = out / "tables.md"
-    llm.write_atomic(tables, tables_markdown(summaries, title))
-    plots = tuple(plot(rows, summaries, out / "plots"))
+    with _exclusive(out):
+        _remove_temporaries(out)
+        check_run(out, config)
+        results = out / RESULTS
+        dropped = drop_truncated_tail(results)
+        if dropped is not None and notice is not None:
+            notice(dropped)
+        existing = read_results(results)
+        _check_fingerprints(existing, chosen, instances_path)
+        done = {(r["instance"], r["variant"]) for r in existing}
+        jobs = [(i, v) for i in chosen for v in variants if (i.id, v) not in done]
+        resumed = len(chosen) * len(variants) - len(jobs)
+        advance = progress(len(chosen) * len(variants), resumed) if progress else None
+        new = 0
+        job_pool = pool if config.skeletons == "llm" else []
+        try:
+            descriptor = os.open(results, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        except OSError as error:
+            raise ReductionLabError(f"{results}: {error.strerror}") from None
+        try:
+            for row in _results(jobs, config, job_pool, workers, executor):
+                line = json.dumps(row, separators=(",", ":")) + "\n"
+                try:
+                    _append(descriptor, line.encode("utf-8"))
+                except OSError as error:
+                    raise ReductionLabError(f"{results}: {error.strerror}") from None
+                new += 1
+                if advance is not None:
+                    advance(row)
+        finally:
+            os.close(descriptor)
+        wanted = {i.id for i in chosen}
+        unique: dict[tuple[str, str], dict[str, Any]] = {}
+        for r in read_results(results):
+            if r["instance"] in wanted and r["variant"] in variants:
+                unique.setdefault((r["instance"], r["variant"]), r)
+        rows = list(unique.values())
+        summaries = summarize(rows, config.timeout)
+        title = (
+            f"CLMASP evaluation: {len(chosen)} instances of {instances_path.name}, "
+            f"skeletons {config.skeletons}, SGR backend {config.embeddings}"
+        )
+        tables = out / "tables.md"
+        write_atomic(tables, tables_markdown(summaries, title))
+        plots = tuple(plot(rows, summaries, out / "plots"))
     return RunReport(len(chosen), len(pool), new, resumed, tables, plots)
