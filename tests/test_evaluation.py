@@ -188,3 +188,89 @@ def test_cli_run(run_cli, tmp_path: Path, instances_file: Path) -> None:
     assert "evaluated 1 instances" in result.stdout
     rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
     assert {r["variant"] for r in rows} == {"full", "-ASP"}
+
+
+def test_a_truncated_last_line_is_dropped_with_a_notice(
+    instances_file: Path, tmp_path: Path
+) -> None:
+    out = tmp_path / "out"
+    evaluation.run(instances_file, out, CONFIG, ("-ASP",))
+    results = out / "results.jsonl"
+    whole = results.read_bytes()
+    results.write_bytes(whole + whole.splitlines()[0][:-7])  # a hard kill mid-write
+    notices: list[str] = []
+    again = evaluation.run(instances_file, out, CONFIG, ("-ASP",), notice=notices.append)
+    assert (again.new_rows, again.resumed_rows) == (0, 2)
+    assert results.read_bytes() == whole
+    assert len(notices) == 1 and f"{results}:3: dropped a truncated last line" in notices[0]
+    assert evaluation.run(instances_file, out, CONFIG, ("-ASP",), notice=notices.append)
+    assert len(notices) == 1  # nothing to drop the second time
+
+
+def test_damaged_or_foreign_outputs_are_one_line_errors(
+    run_cli, tmp_path: Path, instances_file: Path
+) -> None:
+    out = tmp_path / "out"
+    args = ("eval", "--instances", str(instances_file), "--out", str(out), "--variants", "-ASP")
+    args += ("--skeletons", "synthetic:none", "--seed", "1")
+    assert run_cli(*args).exit_code == 0
+    results, manifest = out / "results.jsonl", out / "run.json"
+    whole = results.read_text()
+
+    def refused(*fragments: str, extra: tuple[str, ...] = ()) -> None:
+        result = run_cli(*args, *extra)
+        assert result.exit_code == 2, result
+        assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+        for fragment in fragments:
+            assert fragment in result.stderr, result.stderr
+
+    results.write_text("{not json\n" + whole)
+    refused(f"{results}:1: not a result row")
+    results.write_text(whole + "[1, 2]\n")
+    refused(f"{results}:3: not a result row")
+    results.write_text(whole)
+    refused("--certify here, --no-certify there", extra=("--certify",))
+    refused("--timeout 5 here, --timeout 60 there", extra=("--timeout", "5"))
+    manifest.write_text("{")
+    refused(f"{manifest}: not a run manifest")
+    manifest.unlink()
+    refused("results.jsonl without run.json")
+    # The same ids, another instance (prepared with another seed, say).
+    other = tmp_path / "other.jsonl"
+    homes = _homes(2)
+    changed = {**homes[0].init_graph, "nodes": homes[0].init_graph["nodes"][:-1]}
+    write_jsonl([replace(homes[0], init_graph=changed), homes[1]], other)
+    run_cli(*args, "--out", str(tmp_path / "fresh"))
+    result = run_cli(*args[:2], str(other), *args[3:], "--out", str(tmp_path / "fresh"))
+    assert result.exit_code == 2 and f"--instances {other}: {homes[0].id} is not" in result.stderr
+
+
+def test_one_run_at_a_time_on_an_out_directory(instances_file: Path, tmp_path: Path) -> None:
+    import fcntl
+
+    out = tmp_path / "out"
+    out.mkdir()
+    with (out / ".lock").open("w") as handle:
+        fcntl.flock(handle, fcntl.LOCK_EX)
+        with pytest.raises(ReductionLabError, match="another reduction-lab eval is running"):
+            evaluation.run(instances_file, out, CONFIG, ("-ASP",))
+    assert evaluation.run(instances_file, out, CONFIG, ("-ASP",)).new_rows == 2
+
+
+def test_outputs_are_replaced_whole_or_not_at_all(
+    instances_file: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    out = tmp_path / "out"
+    evaluation.run(instances_file, out, CONFIG, ("-ASP",))
+    tables = (out / "tables.md").read_bytes()
+    (out / "plots" / ".gcr.png.999.tmp").write_bytes(b"half")  # a hard kill's leftover
+
+    def interrupted(_source: object, _target: object) -> None:
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(evaluation.os, "replace", interrupted)
+    with pytest.raises(KeyboardInterrupt):
+        evaluation.run(instances_file, out, CONFIG, ("full",), limit=1)
+    assert (out / "tables.md").read_bytes() == tables
+    assert [p.name for p in out.rglob("*.tmp")] == []
+    assert evaluation.read_results(out / "results.jsonl")[-1]["variant"] == "full"
