@@ -2,7 +2,11 @@
 
 from __future__ import annotations
 
+import multiprocessing
+import os
 import re
+import signal
+import threading
 import time
 
 import pytest
@@ -91,3 +95,17 @@ def test_the_planner_reports_where_it_was_stopped(monkeypatch: pytest.MonkeyPatc
     # the time since the last report is counted as grounding (what it was doing)
     assert 0.5 < result.t_ground == result.t_asp <= result.t_wall
     assert result.t_wall < 1 + pipeline.TIMEOUT_SLACK
+
+
+@needs_fork
+def test_ctrl_c_in_the_parent_stops_the_child() -> None:
+    def interrupt() -> None:
+        time.sleep(0.5)
+        os.kill(os.getpid(), signal.SIGINT)
+
+    threading.Thread(target=interrupt, daemon=True).start()
+    began = time.perf_counter()
+    with pytest.raises(KeyboardInterrupt):
+        bounded.run_bounded(_sleeper, 30)
+    assert time.perf_counter() - began < 5
+    assert not multiprocessing.active_children()  # killed and reaped

@@ -131,6 +131,9 @@ def run_bounded(
 
 def _child(task: Callable[[Report], Any], sender: Any, parent: int) -> None:
     """The child's side: run the task, send its reports, its result or its error."""
+    # Ctrl-C reaches the whole process group: the parent handles it (and kills this
+    # child on its way out), so the child must not turn it into an error of its own.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     _die_with_parent(parent)
     try:
         value = task(lambda progress: sender.send(("progress", progress)))
