@@ -702,17 +702,19 @@ def abandoned_jobs() -> int:
 
 
 def _stop_processes(processes: Any) -> None:
-    """Cancel what has not started and end the workers now (terminate, then kill)."""
-    children = list((getattr(processes, "_processes", None) or {}).values())
-    processes.shutdown(wait=False, cancel_futures=True)
-    for child in children:
-        if child.is_alive():
-            child.terminate()
-    for child in children:
-        child.join(5)
-        if child.is_alive():
-            child.kill()
+    """Cancel what has not started and end the workers now (terminate, then kill); a
+    second Ctrl-C meanwhile is held back until they are gone."""
+    with _interrupts_deferred():
+        children = list((getattr(processes, "_processes", None) or {}).values())
+        processes.shutdown(wait=False, cancel_futures=True)
+        for child in children:
+            if child.is_alive():
+                child.terminate()
+        for child in children:
             child.join(5)
+            if child.is_alive():
+                child.kill()
+                child.join(5)
 
 
 def _results(
