@@ -3,6 +3,7 @@ brute-force enumeration, and the answer-set characterisation of condition 1 hold
 
 from __future__ import annotations
 
+import random
 from itertools import combinations
 
 from hypothesis import example, given, settings
@@ -21,7 +22,7 @@ from reduction_lab.reductions.brute_force import (
     brute_force_loop_admissible,
     brute_force_safe,
 )
-from reduction_lab.semantics.reduct import is_model
+from reduction_lab.semantics.reduct import IndexedProgram, is_model, least_model, reduct
 from tests.test_theory_claims import SAFE_WITNESS, SMALLEST_LOOP_ADMISSIBLE_NOT_ADMISSIBLE
 
 pairs = st.sampled_from(["uniform", "positive", "negative"]).flatmap(
@@ -81,3 +82,20 @@ def test_condition_1_is_the_answer_set_question(sample: ProgramWithDomain) -> No
             assert reference.completion_of(case.full, small, avoid) == (
                 _condition_1_by_enumeration(case, small, preserve)
             )
+
+
+@settings(max_examples=60, derandomize=True, deadline=None)
+@given(pairs, st.randoms(use_true_random=False))
+def test_indexed_least_model_is_the_definition(
+    sample: ProgramWithDomain, rng: random.Random
+) -> None:
+    """The checker's integer LM(Π^I ∪ base) (a speed-up of the loop-admissibility search)
+    equals the least model of the reduct by the definition, for random I and base."""
+    full = Case.of(sample).full
+    indexed = IndexedProgram(full)
+    atoms = sorted(full.atoms)
+    for _ in range(8):
+        interpretation = frozenset(a for a in atoms if rng.random() < 0.5)
+        base = frozenset(a for a in interpretation if rng.random() < 0.3)
+        expected = least_model(reduct(full, interpretation) + [(a, ()) for a in base])
+        assert indexed.founded(interpretation, base) == expected

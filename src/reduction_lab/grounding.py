@@ -117,8 +117,7 @@ def ground(
     """
     if mode not in ("exact", "clingo"):
         raise ReductionLabError(f"--mode: unknown grounding mode '{mode}' (exact or clingo)")
-    universe = herbrand_universe(program)
-    constants = universe if domain is None else frozenset(domain)
+    constants = herbrand_universe(program) if domain is None else frozenset(domain)
     plans = [_plan(index, rule) for index, rule in enumerate(program.rules)]
     if mode == "exact":
         _check_exact_size(plans, len(constants), max_rules)

@@ -40,7 +40,9 @@ class ReductionInstance:
 
     @cached_property
     def reduced_graph(self) -> nx.DiGraph:
-        """The positive dependency graph of Π|_D."""
+        """The positive dependency graph of Π|_D (G_Π itself when Π|_D is Π|_HU(Π))."""
+        if self.reduced is self.full:
+            return self.full_graph
         return dependency_graph(self.reduced)
 
 

@@ -47,7 +47,7 @@ from reduction_lab.reductions.verdicts import (
     UncompletableAnswerSet,
     Witness,
 )
-from reduction_lab.semantics.reduct import least_model, reduct
+from reduction_lab.semantics.reduct import IndexedProgram, least_model, reduct
 from reduction_lab.semantics.sat_oracle import terminating_loops
 
 
@@ -108,6 +108,8 @@ class _CompletionSearch:
         self.solver.set_phases([atom_ids[a] for a in instance.reduced.head_atoms if a in atom_ids])
         self.in_reduced_answer_set: dict[Symbol, int] = {}
         self.loop_formulas_added = 0
+        self.indexed = IndexedProgram(self.program)
+        """Π|_HU(Π) numbered once: :func:`founded_closure` for each SAT model, in integers."""
 
     def close(self) -> None:
         self.solver.delete()
@@ -137,7 +139,7 @@ class _CompletionSearch:
                 return None
             model = self.encoding.interpretation(self.solver.get_model())
             candidate = model | reduced_answer_set
-            founded = founded_closure(self.program, candidate, reduced_answer_set)
+            founded = self.indexed.founded(candidate, reduced_answer_set)  # founded_closure
             unfounded = frozenset(candidate - founded)
             if not unfounded:
                 return candidate
@@ -176,7 +178,7 @@ def find_uncompletable_answer_set(
                 completion = search.extend(candidate, budget)
                 if completion is None:
                     return UncompletableAnswerSet(candidate, forbidden - candidate)
-                self_founded = least_model(reduct(instance.full, completion))
+                self_founded = search.indexed.founded(completion)  # LM(Π^J)
                 needed = (candidate - self_founded) | (completion & forbidden)
                 clause = [
                     proposer.literal(a, False) for a in sorted(needed) if proposer.has_atom(a)

@@ -45,7 +45,9 @@ def clingo_answer_sets(
 ) -> Iterator[frozenset[Symbol]]:
     """Every answer set (at most ``limit``) as computed by clingo."""
     control = clingo.Control([str(limit or 0), "--warn=none"])
-    literals = load_into_backend(program, control)
+    load_into_backend(program, control)
+    # The control's symbolic atoms are exactly the program's atoms (the auxiliary atoms of
+    # the choice bounds have no symbol), so the model's atoms are the answer set.
     with control.solve(yield_=True) as handle:
         for model in handle:
-            yield frozenset(atom for atom, literal in literals.items() if model.is_true(literal))
+            yield frozenset(model.symbols(atoms=True))

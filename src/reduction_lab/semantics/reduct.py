@@ -16,7 +16,7 @@ must satisfy (the standard reading of choice rules, as in clingo).
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterator
+from collections.abc import Collection, Iterable, Iterator
 from itertools import combinations
 
 from clingo import Symbol
@@ -86,6 +86,80 @@ def least_model(rules: list[tuple[Symbol, tuple[Symbol, ...]]]) -> frozenset[Sym
                     derived.add(head)
                     queue.append(head)
     return frozenset(derived)
+
+
+class IndexedProgram:
+    """A ground program with numbered atoms, for many reducts and least models of it.
+
+    :meth:`founded` computes LM(Π^I ∪ {a. | a ∈ base}), the same set as
+    ``least_model(reduct(program, I) + [(a, ()) for a in base])``, over integers
+    (the rules are numbered once; a call hashes only the atoms of I and base).
+    """
+
+    def __init__(self, program: GroundProgram) -> None:
+        self.atoms: tuple[Symbol, ...] = tuple(program.atoms)
+        self.index: dict[Symbol, int] = {atom: k for k, atom in enumerate(self.atoms)}
+        index = self.index
+        rules: list[tuple[tuple[int, ...], int, bool]] = []
+        watchers: list[list[int]] = [[] for _ in self.atoms]
+        blockers: list[list[int]] = [[] for _ in self.atoms]
+        for rule in program.rules:
+            if not rule.head:
+                continue  # a constraint has no definite rule in the reduct
+            positive = {index[a] for a in rule.positive}
+            number = len(rules)
+            for atom in positive:
+                watchers[atom].append(number)
+            for atom in {index[a] for a in rule.negative}:
+                blockers[atom].append(number)
+            rules.append((tuple(index[a] for a in rule.head), len(positive), rule.choice))
+        self._rules = rules
+        self._watchers = [tuple(w) for w in watchers]
+        self._blockers = [tuple(b) for b in blockers]
+        """The rules with the atom in their negative body (deleted from Π^I when it is in I)."""
+        self._unconditional = tuple(k for k, (_h, count, _c) in enumerate(rules) if count == 0)
+
+    def founded(
+        self, interpretation: Collection[Symbol], base: Iterable[Symbol] = ()
+    ) -> frozenset[Symbol]:
+        """LM(Π^I ∪ base): the atoms derivable from ``base`` by the reduct Π^I."""
+        index = self.index
+        inside = {index[a] for a in interpretation if a in index}
+        deleted: set[int] = set()
+        for atom in inside:
+            deleted.update(self._blockers[atom])
+        derived: set[int] = set()
+        outside: set[Symbol] = set()
+        queue: list[int] = []
+        for atom in base:
+            k = index.get(atom)
+            if k is None:
+                outside.add(atom)
+            elif k not in derived:
+                derived.add(k)
+                queue.append(k)
+        rules = self._rules
+
+        def fire(number: int) -> None:
+            head, _count, choice = rules[number]
+            for atom in head:
+                if atom not in derived and (not choice or atom in inside):
+                    derived.add(atom)
+                    queue.append(atom)
+
+        for number in self._unconditional:
+            if number not in deleted:
+                fire(number)
+        missing = [count for _h, count, _c in rules]
+        watchers = self._watchers
+        while queue:
+            atom = queue.pop()
+            for number in watchers[atom]:
+                missing[number] -= 1
+                if missing[number] == 0 and number not in deleted:
+                    fire(number)
+        atoms = self.atoms
+        return frozenset(atoms[k] for k in derived) | outside
 
 
 def is_answer_set(program: GroundProgram, interpretation: Collection[Symbol]) -> bool:

@@ -31,7 +31,7 @@ from pysat.solvers import Solver
 from reduction_lab.dependency_graph import dependency_graph
 from reduction_lab.formulas import Clause, Encoding
 from reduction_lab.ground_program import GroundProgram
-from reduction_lab.semantics.reduct import least_model, reduct
+from reduction_lab.semantics.reduct import IndexedProgram
 
 SAT_BACKEND = "cadical153"
 
@@ -62,6 +62,8 @@ class AnswerSetSolver:
         self.solver = Solver(name=backend, bootstrap_with=self.encoding.completion_clauses())
         self.loop_formulas_added = 0
         self.sat_calls = 0
+        self.indexed = IndexedProgram(program)
+        """Π numbered once, for the least model of the reduct of each SAT model."""
 
     def close(self) -> None:
         self.solver.delete()
@@ -98,7 +100,7 @@ class AnswerSetSolver:
             if not self._call_sat(assumptions):
                 return None
             candidate = self.encoding.interpretation(self.solver.get_model())
-            founded = least_model(reduct(self.program, candidate))
+            founded = self.indexed.founded(candidate)
             if founded == candidate:
                 return candidate
             for loop in terminating_loops(self.graph, candidate - founded):
