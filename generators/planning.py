@@ -1,20 +1,28 @@
 """Small planning problems with skeleton plans, in the paper's encoding style.
 
 The encoding follows Listing "ASP Encoding for wash and find": fluents
-``h(f,o,t)``, actions ``occurs(a,o,t)`` (one per step, a choice rule),
+``h(f(o),t)``, actions ``occurs(a(o),t)`` (one per step, a choice rule),
 preconditions as constraints, effect axioms, frame axioms with ``not -h``, and
-the skeleton plan as ``goal`` rules with a final check. Terms are flat
-(``occurs(wash,o1,t)`` for the paper's ``occurs(wash(o1),t)``) because Π|_D
-lets variables range over constants only (``docs/definitions.md``), and the
-horizon is fixed (the base part of the paper's incremental program at step t).
-Every rule has at most three variables, so the full program Π|_HU(Π) grounds
-in a fraction of a second.
+the skeleton plan as ``goal`` rules with a final check. The horizon is fixed
+(the base part of the paper's incremental program at step t). Fluents and
+actions are compound terms, as in the Listing (``occurs(wash(o1),t)``): their
+names are function symbols, not constants of HU(Π) (``docs/definitions.md``),
+so Π|_HU(Π) ranges its variables over the objects, the robot, the time steps
+and ``p`` only. No variable stands for a fluent or an action (there is one
+frame axiom per fluent), so no variable needs a compound value, which Π|_D
+would not give it. Every rule has at most three variables.
 
 Actions: ``find O`` (O must not be inside a closed container), ``open C``
 (C a found container), ``grab O`` (O found, hand empty), ``put O`` (O held),
 ``wash O`` (O held). Relations ``in(o,c)``, ``on(o,o')`` and ``holds(r,o)``
 (the robot holds o initially) are facts, as in VirtualHome's environment graph;
 they define the relation R of the paper's closure D*.
+
+The horizon is the length of a shortest solution of (Π, P) (by the paper's
+definition of a solution, found by breadth-first search over the states,
+:func:`shortest_solution`) plus a slack of 0 or 1 steps, so that Π ∪ Π_P has
+answer sets in most problems (Algorithm 1 stops at the first horizon with an
+answer set; the slack keeps the later horizons, where Property 1 can fail).
 
 >>> problem = random_problem(3)
 >>> problem == random_problem(3)
@@ -25,7 +33,7 @@ True
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from itertools import pairwise
 
 from clingo import Function, Number, Symbol
@@ -39,6 +47,7 @@ ACTIONS = ("find", "open", "grab", "put", "wash")
 FLUENTS = ("found", "open", "held", "clean")
 OBJECT_NAMES = ("o1", "o2", "o3", "o4", "o5")
 Action = tuple[str, str]  # (action name, object)
+NUMBER = Number(0).type
 
 
 @dataclass(frozen=True)
@@ -65,29 +74,29 @@ class PlanningProblem:
         lines += [f"object({o})." for o in self.objects]
         lines += [f"container({c})." for c in self.containers]
         lines += [f"{rel}({a},{b})." for rel, a, b in self.relations]
-        lines += [f"h({f},{o},0)." for f, o in self.initial]
-        elements = "; ".join(f"occurs({a},O,T) : object(O)" for a in ACTIONS)
+        lines += [f"h({f}({o}),0)." for f, o in self.initial]
+        elements = "; ".join(f"occurs({a}(O),T) : object(O)" for a in ACTIONS)
         lines += [
             f"1 {{ {elements} }} 1 :- step(T).",
             # effects
-            "h(found,O,T) :- occurs(find,O,T), step(T).",
-            "h(open,O,T) :- occurs(open,O,T), step(T).",
-            "h(held,O,T) :- occurs(grab,O,T), step(T).",
-            "-h(held,O,T) :- occurs(put,O,T), step(T).",
-            "h(clean,O,T) :- occurs(wash,O,T), step(T).",
+            "h(found(O),T) :- occurs(find(O),T), step(T).",
+            "h(open(O),T) :- occurs(open(O),T), step(T).",
+            "h(held(O),T) :- occurs(grab(O),T), step(T).",
+            "-h(held(O),T) :- occurs(put(O),T), step(T).",
+            "h(clean(O),T) :- occurs(wash(O),T), step(T).",
             # preconditions
-            "hidden(O,T) :- in(O,C), not h(open,C,T), time(T).",
-            ":- occurs(find,O,T), hidden(O,T-1), step(T).",
-            ":- occurs(open,O,T), not container(O), step(T).",
-            ":- occurs(open,O,T), not h(found,O,T-1), step(T).",
-            ":- occurs(grab,O,T), not h(found,O,T-1), step(T).",
-            "holding(T) :- h(held,O,T), time(T).",
-            ":- occurs(grab,O,T), holding(T-1), step(T).",
-            ":- occurs(put,O,T), not h(held,O,T-1), step(T).",
-            ":- occurs(wash,O,T), not h(held,O,T-1), step(T).",
+            "hidden(O,T) :- in(O,C), not h(open(C),T), time(T).",
+            ":- occurs(find(O),T), hidden(O,T-1), step(T).",
+            ":- occurs(open(O),T), not container(O), step(T).",
+            ":- occurs(open(O),T), not h(found(O),T-1), step(T).",
+            ":- occurs(grab(O),T), not h(found(O),T-1), step(T).",
+            "holding(T) :- h(held(O),T), time(T).",
+            ":- occurs(grab(O),T), holding(T-1), step(T).",
+            ":- occurs(put(O),T), not h(held(O),T-1), step(T).",
+            ":- occurs(wash(O),T), not h(held(O),T-1), step(T).",
         ]
         # frame axioms, one per fluent (the paper's "not -h(f,t)")
-        lines += [f"h({f},O,T) :- h({f},O,T-1), not -h({f},O,T), step(T)." for f in FLUENTS]
+        lines += [f"h({f}(O),T) :- h({f}(O),T-1), not -h({f}(O),T), step(T)." for f in FLUENTS]
         return "\n".join(lines) + "\n"
 
     def skeleton_text(self, horizon: int | None = None, strict: bool = False) -> str:
@@ -100,7 +109,7 @@ class PlanningProblem:
         """
         n = self.horizon if horizon is None else horizon
         lines = [
-            f"goal({i},T) :- occurs({a},{o},T), step(T)."
+            f"goal({i},T) :- occurs({a}({o}),T), step(T)."
             for i, (a, o) in enumerate(self.skeleton, start=1)
         ]
         times = [f"T{i}" for i in range(1, len(self.skeleton) + 1)]
@@ -173,17 +182,17 @@ class Trajectory:
 
 
 def trajectory(answer: frozenset[Symbol], horizon: int) -> Trajectory:
-    """The trajectory an answer set contains (``occurs`` and ``h`` atoms)."""
+    """The trajectory an answer set contains (``occurs(a(o),t)`` and ``h(f(o),t)`` atoms)."""
     actions: dict[int, Action] = {}
     states: dict[int, set[tuple[str, str]]] = {t: set() for t in range(horizon + 1)}
     for atom in answer:
-        if atom.name == "occurs" and len(atom.arguments) == 3 and atom.positive:
-            a, o, t = atom.arguments
-            actions[t.number] = (str(a), str(o))
-        elif atom.name == "h" and len(atom.arguments) == 3 and atom.positive:
-            f, o, t = atom.arguments
-            if t.type == Number(0).type and t.number in states:
-                states[t.number].add((str(f), str(o)))
+        if not atom.positive or len(atom.arguments) != 2 or atom.arguments[1].type != NUMBER:
+            continue
+        term, t = atom.arguments
+        if atom.name == "occurs" and len(term.arguments) == 1:
+            actions[t.number] = (term.name, str(term.arguments[0]))
+        elif atom.name == "h" and len(term.arguments) == 1 and t.number in states:
+            states[t.number].add((term.name, str(term.arguments[0])))
     return Trajectory(
         tuple(actions[t] for t in sorted(actions)),
         tuple(frozenset(states[t]) for t in range(horizon + 1)),
@@ -213,12 +222,79 @@ def satisfies(actions: tuple[Action, ...], skeleton: tuple[Action, ...]) -> bool
     return match(0, 0)
 
 
+# --- the transition system and shortest solutions ------------------------------------------
+
+State = frozenset[tuple[str, str]]
+
+
+def applicable(problem: PlanningProblem, state: State) -> list[Action]:
+    """The actions whose preconditions (the encoding's constraints) hold in a state."""
+    hidden = {o for rel, o, c in problem.relations if rel == "in" and ("open", c) not in state}
+    holding = any(fluent == "held" for fluent, _o in state)
+    actions: list[Action] = []
+    for o in problem.objects:
+        if o not in hidden:
+            actions.append(("find", o))
+        if o in problem.containers and ("found", o) in state:
+            actions.append(("open", o))
+        if ("found", o) in state and not holding:
+            actions.append(("grab", o))
+        if ("held", o) in state:
+            actions += [("put", o), ("wash", o)]
+    return actions
+
+
+EFFECTS = {"find": "found", "open": "open", "grab": "held", "wash": "clean"}
+"""The fluent each action makes true (``put`` makes ``held`` false)."""
+
+
+def successor(state: State, action: Action) -> State:
+    """The effect axioms and the frame axioms (every fluent persists unless ``put``)."""
+    name, o = action
+    if name == "put":
+        return state - {("held", o)}
+    return state | {(EFFECTS[name], o)}
+
+
+def shortest_solution(problem: PlanningProblem, limit: int) -> int | None:
+    """The length of a shortest solution of (Π, P) (:func:`satisfies`), if one has at most
+    ``limit`` actions: breadth-first search over (state, number of subtasks P₁, ..., P_{m-1}
+    matched so far, earliest first); a solution ends with P_m once P₁ ... P_{m-1} are matched.
+    """
+    skeleton = problem.skeleton
+    if not skeleton:
+        return 0
+    last = len(skeleton) - 1
+    frontier = {(frozenset(problem.initial), 0)}
+    seen = set(frontier)
+    for length in range(1, limit + 1):
+        following = set()
+        for state, matched in frontier:
+            for action in applicable(problem, state):
+                if matched == last and action == skeleton[last]:
+                    return length
+                advanced = matched + (matched < last and action == skeleton[matched])
+                node = (successor(state, action), advanced)
+                if node not in seen:
+                    seen.add(node)
+                    following.add(node)
+        frontier = following
+    return None
+
+
 # --- generation --------------------------------------------------------------------------
 
+MAX_HORIZON = 6
+"""The default bound on the horizon (Π|_HU(Π) has about |objects| + horizon + 3 constants)."""
 
-def build_problem(chooser: Chooser, max_objects: int = 3, max_horizon: int = 3) -> PlanningProblem:
+
+def build_problem(
+    chooser: Chooser, max_objects: int = 3, max_horizon: int = MAX_HORIZON
+) -> PlanningProblem:
     """A random problem: objects, some containers holding others, an initial state, a
-    skeleton of 1-3 actions (consecutive repeats possible) and a horizon."""
+    skeleton of 1-3 actions (consecutive repeats possible; ``open`` only of a container)
+    and a horizon: the length of a shortest solution plus a slack of 0 or 1, at most
+    ``max_horizon`` (the skeleton's length when no solution is that short)."""
     objects = OBJECT_NAMES[: chooser.integer(1, max_objects)]
     containers = tuple(o for o in objects[1:] if chooser.flag(0.5))
     relations: list[tuple[str, str, str]] = []
@@ -240,20 +316,34 @@ def build_problem(chooser: Chooser, max_objects: int = 3, max_horizon: int = 3) 
         held = chooser.choice(objects)
         initial.append(("held", held))
         relations.append(("holds", ROBOT, held))
-    horizon = chooser.integer(1, max_horizon)
-    skeleton = tuple(
-        chooser.items(1, min(3, horizon), lambda c: (c.choice(ACTIONS), c.choice(objects)))
+    names = ACTIONS if containers else tuple(a for a in ACTIONS if a != "open")
+
+    def subtask(c: Chooser) -> Action:
+        name = c.choice(names)
+        return name, c.choice(containers if name == "open" else objects)
+
+    skeleton = tuple(chooser.items(1, min(3, max_horizon), subtask))
+    slack = chooser.integer(0, 1)
+    problem = PlanningProblem(
+        objects, containers, tuple(relations), tuple(initial), skeleton, len(skeleton)
     )
-    return PlanningProblem(objects, containers, tuple(relations), tuple(initial), skeleton, horizon)
+    shortest = shortest_solution(problem, max_horizon)
+    horizon = min(max_horizon, len(skeleton) if shortest is None else shortest + slack)
+    return replace(problem, horizon=horizon)
 
 
-def random_problem(seed: int, max_objects: int = 3, max_horizon: int = 3) -> PlanningProblem:
+def random_problem(
+    seed: int, max_objects: int = 3, max_horizon: int = MAX_HORIZON
+) -> PlanningProblem:
     """The random planning problem of a seed."""
     return build_problem(RandomChooser.from_seed(seed), max_objects, max_horizon)
 
 
-def problems(max_objects: int = 3, max_horizon: int = 3) -> st.SearchStrategy[PlanningProblem]:
-    """Hypothesis strategy for planning problems (shrinks to one object, horizon 1)."""
+def problems(
+    max_objects: int = 3, max_horizon: int = MAX_HORIZON
+) -> st.SearchStrategy[PlanningProblem]:
+    """Hypothesis strategy for planning problems (shrinks to one object, ``find o1``,
+    horizon 1)."""
 
     @st.composite
     def strategy(draw: st.DrawFn) -> PlanningProblem:

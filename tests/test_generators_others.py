@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from itertools import product
 
+import clingo
 from clingo import Function
 from hypothesis import HealthCheck, find, given, settings
 from reduction_lab.generators.domains import domains, random_domain
@@ -13,6 +14,7 @@ from reduction_lab.generators.planning import (
     problems,
     random_problem,
     satisfies,
+    shortest_solution,
 )
 from reduction_lab.generators.programs import random_program
 from reduction_lab.generators.sat_reduction import (
@@ -110,3 +112,38 @@ def test_planning_problems_shrink_to_one_object_and_horizon_one() -> None:
     )
     assert isinstance(found, PlanningProblem)
     assert (found.objects, found.horizon, len(found.skeleton)) == (("o1",), 1, 1)
+
+
+def _has_answer_set(text: str) -> bool:
+    control = clingo.Control(["--warn=none"])
+    control.add("base", [], text)
+    control.ground([("base", [])])
+    return bool(control.solve().satisfiable)
+
+
+def test_the_shortest_solution_is_the_first_horizon_with_an_answer_set() -> None:
+    # The generator's breadth-first search against clingo on the repaired encoding (whose
+    # answer sets are the solutions of that length: skeleton-property-repaired).
+    for seed in range(40):
+        problem = random_problem(seed, max_horizon=7)
+        shortest = shortest_solution(problem, 7)
+        if shortest is None:
+            assert not _has_answer_set(problem.program_text(7, strict=True)), seed
+            continue
+        assert _has_answer_set(problem.program_text(shortest, strict=True)), seed
+        if shortest > 1:
+            assert not _has_answer_set(problem.program_text(shortest - 1, strict=True)), seed
+
+
+def test_most_planning_problems_have_solutions_at_their_horizon() -> None:
+    seeds = range(60)
+    solvable = sum(_has_answer_set(random_problem(s).program_text()) for s in seeds)
+    assert solvable >= 0.8 * len(seeds)
+
+
+def test_action_and_fluent_names_are_not_constants() -> None:
+    # The Listing's compound terms: HU(Π*) is the objects, the robot, the numbers and p.
+    problem = random_problem(4)
+    universe = {str(c) for c in herbrand_universe(problem.program())}
+    numbers = {str(t) for t in range(problem.horizon + 1)}
+    assert universe == {*problem.objects, "r", "p", *numbers}
