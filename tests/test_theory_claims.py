@@ -226,7 +226,7 @@ def test_skeleton_property_fails_on_a_repeated_action_even_at_the_first_horizon(
 
 
 @SLOW
-@given(problems(max_objects=2, max_horizon=2))
+@given(problems(max_objects=2, max_horizon=4))
 @example(FIND_THEN_ANYTHING)
 @example(REPEATED)
 def test_repaired_skeleton_property_holds(problem: PlanningProblem) -> None:
@@ -236,8 +236,8 @@ def test_repaired_skeleton_property_holds(problem: PlanningProblem) -> None:
 # --- Property 2 ------------------------------------------------------------------------------
 
 
-@settings(max_examples=3, derandomize=True, deadline=None)
-@given(problems(max_objects=2, max_horizon=1))
+@SLOW
+@given(problems(max_objects=3, max_horizon=3))
 @example(PlanningProblem(("o1", "o2"), ("o2",), (("in", "o1", "o2"),), (), (("find", "o1"),), 1))
 def test_planning_reduction_property(problem: PlanningProblem) -> None:
     assert planning_reduction_property.check(problem) is None

@@ -59,7 +59,9 @@ class Case:
         # empty D is a legitimate input, HU(Π) itself when Π has no constants).
         universe = herbrand_universe(self.program)
         full = ground(self.program, None, "exact")
-        reduced = ground(self.program, self.domain, "exact")
+        # D = HU(Π) (often so for a planning problem's D*): Π|_D is Π|_HU(Π), ground once.
+        same = self.domain == universe
+        reduced = full if same else ground(self.program, self.domain, "exact")
         return ReductionInstance(self.program, self.domain, universe, "exact", full, reduced)
 
     def whole(self) -> Case:

@@ -19,7 +19,7 @@ from reduction_lab.generators.planning import PlanningProblem, trajectory
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample, atoms_text
 from reduction_lab.theory.common import Case
-from reduction_lab.theory.skeleton_property import sample
+from reduction_lab.theory.skeleton_property import PLANNING_SIZES, sample
 
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.reductions import Property
@@ -34,8 +34,10 @@ STATEMENT = (
 
 def check(problem: PlanningProblem) -> Counterexample | None:
     text = problem.program_text()
-    closure = problem.closure(herbrand_universe(parse_program(text, "<planning Π*>")))
+    program = parse_program(text)
+    closure = problem.closure(herbrand_universe(program))
     case = Case(text, closure)
+    case.__dict__["program"] = program  # parsed once (Case.program parses the same text)
     failures = []
     if not case.holds(Property.LOOP_ADMISSIBLE):
         failures.append("D* is not loop-admissible")
@@ -61,6 +63,6 @@ CLAIM = Claim(
     statement=STATEMENT,
     sample=sample,
     check=check,
-    sizes="planning problems: 1-3 objects, horizon 1-3, skeleton of 1-3 actions",
+    sizes=PLANNING_SIZES,
     family="planning",
 )

@@ -24,6 +24,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from functools import lru_cache
 
+import clingo
 from clingo import Symbol
 
 from reduction_lab.dependency_graph import dependency_graph, is_nontrivial
@@ -31,6 +32,7 @@ from reduction_lab.dependency_graph import strongly_connected_components as sccs
 from reduction_lab.ground_program import GroundProgram, GroundRule
 from reduction_lab.loops import is_loop, loops_in_component
 from reduction_lab.semantics import answer_sets
+from reduction_lab.semantics.clingo_oracle import load_into_backend
 
 LOOP_LIMIT = 20_000
 """Condition 2 enumerates the loops of non-trivial SCCs; beyond this it gives up."""
@@ -55,13 +57,23 @@ def with_rules(program: GroundProgram, extra: Iterable[GroundRule]) -> GroundPro
 
 
 def unextendable(full: GroundProgram, reduced: GroundProgram) -> frozenset[Symbol] | None:
-    """An answer set of Π|_D in no answer set of Π|_HU(Π) (admissibility fails), or None."""
+    """An answer set of Π|_D in no answer set of Π|_HU(Π) (admissibility fails), or None.
+
+    Π|_HU(Π) is loaded into clingo once; "some answer set contains I_D" is a solve under
+    the assumptions a (a ∈ I_D), which is clingo's meaning of adding ``:- not a.`` for
+    each a ∈ I_D (one solve per answer set of Π|_D, not one grounding).
+    """
     atoms = set(full.atoms)
-    for small in all_answer_sets(reduced):
+    smalls = all_answer_sets(reduced)
+    if not smalls:
+        return None
+    control = clingo.Control(["--warn=none"])
+    literals = load_into_backend(full, control)
+    for small in smalls:
         if not small <= atoms:
             return small
-        constraints = [GroundRule.constraint(negative=[a]) for a in sorted(small)]
-        if not has_answer_set(with_rules(full, constraints)):
+        assumptions = [literals[a] for a in sorted(small)]
+        if not control.solve(assumptions=assumptions).satisfiable:
             return small
     return None
 

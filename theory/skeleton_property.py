@@ -11,12 +11,25 @@ parts are checked: (a) every answer set of Π* contains a trajectory of Π (a
 plan for Π); (b) that trajectory satisfies P under the paper's definition of
 satisfaction (so it is a solution of (Π, P)); (c) every solution of (Π, P) of
 length n is the trajectory of an answer set of Π*. Answer sets do not depend on
-the grounding mode, so clingo's grounding is used here.
+the grounding mode, so clingo grounds and solves the program text itself here.
+
+Part (a) asks, for each answer set of Π*, whether its trajectory is one of Π;
+part (c) asks it for each solution of (Π, P), and a solution ends with P_m and
+has P₁, ..., P_{m-1} before its last step (the definition of satisfaction). So
+the plans of Π that matter are those whose action sequence is one of the answer
+sets of Π* or that meet these two necessary conditions, and only those are
+enumerated (:func:`plans_among`; the others cannot change a verdict): the same
+parts are checked as on the set of all plans, which at horizon 6 has thousands.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
+import clingo
 from reduction_lab.generators.planning import (
+    MAX_HORIZON,
+    Action,
     PlanningProblem,
     Trajectory,
     random_problem,
@@ -25,9 +38,10 @@ from reduction_lab.generators.planning import (
 )
 from reduction_lab.theory.base import Claim, Counterexample
 
-from reduction_lab.grounding import ground
-from reduction_lab.semantics import answer_sets
-
+PLANNING_SIZES = (
+    "planning problems: 1-3 objects, skeleton of 1-3 actions, horizon a shortest solution's "
+    "length plus 0-1 (1-6)"
+)
 STATEMENT = (
     "Given an encoding of the answer set planning problem Π and a skeleton plan P, a "
     "solution τ of (Π, P) always contains a plan for Π and can be computed from the answer "
@@ -36,16 +50,57 @@ STATEMENT = (
 
 
 def trajectories(text: str, horizon: int) -> set[Trajectory]:
-    from reduction_lab.syntax import parse_program
+    """The trajectories of the answer sets of a program text (clingo, every answer set)."""
+    control = clingo.Control(["0", "--warn=none"])
+    control.add("base", [], text + "#show occurs/2. #show h/2.\n")
+    control.ground([("base", [])])
+    found: set[Trajectory] = set()
+    with control.solve(yield_=True) as handle:
+        for model in handle:
+            found.add(trajectory(frozenset(model.symbols(shown=True)), horizon))
+    return found
 
-    program = ground(parse_program(text, "<planning>"), None, "clingo")
-    return {trajectory(answer, horizon) for answer in answer_sets(program, "clingo")}
+
+def _occurs(action: Action, step: int | str) -> str:
+    return f"occurs({action[0]}({action[1]}),{step})"
+
+
+def plans_among(
+    problem: PlanningProblem, sequences: Iterable[tuple[Action, ...]]
+) -> set[Trajectory]:
+    """The plans of Π (trajectories of its answer sets at horizon n) whose action sequence
+    is one of ``sequences``, or that end with P_m and have P₁, ..., P_{m-1} before step n.
+
+    Π is extended with fresh atoms ``__rl_seq(k)`` (one of them chosen) and constraints
+    that only keep, for ``__rl_seq(k)``, the answer sets with the k-th action sequence
+    (for k = 0: the two conditions). The fresh atoms occur in no rule of Π, so by the
+    splitting set theorem the answer sets of the extension are X ∪ {__rl_seq(k)} for the
+    answer sets X of Π that satisfy the constraints of k (Lifschitz and Turner 1994).
+    """
+    n = problem.horizon
+    lines = [problem.domain_text()]
+    listed = sorted(set(sequences))
+    lines.append(f"1 {{ __rl_seq(0..{len(listed)}) }} 1.")
+    if problem.skeleton:
+        *before, last = problem.skeleton
+        lines.append(f":- __rl_seq(0), not {_occurs(last, n)}.")
+        for i, action in enumerate(before, start=1):
+            lines.append(f"__rl_before({i}) :- {_occurs(action, 'T')}, step(T), T < {n}.")
+            lines.append(f":- __rl_seq(0), not __rl_before({i}).")
+    for k, actions in enumerate(listed, start=1):
+        if len(actions) != n:
+            lines.append(f":- __rl_seq({k}).")
+            continue
+        lines += [f":- __rl_seq({k}), not {_occurs(a, t)}." for t, a in enumerate(actions, 1)]
+    return trajectories("\n".join(lines) + "\n", n)
 
 
 def violation(problem: PlanningProblem, strict: bool) -> tuple[str, Trajectory] | None:
     n = problem.horizon
-    plans = trajectories(problem.domain_text(), n)
     encoded = trajectories(problem.program_text(strict=strict), n)
+    # Every plan that parts (a) and (c) look at: those of the answer sets of Π* and those
+    # that can satisfy P (a solution of length n ends with P_m, P₁ ... P_{m-1} before).
+    plans = plans_among(problem, (tau.actions for tau in encoded))
     for tau in sorted(encoded, key=str):
         if tau not in plans:
             return "(a) an answer set of Π* whose trajectory is no plan for Π", tau
@@ -81,8 +136,9 @@ def check(problem: PlanningProblem) -> Counterexample | None:
 
 
 def sample(seed: int, max_rules: int) -> PlanningProblem:
-    # K bounds the objects (at most 3: the full program must stay groundable).
-    return random_problem(seed, max_objects=max(1, min(3, max_rules)), max_horizon=3)
+    """The planning problem of a seed: K bounds the objects (at most 3, so that Π|_HU(Π)
+    stays small); the horizon is a shortest solution's length plus 0 or 1, at most 6."""
+    return random_problem(seed, max_objects=max(1, min(3, max_rules)), max_horizon=MAX_HORIZON)
 
 
 CLAIM = Claim(
@@ -91,7 +147,7 @@ CLAIM = Claim(
     statement=STATEMENT,
     sample=sample,
     check=check,
-    sizes="planning problems: 1-3 objects, horizon 1-3, skeleton of 1-3 actions",
+    sizes=PLANNING_SIZES,
     family="planning",
 )
 
@@ -110,6 +166,6 @@ REPAIRED = Claim(
     ),
     sample=sample,
     check=check_repaired,
-    sizes="planning problems: 1-3 objects, horizon 1-3, skeleton of 1-3 actions",
+    sizes=PLANNING_SIZES,
     family="planning",
 )
