@@ -8,9 +8,10 @@ D* from the skeleton's objects and closes it under the initial state's binary
 relations (``planner/reducer.py``, level 0: INSIDE and ON forwards, HOLDS from the
 robot). The theory suite's small planning programs (``generators/planning.py``,
 the paper's encoding style) have the same relations as facts ``in``, ``on`` and
-``holds``; for each, D* = the constants that are not objects (time steps, action
-and fluent names, the robot) plus the skeleton's objects, closed under those
-relations, is computed and checked by the reduction checker's own command line:
+``holds``; for each, D* = the constants that are not objects (time steps, subtask
+numbers, the robot, ``p``; action and fluent names are function symbols there) plus
+the skeleton's objects, closed under those relations, is computed and checked by the
+reduction checker's own command line:
 
     reduction-lab reduce PROG.lp --seed ... --relation in/2 ... --check
         --property admissible,loop-admissible --mode exact --format json

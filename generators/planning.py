@@ -140,8 +140,8 @@ class PlanningProblem:
 
     def relevant(self, universe: frozenset[Symbol]) -> frozenset[Symbol]:
         """D, the initial relevant constants: every constant that is not an object
-        (time steps, action and fluent names, subtask numbers, the robot) and the
-        objects the skeleton plan mentions."""
+        (time steps, subtask numbers, the robot, ``p``) and the objects the skeleton
+        plan mentions."""
         objects = {Function(o) for o in self.objects}
         mentioned = {Function(o) for _a, o in self.skeleton}
         return frozenset(c for c in universe if c not in objects or c in mentioned)

@@ -1,7 +1,8 @@
-"""CI's run of the whole battery: every claim on a few hundred samples (the planning
-claims, whose programs are grounded in full, on fewer), with the verdicts documented in
-docs/theory-findings.md. A change of verdict here is a finding, not a flaky test: the
-seed is fixed, so the samples are too."""
+"""CI's run of the whole battery: every claim on a few hundred samples, with the verdicts
+documented in docs/theory-findings.md. A change of verdict here is a finding, not a flaky
+test: the seed is fixed, so the samples are too. The planning claims run on 300 samples
+(about 0.5 s per sample of the three together on one core: docs/benchmarks.md, "Theory
+battery"), and most of them have solutions, so the claims are not vacuous there."""
 
 from __future__ import annotations
 
@@ -26,7 +27,7 @@ EXPECTED = {
 def test_every_claim_on_a_few_hundred_samples() -> None:
     others = [name for name in CLAIMS if name not in PLANNING]
     results = run_battery(others, samples=300, seed=0, workers=2)
-    results += run_battery(PLANNING, samples=24, seed=0, workers=2)
+    results += run_battery(PLANNING, samples=300, seed=0, workers=2)
     verdicts = {r.name: r.verdict for r in results}
     assert verdicts == EXPECTED
     assert all(r.errors == 0 for r in results), [r.first_error for r in results]
