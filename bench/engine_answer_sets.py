@@ -14,9 +14,9 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 from common import markdown_table, timed
-from reduction_lab.generators import random_program
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
+from reduction_lab.generators import random_program
 from reduction_lab.grounding import ground
 from reduction_lab.loops import count_loops
 from reduction_lab.semantics import AnswerSetSolver, clingo_answer_sets

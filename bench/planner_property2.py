@@ -33,8 +33,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
 from common import markdown_table
-from reduction_lab.generators.planning import random_problem
 
+from reduction_lab.generators.planning import random_problem
 from reduction_lab.herbrand import herbrand_universe
 
 

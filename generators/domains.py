@@ -18,9 +18,9 @@ from dataclasses import dataclass
 
 from clingo import Symbol
 from hypothesis import strategies as st
+
 from reduction_lab.generators.choices import Chooser, DrawChooser, RandomChooser
 from reduction_lab.generators.programs import ProgramShape, ProgramSpec, build_program
-
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.syntax import Program
 

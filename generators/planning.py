@@ -38,8 +38,8 @@ from itertools import pairwise
 
 from clingo import Function, Number, Symbol
 from hypothesis import strategies as st
-from reduction_lab.generators.choices import Chooser, DrawChooser, RandomChooser
 
+from reduction_lab.generators.choices import Chooser, DrawChooser, RandomChooser
 from reduction_lab.syntax import Program, parse_program
 
 ROBOT = "r"

@@ -40,8 +40,8 @@ from functools import cached_property
 from typing import Literal
 
 from hypothesis import strategies as st
-from reduction_lab.generators.choices import Chooser, DrawChooser, RandomChooser
 
+from reduction_lab.generators.choices import Chooser, DrawChooser, RandomChooser
 from reduction_lab.syntax import Program, parse_program
 
 Bias = Literal["uniform", "positive", "negative"]

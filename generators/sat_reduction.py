@@ -34,8 +34,8 @@ from dataclasses import dataclass
 from clingo import Function, Symbol
 from hypothesis import strategies as st
 from pysat.solvers import Solver
-from reduction_lab.generators.choices import Chooser, DrawChooser, RandomChooser
 
+from reduction_lab.generators.choices import Chooser, DrawChooser, RandomChooser
 from reduction_lab.syntax import Program, parse_program
 
 O1: Symbol = Function("o1")

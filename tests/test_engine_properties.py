@@ -10,8 +10,8 @@ from __future__ import annotations
 
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
-from reduction_lab.generators import programs
 
+from reduction_lab.generators import programs
 from reduction_lab.grounding import ground
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.semantics import sorted_answer_sets

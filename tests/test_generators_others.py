@@ -7,6 +7,7 @@ from itertools import product
 import clingo
 from clingo import Function
 from hypothesis import HealthCheck, find, given, settings
+
 from reduction_lab.generators.domains import domains, random_domain
 from reduction_lab.generators.planning import (
     PlanningProblem,
@@ -24,7 +25,6 @@ from reduction_lab.generators.sat_reduction import (
     random_formula,
     reduction_text,
 )
-
 from reduction_lab.herbrand import herbrand_universe
 
 A, B, C = Function("a"), Function("b"), Function("c")

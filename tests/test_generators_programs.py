@@ -6,6 +6,8 @@ import clingo
 import pytest
 from hypothesis import HealthCheck, find, given, settings
 from hypothesis import strategies as st
+
+from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
 from reduction_lab.generators import (
     SHAPES,
     ProgramShape,
@@ -17,8 +19,6 @@ from reduction_lab.generators import (
     random_program_text,
     random_spec,
 )
-
-from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
 from reduction_lab.grounding import ground
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.semantics import sorted_answer_sets

@@ -6,11 +6,11 @@ import json
 
 import pytest
 from click.testing import CliRunner
+
+from reduction_lab.cli import _register_commands, main_group
 from reduction_lab.theory.base import sample_seed
 from reduction_lab.theory.battery import chunks, run_battery
 from reduction_lab.theory.claims import CLAIMS
-
-from reduction_lab.cli import _register_commands, main_group
 
 QUICK = ["lin-zhao", "example-pi-prime", "loop-admissible-not-safe"]
 

@@ -9,10 +9,13 @@ from __future__ import annotations
 from clingo import Function
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
+
 from reduction_lab.generators.domains import ProgramWithDomain, programs_with_domains
 from reduction_lab.generators.planning import PlanningProblem, problems, satisfies
 from reduction_lab.generators.programs import SHAPES, ProgramSpec, program_specs
 from reduction_lab.generators.sat_reduction import Formula, formulas
+from reduction_lab.reductions import Property
+from reduction_lab.syntax import parse_program
 from reduction_lab.theory import (
     conp_reduction,
     definitions,
@@ -25,9 +28,6 @@ from reduction_lab.theory import (
     skeleton_property,
 )
 from reduction_lab.theory.common import Case
-
-from reduction_lab.reductions import Property
-from reduction_lab.syntax import parse_program
 
 A, B = Function("a"), Function("b")
 FAST = settings(max_examples=40, derandomize=True, deadline=None)

@@ -8,13 +8,10 @@ from itertools import combinations
 
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
-from reduction_lab.generators.domains import ProgramWithDomain, programs_with_domains
-from reduction_lab.generators.programs import SHAPES
-from reduction_lab.theory import reference
-from reduction_lab.theory.common import Case
-from reduction_lab.theory.lin_zhao import loop_formula_holds
 
 from reduction_lab.dependency_graph import dependency_graph
+from reduction_lab.generators.domains import ProgramWithDomain, programs_with_domains
+from reduction_lab.generators.programs import SHAPES
 from reduction_lab.loops import enumerate_loops
 from reduction_lab.reductions import Property, Verdict
 from reduction_lab.reductions.brute_force import (
@@ -23,6 +20,9 @@ from reduction_lab.reductions.brute_force import (
     brute_force_safe,
 )
 from reduction_lab.semantics.reduct import IndexedProgram, is_model, least_model, reduct
+from reduction_lab.theory import reference
+from reduction_lab.theory.common import Case
+from reduction_lab.theory.lin_zhao import loop_formula_holds
 from tests.test_theory_claims import SAFE_WITNESS, SMALLEST_LOOP_ADMISSIBLE_NOT_ADMISSIBLE
 
 pairs = st.sampled_from(["uniform", "positive", "negative"]).flatmap(

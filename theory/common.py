@@ -6,11 +6,10 @@ from dataclasses import dataclass
 from functools import cached_property, lru_cache
 
 from clingo import Symbol
+
 from reduction_lab.generators.choices import RandomChooser
 from reduction_lab.generators.domains import ProgramWithDomain, build_program_with_domain
 from reduction_lab.generators.programs import SHAPES, ProgramShape
-from reduction_lab.theory.base import Counterexample, atoms_text, program_size
-
 from reduction_lab.ground_program import GroundProgram
 from reduction_lab.grounding import ground
 from reduction_lab.herbrand import herbrand_universe
@@ -18,6 +17,7 @@ from reduction_lab.reductions import Budget, Property, Verdict
 from reduction_lab.reductions.check import decide_property
 from reduction_lab.reductions.instance import ReductionInstance
 from reduction_lab.syntax import Program, parse_program
+from reduction_lab.theory.base import Counterexample, atoms_text, program_size
 
 SHAPE_NAMES: tuple[str, ...] = ("uniform", "positive", "negative")
 PROGRAM_DOMAIN_FAMILY = "program-with-domain"

@@ -22,12 +22,11 @@ from reduction_lab.generators.sat_reduction import (
     random_formula,
     reduction_text,
 )
+from reduction_lab.herbrand import herbrand_universe
+from reduction_lab.reductions import Property
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample
 from reduction_lab.theory.common import Case
-
-from reduction_lab.herbrand import herbrand_universe
-from reduction_lab.reductions import Property
 
 STATEMENT = (
     "HU(Π) = {o1, o2}, Π|_HU(Π) has no answer sets, Π|_{o1} has an answer set iff the 3-SAT "

@@ -12,11 +12,10 @@ on the exact grounding (the paper's definition), (c) with both.
 from __future__ import annotations
 
 from reduction_lab.generators.domains import ProgramWithDomain
+from reduction_lab.reductions import Property
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample
 from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case, sample_program_with_domain
-
-from reduction_lab.reductions import Property
 
 STATEMENT = (
     "Every safe reduction is admissible; for D ⊆ HU(Π), Π|_D ⊆ Π|_HU(Π); "

@@ -12,14 +12,14 @@ checker and with the independent references of :mod:`reduction_lab.theory.refere
 from __future__ import annotations
 
 from clingo import Function
-from reduction_lab.theory import reference
-from reduction_lab.theory.base import Claim, Counterexample
-from reduction_lab.theory.common import Case
 
 from reduction_lab.grounding import ground
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.reductions import Property
 from reduction_lab.syntax import parse_program
+from reduction_lab.theory import reference
+from reduction_lab.theory.base import Claim, Counterexample
+from reduction_lab.theory.common import Case
 
 PI_PRIME = "f(a). f(b). g(a,b). :- g(X,Y), f(X), f(Y).\n"
 STATEMENT = (

@@ -19,17 +19,17 @@ import random
 from itertools import combinations
 
 from clingo import Symbol
-from reduction_lab.generators.choices import RandomChooser
-from reduction_lab.generators.programs import ProgramSpec, build_program
-from reduction_lab.theory.base import Claim, Counterexample, atoms_text, program_size
-from reduction_lab.theory.common import shape_for
 
 from reduction_lab.dependency_graph import dependency_graph
+from reduction_lab.generators.choices import RandomChooser
+from reduction_lab.generators.programs import ProgramSpec, build_program
 from reduction_lab.ground_program import GroundProgram, GroundRule
 from reduction_lab.grounding import ground
 from reduction_lab.loops import enumerate_loops
 from reduction_lab.semantics import answer_sets
 from reduction_lab.semantics.reduct import is_answer_set, is_model
+from reduction_lab.theory.base import Claim, Counterexample, atoms_text, program_size
+from reduction_lab.theory.common import shape_for
 
 STATEMENT = (
     "Given an ASP ground program Π and an interpretation I. If I is a model of Π, then I is "

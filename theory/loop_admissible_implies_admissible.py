@@ -13,11 +13,10 @@ tests the repaired claim.
 from __future__ import annotations
 
 from reduction_lab.generators.domains import ProgramWithDomain
+from reduction_lab.reductions import Property
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample, atoms_text
 from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case, sample_program_with_domain
-
-from reduction_lab.reductions import Property
 
 STATEMENT = (
     "Given a subset D of HU(Π) for an ASP program Π, if D is a loop-admissible reduction "

@@ -15,12 +15,11 @@ the remark for the repaired notion too.
 from __future__ import annotations
 
 from reduction_lab.generators.domains import ProgramWithDomain
+from reduction_lab.reductions import Property
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample, atoms_text
 from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case, sample_program_with_domain
 from reduction_lab.theory.loop_admissible_repaired import support_preserving
-
-from reduction_lab.reductions import Property
 
 STATEMENT = "A loop-admissible reduction D does not imply a safe reduction."
 

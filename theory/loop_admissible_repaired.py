@@ -29,11 +29,10 @@ atom under ``not`` in Π|_D; ``loop-admissible-fresh``: I′ avoids every atom o
 from __future__ import annotations
 
 from reduction_lab.generators.domains import ProgramWithDomain
+from reduction_lab.reductions import Property
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample
 from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case, sample_program_with_domain
-
-from reduction_lab.reductions import Property
 
 STATEMENT = (
     "If for every answer set I_D of Π|_D there is an I′ with I_D ∪ I′ ⊨ Π|_HU(Π), "

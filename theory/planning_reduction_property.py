@@ -16,14 +16,13 @@ answer set of Π* (admissibility: its plan is a plan of the full encoding).
 from __future__ import annotations
 
 from reduction_lab.generators.planning import PlanningProblem, trajectory
+from reduction_lab.herbrand import herbrand_universe
+from reduction_lab.reductions import Property
+from reduction_lab.syntax import parse_program
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample, atoms_text
 from reduction_lab.theory.common import Case
 from reduction_lab.theory.skeleton_property import PLANNING_SIZES, sample
-
-from reduction_lab.herbrand import herbrand_universe
-from reduction_lab.reductions import Property
-from reduction_lab.syntax import parse_program
 
 STATEMENT = (
     "Given the encoding Π* of a planning problem with a skeleton plan (Π, P), the expanded "

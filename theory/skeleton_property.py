@@ -27,6 +27,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 import clingo
+
 from reduction_lab.generators.planning import (
     MAX_HORIZON,
     Action,
