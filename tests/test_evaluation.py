@@ -274,3 +274,26 @@ def test_outputs_are_replaced_whole_or_not_at_all(
     assert (out / "tables.md").read_bytes() == tables
     assert [p.name for p in out.rglob("*.tmp")] == []
     assert evaluation.read_results(out / "results.jsonl")[-1]["variant"] == "full"
+
+
+def test_error_rows_are_retried_when_resuming(instances_file: Path, tmp_path: Path) -> None:
+    """A row with status "error" is no result: the same command tries the pair again
+    and its new row replaces the error, one row per pair."""
+    first, second = _homes(2)
+    replay = tmp_path / "replay.jsonl"
+    record = {"instance": first.id, "plan": list(first.script)}
+    replay.write_text(json.dumps(record) + "\n")
+    config = replace(CONFIG, skeletons=f"replay:{replay}")
+    out = tmp_path / "out"
+    evaluation.run(instances_file, out, config, ("full",))
+    rows = {r["instance"]: r for r in evaluation.read_results(out / "results.jsonl")}
+    assert rows[first.id]["status"] == "solved"
+    assert rows[second.id]["status"] == "error" and "no plan" in rows[second.id]["reason"]
+    # The missing record arrives (the user reran the LLM for that instance).
+    record_2 = {"instance": second.id, "plan": list(second.script)}
+    replay.write_text(json.dumps(record) + "\n" + json.dumps(record_2) + "\n")
+    again = evaluation.run(instances_file, out, config, ("full",))
+    assert (again.new_rows, again.resumed_rows) == (1, 1)
+    rows_after = evaluation.read_results(out / "results.jsonl")
+    assert sorted(r["instance"] for r in rows_after) == sorted([first.id, second.id])
+    assert {r["status"] for r in rows_after} == {"solved"}

@@ -244,13 +244,14 @@ def summarize(
         group = by_variant[variant]
         planned = [r for r in group if r["status"] != NO_ASP]
         solved = [r for r in group if r["status"] in ("solved", NO_ASP)]
+        # An "error" row (e.g. no skeleton for the instance) is unsolved, but the planner
+        # never ran on it, so it has no T_ASP to average.
+        timed = [r for r in planned if r["t_asp"] is not None]
         summaries[variant] = VariantSummary(
             variant,
             len(group),
             metrics.solvability_rate(r["status"] for r in planned) if planned else math.nan,
-            metrics.time_summary(
-                [r["t_asp"] for r in planned], [r["status"] for r in planned], budget
-            ),
+            metrics.time_summary([r["t_asp"] for r in timed], [r["status"] for r in timed], budget),
             metrics.length_stats(r["length"] for r in solved),
             metrics.mean_std(r["gcr"] for r in group if r.get("gcr") is not None),
             metrics.mean_std(
@@ -842,6 +843,7 @@ def run(
     if not chosen:
         raise ReductionLabError(f"--instances: {instances_path} has no instance to evaluate")
     skeleton_source(config, pool if config.skeletons == "llm" else ())  # fail early
+    _sources.clear()  # a source reads its file when made: a new run sees the file as it is
     with _exclusive(out):
         _remove_temporaries(out)
         check_run(out, config)
@@ -851,7 +853,9 @@ def run(
             notice(dropped)
         existing = read_results(results)
         _check_fingerprints(existing, chosen, instances_path)
-        done = {(r["instance"], r["variant"]) for r in existing}
+        # A row with status "error" (an unreachable endpoint, say) is not a result: a
+        # resumed run tries its pair again, and the new row replaces it below.
+        done = {(r["instance"], r["variant"]) for r in existing if r["status"] != "error"}
         jobs = [(i, v) for i in chosen for v in variants if (i.id, v) not in done]
         resumed = len(chosen) * len(variants) - len(jobs)
         advance = progress(len(chosen) * len(variants), resumed) if progress else None
@@ -874,11 +878,20 @@ def run(
         finally:
             os.close(descriptor)
         wanted = {i.id for i in chosen}
-        unique: dict[tuple[str, str], dict[str, Any]] = {}
-        for r in read_results(results):
-            if r["instance"] in wanted and r["variant"] in variants:
-                unique.setdefault((r["instance"], r["variant"]), r)
-        rows = list(unique.values())
+        written = read_results(results)
+        latest: dict[tuple[str, str], dict[str, Any]] = {}
+        for r in written:
+            latest[(r["instance"], r["variant"])] = r
+        if len(latest) < len(written):  # retried error rows: keep one row per pair
+            write_atomic(
+                results,
+                "".join(json.dumps(r, separators=(",", ":")) + "\n" for r in latest.values()),
+            )
+        rows = [
+            r
+            for (instance_id, variant), r in latest.items()
+            if instance_id in wanted and variant in variants
+        ]
         summaries = summarize(rows, config.timeout)
         title = (
             f"CLMASP evaluation: {len(chosen)} instances of {instances_path.name}, "
