@@ -10,6 +10,7 @@ import pytest
 from hypothesis import HealthCheck, settings
 
 from reduction_lab.cli import main
+from reduction_lab.planner import data, simulator
 
 # Property tests are derandomised (a fixed seed) so CI is reproducible.
 settings.register_profile(
@@ -56,3 +57,23 @@ def write_program(tmp_path: Path) -> Callable[[str, str], str]:
         return str(path)
 
     return write
+
+
+def virtualhome_data_or_skip() -> data.DataDir:
+    """The VirtualHome data directory (../shared/virtualhome or $REDUCTION_LAB_DATA_DIR);
+    the calling test is skipped when there is none."""
+    located = data.data_dir_available()
+    if located is None:
+        pytest.skip("VirtualHome data directory not found (../shared/virtualhome)")
+    return located
+
+
+def virtualhome_simulator_or_skip() -> data.DataDir:
+    """The data directory with VirtualHome's simulator configured on its resource files;
+    the calling test is skipped without either."""
+    located = virtualhome_data_or_skip()
+    reason = simulator.available()
+    if reason is not None:
+        pytest.skip(reason)
+    simulator.configure(located.resources_dir)
+    return located

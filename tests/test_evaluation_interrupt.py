@@ -23,8 +23,9 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import virtualhome_simulator_or_skip
 
-from reduction_lab.planner import data, evaluation, instances, simulator
+from reduction_lab.planner import data, evaluation, instances
 
 PROGRAMS = (
     "results_intentions_march-13-18/file1004_2",
@@ -41,12 +42,7 @@ CONFIG = evaluation.EvalConfig(skeletons="synthetic:low", seed=3, timeout=60.0)
 @pytest.fixture(scope="module")
 def real(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict]:
     """The instances file, the data directory, and the rows of an uninterrupted run."""
-    located = data.data_dir_available()
-    if located is None:
-        pytest.skip("VirtualHome data directory not found (../shared/virtualhome)")
-    reason = simulator.available()
-    if reason is not None:
-        pytest.skip(reason)
+    located = virtualhome_simulator_or_skip()
     programs = [p for p in data.load_programs(located) if p.id in PROGRAMS]
     # The preparation of one (program, scene) job of `reduction-lab vh instances`.
     instances._init_worker(str(located.root), (1,))

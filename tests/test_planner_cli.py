@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import virtualhome_data_or_skip
 
 from reduction_lab.planner import data, home, instances, pipeline
 
@@ -256,9 +257,7 @@ def test_an_impossible_skeleton_step_is_unsolvable_at_once(run_cli, home_file: s
 @pytest.fixture(scope="module")
 def scene_file(tmp_path_factory: pytest.TempPathFactory) -> tuple[str, dict]:
     """A task on VirtualHome's scene 1 (about 350 objects), no preparation needed."""
-    located = data.data_dir_available()
-    if located is None:
-        pytest.skip("VirtualHome data directory not found (../shared/virtualhome)")
+    located = virtualhome_data_or_skip()
     graph = data.load_scene(located, 1)
     instance = instances.Instance("scene1/task", 1, "a task", "", graph, graph, ())
     path = tmp_path_factory.mktemp("scene") / "scene1.jsonl"

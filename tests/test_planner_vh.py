@@ -10,6 +10,7 @@ cores). Timings are not checked.
 from __future__ import annotations
 
 import pytest
+from conftest import virtualhome_simulator_or_skip
 
 from reduction_lab.planner import data, instances, pipeline, simulator
 from reduction_lab.planner.scripts import parse_script
@@ -18,12 +19,7 @@ from reduction_lab.planner.skeleton import MOVEMENT_ACTIONS, ground_truth_skelet
 
 @pytest.fixture(scope="module")
 def sample(tmp_path_factory: pytest.TempPathFactory) -> list[instances.Instance]:
-    located = data.data_dir_available()
-    if located is None:
-        pytest.skip("VirtualHome data directory not found (../shared/virtualhome)")
-    reason = simulator.available()
-    if reason is not None:
-        pytest.skip(reason)
+    located = virtualhome_simulator_or_skip()
     outcomes = instances.generate(located, data.SCENES, limit=20, seed=7)
     path = tmp_path_factory.mktemp("vh") / "sample.jsonl"
     instances.write_jsonl((o.instance for o in outcomes if o.instance is not None), path)

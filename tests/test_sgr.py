@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 import pytest
+from conftest import virtualhome_data_or_skip
 
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.planner import data, instances, sgr
@@ -164,9 +165,7 @@ PER_SCENE = 20
 @pytest.fixture(scope="module")
 def sample() -> list[instances.Instance]:
     """Programs of the data set on scenes 1-6 that name only classes of the scene."""
-    located = data.data_dir_available()
-    if located is None:
-        pytest.skip("no VirtualHome data directory")
+    located = virtualhome_data_or_skip()
     from reduction_lab.planner.sgr_accuracy import scene_program_instances
 
     found = scene_program_instances(located, data.SCENES, PER_SCENE)
@@ -176,9 +175,7 @@ def sample() -> list[instances.Instance]:
 
 @pytest.fixture(scope="module")
 def vocabulary() -> ss.NoiseVocabulary:
-    located = data.data_dir_available()
-    if located is None:
-        pytest.skip("no VirtualHome data directory")
+    located = virtualhome_data_or_skip()
     return ss.NoiseVocabulary.from_resources(located.resources_dir)
 
 

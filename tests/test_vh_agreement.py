@@ -12,9 +12,10 @@ import json
 from pathlib import Path
 
 import pytest
+from conftest import virtualhome_simulator_or_skip
 
 from reduction_lab.cli import main
-from reduction_lab.planner import agreement, data, instances, simulator
+from reduction_lab.planner import agreement, data, instances
 from reduction_lab.planner.scripts import parse_script
 
 SAMPLE_PROGRAMS = 80
@@ -23,14 +24,7 @@ SAMPLE_SEED = 5
 
 @pytest.fixture(scope="module")
 def located() -> data.DataDir:
-    found = data.data_dir_available()
-    if found is None:
-        pytest.skip("VirtualHome data directory not found (../shared/virtualhome)")
-    reason = simulator.available()
-    if reason is not None:
-        pytest.skip(reason)
-    simulator.configure(found.resources_dir)
-    return found
+    return virtualhome_simulator_or_skip()
 
 
 @pytest.fixture(scope="module")

@@ -11,8 +11,9 @@ from typing import Any
 
 import clingo
 import pytest
+from conftest import virtualhome_simulator_or_skip
 
-from reduction_lab.planner import data, simulator, world_model
+from reduction_lab.planner import simulator, world_model
 from reduction_lab.planner.scripts import parse_script
 
 
@@ -194,13 +195,7 @@ def test_incremental_planning_finds_the_shortest_plan() -> None:
 
 @pytest.fixture(scope="module")
 def vh_simulator() -> None:
-    located = data.data_dir_available()
-    if located is None:
-        pytest.skip("VirtualHome data directory not found (../shared/virtualhome)")
-    reason = simulator.available()
-    if reason is not None:
-        pytest.skip(reason)
-    simulator.configure(located.resources_dir)
+    virtualhome_simulator_or_skip()
 
 
 @pytest.mark.parametrize("script", [GOOD, *(case[0] for case in BAD)])
