@@ -98,7 +98,15 @@ def run_bounded(
         with contextlib.suppress(Exception):
             stream.flush()  # or the child would write the parent's buffered output again
     process = context.Process(target=_child, args=(task, sender, os.getpid()), daemon=True)
-    process.start()
+    # A Ctrl-C (sent to the whole process group) that reaches the child before it ignores
+    # SIGINT would raise inside its start-up (multiprocessing and threading code) and
+    # print a traceback: the child is forked with SIGINT blocked and unblocks it once it
+    # ignores it (a pending SIGINT is then discarded).
+    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        process.start()
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
     sender.close()
     deadline = started + timeout + KILL_GRACE
     last: Any = None
@@ -134,6 +142,7 @@ def _child(task: Callable[[Report], Any], sender: Any, parent: int) -> None:
     # Ctrl-C reaches the whole process group: the parent handles it (and kills this
     # child on its way out), so the child must not turn it into an error of its own.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})  # blocked by the parent
     _die_with_parent(parent)
     try:
         value = task(lambda progress: sender.send(("progress", progress)))
