@@ -87,8 +87,8 @@ def test_the_reduced_domain_is_the_closure() -> None:
 def _home_with_a_towel_on_the_chair() -> Instance:
     graph = home.home_graph()
     graph["nodes"] += [
-        home._node(13, "chair", "Furniture", ["SITTABLE", "MOVABLE"], []),
-        home._node(14, "towel", "Props", ["GRABBABLE"], []),
+        home.graph_node(13, "chair", "Furniture", ["SITTABLE", "MOVABLE"], []),
+        home.graph_node(14, "towel", "Props", ["GRABBABLE"], []),
     ]
     graph["edges"] += [
         {"from_id": a, "relation_type": r, "to_id": b}

@@ -14,45 +14,27 @@ import pytest
 from conftest import virtualhome_simulator_or_skip
 
 from reduction_lab.planner import simulator, world_model
+from reduction_lab.planner.home import graph_edges, graph_node
 from reduction_lab.planner.scripts import parse_script
-
-
-def _node(
-    node_id: int, class_name: str, category: str, properties: list[str], states: list[str]
-) -> dict[str, Any]:
-    return {
-        "id": node_id,
-        "class_name": class_name,
-        "category": category,
-        "properties": properties,
-        "states": states,
-        "prefab_name": None,
-        "bounding_box": None,
-    }
-
-
-def _edges(*triples: tuple[int, str, int]) -> list[dict[str, Any]]:
-    return [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in triples]
-
 
 GRAPH: dict[str, Any] = {
     "nodes": [
-        _node(1, "character", "Characters", [], []),
-        _node(2, "kitchen", "Rooms", [], []),
-        _node(3, "kitchentable", "Furniture", ["SURFACES"], []),
-        _node(4, "cup", "Props", ["GRABBABLE", "RECIPIENT"], ["CLEAN"]),
-        _node(
+        graph_node(1, "character", "Characters", [], []),
+        graph_node(2, "kitchen", "Rooms", [], []),
+        graph_node(3, "kitchentable", "Furniture", ["SURFACES"], []),
+        graph_node(4, "cup", "Props", ["GRABBABLE", "RECIPIENT"], ["CLEAN"]),
+        graph_node(
             5,
             "fridge",
             "Appliances",
             ["CAN_OPEN", "CONTAINERS", "HAS_PLUG"],
             ["CLOSED", "PLUGGED_IN"],
         ),
-        _node(6, "bedroom", "Rooms", [], []),
-        _node(7, "lamp", "Lamps", ["HAS_SWITCH"], ["OFF"]),
-        _node(8, "chair", "Furniture", ["SITTABLE", "MOVABLE"], []),
+        graph_node(6, "bedroom", "Rooms", [], []),
+        graph_node(7, "lamp", "Lamps", ["HAS_SWITCH"], ["OFF"]),
+        graph_node(8, "chair", "Furniture", ["SITTABLE", "MOVABLE"], []),
     ],
-    "edges": _edges(
+    "edges": graph_edges(
         (1, "INSIDE", 6),
         (3, "INSIDE", 2),
         (4, "INSIDE", 2),

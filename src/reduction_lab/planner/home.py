@@ -86,9 +86,10 @@ def solve_wash_encoded(skeleton: Skeleton | None = None) -> incremental.Outcome:
     )
 
 
-def _node(
+def graph_node(
     node_id: int, class_name: str, category: str, properties: list[str], states: list[str]
 ) -> dict[str, Any]:
+    """A node of a VirtualHome environment graph, in VirtualHome's own form."""
     return {
         "id": node_id,
         "class_name": class_name,
@@ -100,33 +101,38 @@ def _node(
     }
 
 
+def graph_edges(*triples: tuple[int, str, int]) -> list[dict[str, Any]]:
+    """Edges of a VirtualHome environment graph from ``(from_id, relation, to_id)``."""
+    return [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in triples]
+
+
 def home_graph() -> dict[str, Any]:
     """The built-in home as a VirtualHome environment graph."""
     nodes = [
-        _node(1, "character", "Characters", [], []),
-        _node(2, "kitchen", "Rooms", [], []),
-        _node(3, "kitchentable", "Furniture", ["SURFACES"], []),
-        _node(4, "cup", "Props", ["GRABBABLE", "RECIPIENT"], ["CLEAN"]),
-        _node(
+        graph_node(1, "character", "Characters", [], []),
+        graph_node(2, "kitchen", "Rooms", [], []),
+        graph_node(3, "kitchentable", "Furniture", ["SURFACES"], []),
+        graph_node(4, "cup", "Props", ["GRABBABLE", "RECIPIENT"], ["CLEAN"]),
+        graph_node(
             5,
             "fridge",
             "Appliances",
             ["CAN_OPEN", "CONTAINERS", "HAS_PLUG"],
             ["CLOSED", "PLUGGED_IN"],
         ),
-        _node(6, "bedroom", "Rooms", [], []),
-        _node(7, "lamp", "Lamps", ["HAS_SWITCH"], ["OFF"]),
-        _node(8, "bed", "Furniture", ["LIEABLE", "SITTABLE", "SURFACES"], []),
-        _node(9, "book", "Props", ["GRABBABLE", "READABLE", "CAN_OPEN"], ["CLOSED"]),
-        _node(10, "pillow", "Props", ["GRABBABLE", "MOVABLE"], []),
-        _node(
+        graph_node(6, "bedroom", "Rooms", [], []),
+        graph_node(7, "lamp", "Lamps", ["HAS_SWITCH"], ["OFF"]),
+        graph_node(8, "bed", "Furniture", ["LIEABLE", "SITTABLE", "SURFACES"], []),
+        graph_node(9, "book", "Props", ["GRABBABLE", "READABLE", "CAN_OPEN"], ["CLOSED"]),
+        graph_node(10, "pillow", "Props", ["GRABBABLE", "MOVABLE"], []),
+        graph_node(
             11,
             "coffeemaker",
             "Appliances",
             ["HAS_SWITCH", "HAS_PLUG", "RECIPIENT"],
             ["OFF", "PLUGGED_OUT"],
         ),
-        _node(12, "nightstand", "Furniture", ["SURFACES"], []),
+        graph_node(12, "nightstand", "Furniture", ["SURFACES"], []),
     ]
     triples = [
         (1, "INSIDE", 6),
@@ -157,8 +163,7 @@ def home_graph() -> dict[str, Any]:
         (10, "CLOSE", 8),
         (8, "CLOSE", 10),
     ]
-    edges = [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in triples]
-    return {"nodes": nodes, "edges": edges}
+    return {"nodes": nodes, "edges": graph_edges(*triples)}
 
 
 def _graph_of(state: world_model.WorldState, init: dict[str, Any]) -> dict[str, Any]:
