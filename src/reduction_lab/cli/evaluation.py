@@ -10,6 +10,7 @@ from typing import Any, NoReturn
 import click
 
 from reduction_lab.cli import main_group
+from reduction_lab.cli.options import processes_option
 from reduction_lab.errors import ReductionLabError
 
 
@@ -50,7 +51,7 @@ def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -
     show_default=True,
     help="SGR's embedding backend.",
 )
-@click.option("--workers", type=click.IntRange(min=1), default=1, show_default=True)
+@processes_option("--workers")
 @click.option(
     "--executor",
     callback=_executor,

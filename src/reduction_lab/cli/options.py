@@ -71,6 +71,35 @@ def format_option(*choices: str) -> Callable[[F], F]:
     return decorate
 
 
+def data_dir_option(purpose: str = "") -> Callable[[F], F]:
+    """``--data-dir``: the VirtualHome data directory, ``purpose`` saying what it is for."""
+    what = f"VirtualHome data{', ' + purpose if purpose else ''}"
+
+    def decorate(function: F) -> F:
+        return click.option(
+            "--data-dir",
+            default=None,
+            help=f"{what} (default: $REDUCTION_LAB_DATA_DIR, else ../shared/virtualhome).",
+        )(function)
+
+    return decorate
+
+
+def processes_option(flag: str) -> Callable[[F], F]:
+    """The number of worker processes, under the command's own flag name."""
+
+    def decorate(function: F) -> F:
+        return click.option(
+            flag,
+            type=click.IntRange(min=1),
+            default=1,
+            show_default=True,
+            help="Worker processes.",
+        )(function)
+
+    return decorate
+
+
 def read_program(files: Iterable[str]) -> Program:
     return load_program(list(files))
 

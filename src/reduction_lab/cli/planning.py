@@ -11,6 +11,7 @@ from typing import TYPE_CHECKING
 import click
 
 from reduction_lab.cli import main_group
+from reduction_lab.cli.options import data_dir_option, format_option
 from reduction_lab.errors import ReductionLabError
 
 if TYPE_CHECKING:
@@ -112,19 +113,8 @@ def _text(result: PlanResult) -> str:
     "at the deadline and returns within about 1 s of it with status timeout.",
 )
 @click.option("--no-certify", is_flag=True, help="Skip the certificates.")
-@click.option(
-    "--format",
-    "output_format",
-    type=click.Choice(["text", "json"]),
-    default="text",
-    show_default=True,
-)
-@click.option(
-    "--data-dir",
-    default=None,
-    help="VirtualHome data, for the simulator's resource files (default: "
-    "$REDUCTION_LAB_DATA_DIR, else ../shared/virtualhome).",
-)
+@format_option("text", "json")
+@data_dir_option("for the simulator's resource files")
 @click.option(
     "--demo",
     is_flag=True,

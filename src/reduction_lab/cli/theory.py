@@ -13,6 +13,7 @@ import sys
 import click
 
 from reduction_lab.cli import main_group
+from reduction_lab.cli.options import format_option, processes_option
 from reduction_lab.theory.base import DEFAULT_MAX_RULES
 from reduction_lab.theory.battery import ClaimResult, plan, run_battery
 from reduction_lab.theory.claims import CLAIMS
@@ -51,13 +52,7 @@ def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -
     show_default=True,
     help="Largest number of (non-fact) rules of a sampled program.",
 )
-@click.option(
-    "--workers",
-    type=click.IntRange(min=1),
-    default=1,
-    show_default=True,
-    help="Parallel worker processes.",
-)
+@processes_option("--workers")
 @click.option(
     "--executor",
     default=None,
@@ -65,13 +60,7 @@ def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -
     metavar="dask://HOST:PORT",
     help="Run on an existing Dask distributed scheduler instead of local processes.",
 )
-@click.option(
-    "--format",
-    "output_format",
-    type=click.Choice(["text", "json"]),
-    default="text",
-    show_default=True,
-)
+@format_option("text", "json")
 def verify_command(
     claims: tuple[str, ...],
     samples: int,

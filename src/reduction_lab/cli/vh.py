@@ -11,6 +11,7 @@ from pathlib import Path
 import click
 
 from reduction_lab.cli import main_group
+from reduction_lab.cli.options import data_dir_option, format_option, processes_option
 from reduction_lab.errors import ReductionLabError
 
 
@@ -32,11 +33,7 @@ def _progress(total: int, description: str):  # type: ignore[no-untyped-def]
 
 
 @vh.command("instances")
-@click.option(
-    "--data-dir",
-    default=None,
-    help="VirtualHome data (default: $REDUCTION_LAB_DATA_DIR, else ../shared/virtualhome).",
-)
+@data_dir_option()
 @click.option(
     "--scene",
     "scenes",
@@ -51,9 +48,7 @@ def _progress(total: int, description: str):  # type: ignore[no-untyped-def]
     help="Map only this many programs, drawn with --seed.",
 )
 @click.option("--seed", type=int, default=0, show_default=True)
-@click.option(
-    "--jobs", type=click.IntRange(min=1), default=1, show_default=True, help="Worker processes."
-)
+@processes_option("--jobs")
 @click.option("--out", "out", type=click.Path(dir_okay=False, path_type=Path), required=True)
 def instances_command(
     data_dir: str | None,
@@ -108,19 +103,9 @@ def instances_command(
     help="Perturbed scripts per instance.",
 )
 @click.option("--seed", type=int, default=0, show_default=True)
-@click.option(
-    "--format",
-    "output_format",
-    type=click.Choice(["text", "json"]),
-    default="json",
-    show_default=True,
-)
-@click.option(
-    "--jobs", type=click.IntRange(min=1), default=1, show_default=True, help="Worker processes."
-)
-@click.option(
-    "--data-dir", default=None, help="VirtualHome data (for the simulator's resource files)."
-)
+@format_option("json", "text")
+@processes_option("--jobs")
+@data_dir_option("for the simulator's resource files")
 def agree_command(
     instances_file: Path,
     perturb: int,
@@ -155,9 +140,7 @@ def agree_command(
 @click.option(
     "--instances", "instances_file", required=True, type=click.Path(dir_okay=False, path_type=Path)
 )
-@click.option(
-    "--data-dir", default=None, help="VirtualHome data (for the simulator's resource files)."
-)
+@data_dir_option("for the simulator's resource files")
 def execute_command(
     script_file: Path, instance_id: str, instances_file: Path, data_dir: str | None
 ) -> None:
