@@ -38,7 +38,8 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).parent))
 from common import markdown_table
 
-from reduction_lab.planner import instances, pipeline
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.planner import evaluation, instances, pipeline
 from reduction_lab.planner.instances import Instance
 
 VARIANTS = ("full", "-S", "-R", "-S-R")
@@ -91,19 +92,15 @@ def current_commit() -> str:
 
 
 def read_results(path: Path) -> list[dict[str, Any]]:
-    """The complete records of ``path``; a truncated last line (a killed run) is dropped."""
-    records = []
-    lines = path.read_text(encoding="utf-8").splitlines()
-    for number, line in enumerate(lines, start=1):
-        if not line.strip():
-            continue
-        try:
-            records.append(json.loads(line))
-        except json.JSONDecodeError:
-            if number != len(lines):
-                raise SystemExit(f"{path}:{number}: not a JSON record") from None
-            print(f"{path}:{number}: dropping a truncated last record", file=sys.stderr)
-    return records
+    """The complete records of ``path``, as ``reduction-lab eval`` reads its rows: a
+    truncated last line (a killed run) is dropped with a notice; other damage is an error."""
+    try:
+        notice = evaluation.drop_truncated_tail(path)
+        if notice is not None:
+            print(notice, file=sys.stderr)
+        return evaluation.read_results(path)
+    except ReductionLabError as error:
+        raise SystemExit(str(error)) from None
 
 
 def run(
@@ -121,9 +118,7 @@ def run(
     pending = list(tasks)
     running: list[tuple[Any, Any, Instance, str, float]] = []
     results: list[dict[str, Any]] = list(done)
-    staging = out.with_name(out.name + ".tmp")
-    staging.write_text("".join(json.dumps(record) + "\n" for record in done), encoding="utf-8")
-    staging.replace(out)
+    evaluation.write_atomic(out, "".join(json.dumps(record) + "\n" for record in done))
     with out.open("a", encoding="utf-8") as handle:
         while pending or running:
             while pending and len(running) < jobs:
