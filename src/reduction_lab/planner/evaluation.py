@@ -622,13 +622,16 @@ def check_run(directory: Path, config: EvalConfig) -> None:
 
 
 def _check_fingerprints(
-    rows: Iterable[Mapping[str, Any]], chosen: Sequence[Instance], instances_path: Path
+    rows: Iterable[Mapping[str, Any]],
+    chosen: Sequence[Instance],
+    fingerprint: Callable[[Instance], str],
+    instances_path: Path,
 ) -> None:
     """Refuse to resume rows of an instance that has changed under the same id."""
     recorded = {r["instance"]: r.get("instance_digest") for r in rows if r.get("instance_digest")}
     for instance in chosen:
         digest = recorded.get(instance.id)
-        if digest is not None and digest != instance_fingerprint(instance):
+        if digest is not None and digest != fingerprint(instance):
             raise ReductionLabError(
                 f"--instances {instances_path}: {instance.id} is not the instance its rows "
                 "in --out were made from (its script or graphs differ); use another --out"
@@ -653,7 +656,6 @@ def _job(
             "length": 0,
             "reason": str(error),
         }
-    row["instance_digest"] = instance_fingerprint(instance)
     return row
 
 
@@ -852,7 +854,17 @@ def run(
         if dropped is not None and notice is not None:
             notice(dropped)
         existing = read_results(results)
-        _check_fingerprints(existing, chosen, instances_path)
+        # Each instance's digest is computed once (~20 ms for two scene graphs), here,
+        # not once per variant in the jobs.
+        by_id = {i.id: i for i in chosen}
+        digests: dict[str, str] = {}
+
+        def fingerprint(instance: Instance) -> str:
+            if instance.id not in digests:
+                digests[instance.id] = instance_fingerprint(instance)
+            return digests[instance.id]
+
+        _check_fingerprints(existing, chosen, fingerprint, instances_path)
         # A row with status "error" (an unreachable endpoint, say) is not a result: a
         # resumed run tries its pair again, and the new row replaces it below.
         done = {(r["instance"], r["variant"]) for r in existing if r["status"] != "error"}
@@ -867,6 +879,7 @@ def run(
             raise ReductionLabError(f"{results}: {error.strerror}") from None
         try:
             for row in _results(jobs, config, job_pool, workers, executor):
+                row["instance_digest"] = fingerprint(by_id[row["instance"]])
                 line = json.dumps(row, separators=(",", ":")) + "\n"
                 try:
                     _append(descriptor, line.encode("utf-8"))
