@@ -24,7 +24,7 @@ admissibility in ``exact`` mode; the literal definition does not (see
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from enum import StrEnum
 
 import networkx as nx
@@ -47,7 +47,7 @@ from reduction_lab.reductions.verdicts import (
     UncompletableAnswerSet,
     Witness,
 )
-from reduction_lab.semantics.reduct import IndexedProgram, least_model, reduct
+from reduction_lab.semantics.reduct import IndexedProgram
 from reduction_lab.semantics.sat_oracle import terminating_loops
 
 
@@ -69,20 +69,6 @@ def forbidden_atoms(reduced: GroundProgram, scope: ExtensionScope) -> frozenset[
     if scope == ExtensionScope.GUARDED:
         return frozenset(atom for rule in reduced.rules for atom in rule.negative)
     return frozenset(reduced.atoms)
-
-
-def founded_closure(
-    program: GroundProgram, interpretation: frozenset[Symbol], base: Iterable[Symbol]
-) -> frozenset[Symbol]:
-    """The atoms of J = ``interpretation`` derivable from ``base`` by rules whose body J makes true.
-
-    For a model J of the program and base ⊆ J, an atom of J outside the closure
-    lies in a set U ⊆ J \\ base that is unfounded with respect to J; the closure
-    is all of J iff J satisfies LF(L, Π) for every loop L ⊆ J \\ base.
-    """
-    rules = reduct(program, interpretation)
-    rules += [(atom, ()) for atom in base]
-    return least_model(rules)
 
 
 class _CompletionSearch:
@@ -109,7 +95,7 @@ class _CompletionSearch:
         self.in_reduced_answer_set: dict[Symbol, int] = {}
         self.loop_formulas_added = 0
         self.indexed = IndexedProgram(self.program)
-        """Π|_HU(Π) numbered once: :func:`founded_closure` for each SAT model, in integers."""
+        """Π|_HU(Π) numbered once, for the founded closure of each SAT model."""
 
     def close(self) -> None:
         self.solver.delete()
@@ -139,7 +125,10 @@ class _CompletionSearch:
                 return None
             model = self.encoding.interpretation(self.solver.get_model())
             candidate = model | reduced_answer_set
-            founded = self.indexed.founded(candidate, reduced_answer_set)  # founded_closure
+            # The atoms of J derivable from I_D by rules whose body J makes true: an atom
+            # of J outside them lies in a set U ⊆ J \ I_D unfounded with respect to J, so
+            # the closure is all of J iff J satisfies LF(L, Π) for every loop L ⊆ J \ I_D.
+            founded = self.indexed.founded(candidate, reduced_answer_set)
             unfounded = frozenset(candidate - founded)
             if not unfounded:
                 return candidate
