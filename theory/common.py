@@ -48,6 +48,13 @@ class Case:
         evaluated one after the other on the same sample ground it once."""
         return _case(sample.spec.text(), sample.domain)
 
+    @staticmethod
+    def parsed(text: str, program: Program, domain: frozenset[Symbol]) -> Case:
+        """The case of ``text`` when it is already parsed as ``program`` (not parsed again)."""
+        case = Case(text, domain)
+        case.__dict__["program"] = program  # seeds the cached property below
+        return case
+
     @cached_property
     def program(self) -> Program:
         # The default name: clingo's own "<string>" needs no renaming of locations (faster).
@@ -66,8 +73,8 @@ class Case:
 
     def whole(self) -> Case:
         """The case D = HU(Π), sharing this case's ground program Π|_HU(Π)."""
-        case = Case(self.text, self.instance.universe)
         instance = self.instance
+        case = Case.parsed(self.text, self.program, instance.universe)
         whole = ReductionInstance(
             instance.program,
             instance.universe,
@@ -76,7 +83,6 @@ class Case:
             instance.full,
             instance.full,
         )
-        case.__dict__["program"] = self.program
         case.__dict__["instance"] = whole
         return case
 

@@ -35,8 +35,7 @@ def check(problem: PlanningProblem) -> Counterexample | None:
     text = problem.program_text()
     program = parse_program(text)
     closure = problem.closure(herbrand_universe(program))
-    case = Case(text, closure)
-    case.__dict__["program"] = program  # parsed once (Case.program parses the same text)
+    case = Case.parsed(text, program, closure)
     failures = []
     if not case.holds(Property.LOOP_ADMISSIBLE):
         failures.append("D* is not loop-admissible")
