@@ -13,7 +13,7 @@ from __future__ import annotations
 import itertools
 import random
 from collections import Counter
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Set
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -147,6 +147,12 @@ def instance_lines(instance: Instance) -> tuple[ScriptLine, ...]:
     return parse_script("\n".join(instance.script), filename=f"{instance.id}:script")
 
 
+def _difference(what: str, ours: Set[Any], theirs: Set[Any]) -> str:
+    """``what``, with up to three elements that only the model or only the simulator has."""
+    only_model, only_simulator = sorted(ours - theirs)[:3], sorted(theirs - ours)[:3]
+    return f"{what}: model-only {only_model}, simulator-only {only_simulator}"
+
+
 def compare(replay: world_model.Replay, expected: world_model.WorldState) -> str | None:
     """``None`` when the model's final state equals the simulator's, else what differs.
 
@@ -155,25 +161,17 @@ def compare(replay: world_model.Replay, expected: world_model.WorldState) -> str
     """
     model = replay.final
     if model.states != expected.states:
-        extra = sorted(model.states - expected.states)[:3]
-        missing = sorted(expected.states - model.states)[:3]
-        return f"states differ: model-only {extra}, simulator-only {missing}"
+        return _difference("states differ", model.states, expected.states)
     for kind in EXACT_RELATIONS:
         ours, theirs = model.restricted([kind]), expected.restricted([kind])
         if ours != theirs:
-            return (
-                f"{kind} differs: model-only {sorted(ours - theirs)[:3]}, "
-                f"simulator-only {sorted(theirs - ours)[:3]}"
-            )
+            return _difference(f"{kind} differs", ours, theirs)
 
     for kind, uncertain in (("CLOSE", replay.uncertain_close), ("FACING", replay.uncertain_facing)):
         ours = {r for r in model.restricted([kind]) if (r[0], r[2]) not in uncertain}
         theirs = {r for r in expected.restricted([kind]) if (r[0], r[2]) not in uncertain}
         if ours != theirs:
-            return (
-                f"{kind} differs: model-only {sorted(ours - theirs)[:3]}, "
-                f"simulator-only {sorted(theirs - ours)[:3]}"
-            )
+            return _difference(f"{kind} differs", ours, theirs)
     return None
 
 
