@@ -349,10 +349,12 @@ def execute_file(instance: Instance, path: Path) -> ExecuteResult:
     lines = parse_script(text, filename=str(path))
     if not lines:
         raise ReductionLabError(f"{path}: no script lines")
-    classes = {int(n["id"]): str(n["class_name"]) for n in instance.init_graph["nodes"]}
-    mapping = {(c, i): n for c, i, n in instance.id_mapping}
     resolved = to_node_ids(
-        lines, classes, mapping, filename=str(path), aliases=simulator.script_aliases
+        lines,
+        instance.node_classes(),
+        instance.object_ids(),
+        filename=str(path),
+        aliases=simulator.script_aliases,
     )
     execution = simulator.execute([line.format() for line in resolved], instance.init_graph)
     if execution.executable:

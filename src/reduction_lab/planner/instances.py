@@ -42,6 +42,14 @@ class Instance:
     script: tuple[str, ...]
     id_mapping: tuple[tuple[str, int, int], ...] = ()
 
+    def node_classes(self) -> dict[int, str]:
+        """The class name of each node of the initial graph."""
+        return {int(n["id"]): str(n.get("class_name", "")) for n in self.init_graph["nodes"]}
+
+    def object_ids(self) -> dict[tuple[str, int], int]:
+        """``id_mapping`` as a mapping from ``(class, instance number)`` to node id."""
+        return {(c, i): n for c, i, n in self.id_mapping}
+
     def counts(self) -> dict[str, Any]:
         relation_types = Counter(str(e["relation_type"]) for e in self.init_graph["edges"])
         return {

@@ -599,9 +599,7 @@ def resolve_script_objects(
 
 def resolve_for_instance(skeleton: Skeleton, instance: Any) -> Skeleton:
     """:func:`resolve_script_objects` against an instance's graph and id mapping."""
-    classes = {int(n["id"]): str(n.get("class_name", "")) for n in instance.init_graph["nodes"]}
-    mapping = {(c, i): n for c, i, n in instance.id_mapping}
-    return resolve_script_objects(skeleton, classes, mapping)
+    return resolve_script_objects(skeleton, instance.node_classes(), instance.object_ids())
 
 
 def as_skeleton(value: Skeleton | Sequence[ScriptLine] | Sequence[Item] | str) -> Skeleton:
