@@ -15,7 +15,7 @@ import pytest
 from conftest import virtualhome_simulator_or_skip
 
 from reduction_lab.cli import main
-from reduction_lab.planner import agreement, data, instances
+from reduction_lab.planner import agreement, data, instances, world_model
 from reduction_lab.planner.scripts import parse_script
 
 SAMPLE_PROGRAMS = 80
@@ -52,6 +52,33 @@ def test_no_perturbed_script_is_a_false_accept(report: agreement.Report) -> None
     confusion = report.confusion()
     assert confusion["model_only"] == 0, report.to_json()["model_only"]
     assert confusion["both_reject"] > 0 and confusion["both_accept"] > 0
+
+
+# Three instances of the full run (seed 1) where a [Find] follows a [Grab] with several
+# origins, so the character may or may not be close to the target and the executor may
+# walk or only find (``ufinds``), while the character carries an object: a walk drops
+# the carried object's CLOSE edges to other objects and takes out what is inside it.
+# Before the model made those edges maybe-close, the first two ended with CLOSE edges
+# only the model had, and the third with an INSIDE edge only the model had.
+UNCERTAIN_FIND_WHILE_CARRYING = [
+    # (program, scene, agrees, why the model rejects)
+    ("results_text_rebuttal_specialparsed_programs_turk_robot/split79_3", 1, True, ""),
+    ("results_intentions_march-13-18/file630_1", 1, True, ""),
+    ("results_intentions_march-13-18/file79_2", 1, False, "line 9 [FIND] <sink> (231): uncertain"),
+]
+
+
+@pytest.mark.parametrize(("program_id", "scene", "agrees", "why"), UNCERTAIN_FIND_WHILE_CARRYING)
+def test_a_find_that_may_be_a_walk_makes_carried_edges_uncertain(
+    located: data.DataDir, program_id: str, scene: int, agrees: bool, why: str
+) -> None:
+    agreement.configure_simulator(str(located.root))
+    program = next(p for p in data.load_programs(located) if p.id == program_id)
+    instance = instances.prepare(located, program, scene, seed=1).instance
+    assert instance is not None
+    result = agreement.replay_instance(instance, world_model.graph_facts(instance.init_graph))
+    assert result.agree is agrees, result.why
+    assert why in result.why
 
 
 def test_instances_are_deterministic_for_a_seed(located: data.DataDir) -> None:

@@ -131,10 +131,22 @@ def _init_worker(data_root: str, scenes: tuple[int, ...]) -> None:
 
 def _prepare_one(job: tuple[Program, int, int]) -> Outcome:
     program, scene, seed = job
+    return _prepare(program, scene, _worker_scenes[scene], seed)
+
+
+def prepare(located: DataDir, program: Program, scene: int, seed: int) -> Outcome:
+    """One program on one scene, exactly as :func:`generate` prepares it with ``seed``.
+
+    Needs ``simulator.configure`` first (``agreement.configure_simulator``).
+    """
+    return _prepare(program, scene, data.load_scene(located, scene), seed)
+
+
+def _prepare(program: Program, scene: int, scene_graph: dict[str, Any], seed: int) -> Outcome:
     preparation = simulator.prepare(
         list(program.script),
         program.precond,
-        _worker_scenes[scene],
+        scene_graph,
         instance_seed(seed, scene, program.id),
     )
     if preparation.status != "executable":

@@ -252,9 +252,16 @@ add(maybe_close(B),t) :- ufinds(N,t), not room(N), in_at(N,B,t-1), not room(B).
 add(maybe_close(B),t) :- ufinds(N,t), not room(N), prop(B,body_part), object(B).
 add(maybe_close(X),t) :- ufinds(N,t), prop(N,can_open), in_at(X,N,t-1).
 add(maybe_close(S),t) :- ufinds(N,t), on_at(N,S,t-1).
-% What the character carries stays close either way; a walk would drop the FACING
-% edges of carried objects, a find would not.
+% What the character carries stays close to it either way; a walk would drop the
+% other CLOSE and the FACING edges of carried objects, a find would not: those become
+% maybe. A walk would also take what is inside a carried object out of it (it drops
+% INSIDE both ways); the model does not track INSIDE as maybe, so it refuses the step.
 near(H,t) :- ufinds(_,t), robot(C), holding(C,H,t-1).
+violated(find(N),t,uncertain) :- ufinds(N,t), robot(C), holding(C,H,t-1), in_at(_,H,t-1).
+del(close(H,X),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(close(H,X),t-1), X != C.
+del(close(X,H),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(close(X,H),t-1), X != C.
+add(maybe_oclose(H,X),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(close(H,X),t-1), X != C.
+add(maybe_oclose(X,H),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(close(X,H),t-1), X != C.
 del(facing(H,X),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(facing(H,X),t-1).
 del(facing(X,H),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(facing(X,H),t-1).
 add(maybe_facing(H,X),t) :- ufinds(_,t), robot(C), holding(C,H,t-1), h(facing(H,X),t-1).
