@@ -278,9 +278,10 @@ def test_timeout_is_honoured_while_grounding_over_every_object(run_cli, scene_fi
     assert result.exit_code == 1, result.stderr
     record = json.loads(result.stdout)
     assert record["status"] == "timeout" and record["ended"] == "deadline", record
-    # Killed while grounding, or (on a machine fast enough to ground step 1 in 3 s) the
-    # child's own deadline interrupting the solver: a timeout either way, never a verdict.
-    assert record["reason"].startswith("stopped at the deadline (3 s) while grounding") or (
+    # Killed while grounding, or (on a machine fast enough to ground step 1 in 3 s) while
+    # solving, or the child's own deadline interrupting the solver: a timeout either way,
+    # never a verdict.
+    assert record["reason"].startswith("stopped at the deadline (3 s) while ") or (
         "undecided after" in record["reason"]
     ), record["reason"]
     assert wall < 3 + pipeline.TIMEOUT_SLACK

@@ -124,6 +124,19 @@ def test_script_lines_joined_by_semicolons_or_lines_resolve_alike(text: str) -> 
     assert resolve_script_objects(skeleton, classes, mapping).flat() == skeleton.flat()
 
 
+def test_script_objects_resolve_through_the_names_the_preparation_renamed_them_to() -> None:
+    # VirtualHome's preparation renames a program's <tv> to the scene's television;
+    # the planner passes the simulator's aliases (pipeline.script_aliases), as vh execute does
+    classes = {1: "character", 42: "television"}
+    mapping = {("television", 1): 42}
+    skeleton = parse_skeleton("[SWITCHON] <tv> (1)", "--skeleton")
+    without = resolve_script_objects(skeleton, classes, mapping)
+    assert [a.term() for a in without.actions()] == ["switchon(1)"]  # node 1, as a node id
+    aliases = {"tv": ["television"]}
+    resolved = resolve_script_objects(skeleton, classes, mapping, lambda n: aliases.get(n, []))
+    assert [a.term() for a in resolved.actions()] == ["switchon(42)"]
+
+
 @pytest.mark.parametrize(
     ("text", "fragment", "line", "column"),
     [

@@ -35,7 +35,7 @@ def _read_skeleton(value: str, instance: Instance) -> Skeleton:
     or the program's instance numbers); action terms name node ids. Errors name the
     file, or ``--skeleton`` for text, with line and column.
     """
-    from reduction_lab.planner import skeleton
+    from reduction_lab.planner import pipeline, skeleton
 
     path = Path(value)
     if path.is_file():
@@ -45,7 +45,7 @@ def _read_skeleton(value: str, instance: Instance) -> Skeleton:
     if not text.strip():
         raise ReductionLabError(f"{filename}: the skeleton is empty")
     parsed = skeleton.parse_skeleton(text, filename)
-    return skeleton.resolve_for_instance(parsed, instance)
+    return skeleton.resolve_for_instance(parsed, instance, pipeline.script_aliases)
 
 
 def _text(result: PlanResult) -> str:

@@ -124,6 +124,14 @@ def simulator_status() -> str | None:
     return None
 
 
+def script_aliases(name: str) -> list[str]:
+    """The names VirtualHome's preparation may have renamed a script class to, as
+    ``vh execute`` resolves them; none when the simulator is not ready."""
+    from reduction_lab.planner import simulator
+
+    return simulator.script_aliases(name) if simulator_status() is None else []
+
+
 def plan_lines(
     actions: Sequence[clingo.Symbol], graph: Mapping[str, Any]
 ) -> tuple[ScriptLine, ...]:
@@ -200,7 +208,11 @@ def plan_instance(
         simulator_status()  # configured once here; the planning processes inherit it
     # script-line items name <class> (n): resolved against the instance here, so that
     # text gives the same skeleton through the API as through the CLI
-    chosen = None if skeleton is None else resolve_for_instance(as_skeleton(skeleton), instance)
+    chosen = (
+        None
+        if skeleton is None
+        else resolve_for_instance(as_skeleton(skeleton), instance, script_aliases)
+    )
 
     def task(report: bounded.Report) -> PlanResult:
         return _plan(instance, chosen, variant, tmax, deadline, certify, all_actions, report)

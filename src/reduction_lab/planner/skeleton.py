@@ -568,13 +568,15 @@ def resolve_script_objects(
     skeleton: Skeleton,
     classes: Mapping[int, str],
     id_mapping: Mapping[tuple[str, int], int],
+    aliases: Callable[[str], Iterable[str]] = lambda name: (),
 ) -> Skeleton:
     """Resolve the ``<class> (n)`` objects of script-line items against an instance.
 
     ``classes`` maps the graph's node ids to class names and ``id_mapping`` the
     program's (class, instance number) to node ids; the rule is
     :func:`reduction_lab.planner.scripts.to_node_ids` (``(n)`` is node n when node n is
-    of that class, else instance n of the class). Items that are not script lines
+    of that class, else instance n of the class or of one of ``aliases(class)``, the
+    names VirtualHome's preparation may have renamed it to). Items that are not script lines
     (``find(2)``, fluents) already name node ids and stay. Errors name the item's file
     (or flag), line and column.
     """
@@ -585,7 +587,7 @@ def resolve_script_objects(
             return item
         where = item.source.location
         try:
-            (line,) = to_node_ids([item.source.line], classes, id_mapping, where.filename)
+            (line,) = to_node_ids([item.source.line], classes, id_mapping, where.filename, aliases)
         except ReductionLabError as error:
             raise ReductionLabError(error.message, where) from None
         (act,) = skeleton_from_script([line]).items
@@ -597,9 +599,13 @@ def resolve_script_objects(
     )
 
 
-def resolve_for_instance(skeleton: Skeleton, instance: Any) -> Skeleton:
+def resolve_for_instance(
+    skeleton: Skeleton,
+    instance: Any,
+    aliases: Callable[[str], Iterable[str]] = lambda name: (),
+) -> Skeleton:
     """:func:`resolve_script_objects` against an instance's graph and id mapping."""
-    return resolve_script_objects(skeleton, instance.node_classes(), instance.object_ids())
+    return resolve_script_objects(skeleton, instance.node_classes(), instance.object_ids(), aliases)
 
 
 def as_skeleton(value: Skeleton | Sequence[ScriptLine] | Sequence[Item] | str) -> Skeleton:
