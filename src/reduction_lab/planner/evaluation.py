@@ -29,6 +29,7 @@ import os
 import signal
 import sys
 import threading
+import time
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from dataclasses import asdict, dataclass
@@ -690,8 +691,8 @@ def _in_thread(function: Callable[..., dict[str, Any]], *args: Any) -> dict[str,
             finished.set()
 
     threading.Thread(target=target, name=JOB_THREAD, daemon=True).start()
-    while not finished.wait(0.25):
-        pass
+    while not finished.is_set():  # no lock held while Ctrl-C may land (budget.run_cancellable)
+        time.sleep(0.05)
     ok, value = outcome[0]
     if not ok:
         raise value

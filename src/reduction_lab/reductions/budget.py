@@ -137,10 +137,14 @@ def run_cancellable(work: Callable[[Cancellation], T]) -> T:
     """Run ``work`` in a worker thread; Ctrl-C in the main thread cancels it and waits.
 
     A SAT call in C does not return to Python on SIGINT, so the main thread
-    waits on an event in short steps (which Ctrl-C does interrupt) and, on
+    polls a flag in short sleeps (which Ctrl-C does interrupt) and, on
     KeyboardInterrupt, cancels the work, which then returns its partial result.
-    (Not ``Thread.join``: in CPython 3.11 a join interrupted by Ctrl-C can leave
-    ``is_alive()`` false while the thread still runs.)
+    The main thread takes no lock while it waits: not ``Thread.join`` (in CPython
+    3.11 a join interrupted by Ctrl-C can leave ``is_alive()`` false while the
+    thread still runs) and not ``Event.wait``, whose ``with self._cond`` can be
+    interrupted right after acquiring the condition's lock and before the ``try``
+    that releases it; the lock then stays held, the worker's ``Event.set`` blocks
+    on it, and so does the main thread's next wait (a deadlock seen once in CI).
     """
     cancellation = Cancellation()
     finished = threading.Event()
@@ -157,10 +161,9 @@ def run_cancellable(work: Callable[[Cancellation], T]) -> T:
 
     worker = threading.Thread(target=target, name="reduction-check", daemon=True)
     worker.start()
-    while True:
+    while not finished.is_set():  # is_set() takes no lock
         try:
-            if finished.wait(0.05):
-                break
+            time.sleep(0.02)
         except KeyboardInterrupt:
             cancellation.cancel()
     if failure:
