@@ -144,7 +144,8 @@ def run_cancellable(work: Callable[[Cancellation], T]) -> T:
     thread still runs) and not ``Event.wait``, whose ``with self._cond`` can be
     interrupted right after acquiring the condition's lock and before the ``try``
     that releases it; the lock then stays held, the worker's ``Event.set`` blocks
-    on it, and so does the main thread's next wait (a deadlock seen once in CI).
+    on it, and so does the main thread's next wait (a possible cause of a
+    deadlock seen once in CI, not reproduced).
     """
     cancellation = Cancellation()
     finished = threading.Event()
