@@ -87,6 +87,21 @@ def test_an_interrupted_run_resumes_where_it_stopped(instances_file: Path, tmp_p
         evaluation.run(instances_file, out, replace(CONFIG, skeletons="synthetic:low"), variants)
 
 
+def test_a_run_is_not_resumed_without_the_simulator_it_had(
+    instances_file: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # Rows made with the simulator have R_exec and GCR, rows made without it have none:
+    # the machine's data directory and simulator are recorded in run.json with the settings.
+    out = tmp_path / "out"
+    evaluation.run(instances_file, out, CONFIG, ("-ASP",))
+    recorded = json.loads((out / "run.json").read_text())
+    assert {"data_dir", "simulator"} <= set(recorded)
+    flipped = {"data_dir": recorded["data_dir"], "simulator": not recorded["simulator"]}
+    monkeypatch.setattr(evaluation, "environment", lambda: flipped)
+    with pytest.raises(ReductionLabError, match=r"other settings \(VirtualHome's simulator: "):
+        evaluation.run(instances_file, out, CONFIG, ("-ASP",))
+
+
 def test_workers_give_the_same_rows(instances_file: Path, tmp_path: Path) -> None:
     variants = ("full", "-SGR", "-ASP")
     evaluation.run(instances_file, tmp_path / "a", CONFIG, variants)

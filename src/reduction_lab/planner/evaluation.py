@@ -122,12 +122,12 @@ def execute(instance: Instance, lines: Sequence[ScriptLine]) -> Execution:
     graph after the last executed line (no plan: the initial graph)."""
     from reduction_lab.planner import pipeline, simulator
 
+    if not lines:  # needs no simulator
+        value = metrics.gcr(instance.init_graph, instance.init_graph, instance.final_graph)
+        return Execution(False, 0.0, value, "no plan")
     reason = pipeline.simulator_status()
     if reason is not None:
         return Execution(None, None, None, f"no simulator: {reason}")
-    if not lines:
-        value = metrics.gcr(instance.init_graph, instance.init_graph, instance.final_graph)
-        return Execution(False, 0.0, value, "no plan")
     outcome = simulator.execute([line.format() for line in lines], instance.init_graph)
     achieved = outcome.final_graph or instance.init_graph
     value = metrics.gcr(instance.init_graph, achieved, instance.final_graph)
@@ -426,8 +426,23 @@ SETTING_FLAGS = {
     "certify": "--certify/--no-certify",
     "llm_base_url": "--llm-base-url",
     "llm_model": "--llm-model",
+    "data_dir": "a VirtualHome data directory ($REDUCTION_LAB_DATA_DIR or ../shared/virtualhome):",
+    "simulator": "VirtualHome's simulator:",
 }
 """The flag of each setting recorded in ``run.json``."""
+
+
+def environment() -> dict[str, bool]:
+    """What of the machine a run's rows depend on, recorded beside its settings: whether a
+    data directory was found (the synthetic source's vocabulary comes from its resource
+    files, the built-in one otherwise) and whether the simulator runs (R_exec and GCR)."""
+    from reduction_lab.planner import data, pipeline
+
+    return {
+        "data_dir": data.data_dir_available() is not None,
+        "simulator": pipeline.simulator_status() is None,
+    }
+
 
 JOB_THREAD = "reduction-lab-eval-job"
 
@@ -574,6 +589,8 @@ def read_results(path: Path) -> list[dict[str, Any]]:
 def _show(key: str, value: Any) -> str:
     if key == "certify":
         return "--certify" if value else "--no-certify"
+    if key in ("data_dir", "simulator"):
+        return f"{SETTING_FLAGS[key]} {'found' if value else 'missing'}"
     if value is None:
         return f"{SETTING_FLAGS.get(key, key)} unset"
     if isinstance(value, float):
@@ -587,9 +604,11 @@ def check_run(directory: Path, config: EvalConfig) -> None:
     Rows made with other settings (skeleton source and noise level, seed, budget, tmax,
     SGR backend, certification, LLM) are not comparable with new ones, so resuming with
     other settings is refused, naming the flag; ``--limit`` and ``--variants`` may change.
+    So is resuming on a machine without the data directory or the simulator the recorded
+    run had (:func:`environment`).
     """
     path = directory / MANIFEST
-    identity = config.identity()
+    identity = config.identity() | environment()
     if not path.exists():
         results = directory / RESULTS
         if results.is_file() and results.stat().st_size > 0:
