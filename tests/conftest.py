@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable
+import signal
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -28,6 +29,26 @@ class CliResult:
     exit_code: int
     stdout: str
     stderr: str
+
+
+@pytest.fixture(autouse=True, scope="session")
+def sigint_reaches_python() -> Iterator[None]:
+    """Give the test run Python's Ctrl-C handler when it was started with SIGINT ignored.
+
+    A command started in the background of a non-interactive shell (``cmd &``, ``nohup``)
+    inherits SIGINT ignored, and Python then installs no handler of its own: then
+    ``_thread.interrupt_main`` does nothing (the Ctrl-C tests wait forever), a SIGINT to
+    the test process is lost, and the CLI processes the tests start ignore Ctrl-C too (an
+    ignored signal stays ignored across exec; a handled one is reset to the default).
+    """
+    if signal.getsignal(signal.SIGINT) is not signal.SIG_IGN:
+        yield
+        return
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
 
 
 @pytest.fixture

@@ -141,11 +141,8 @@ def run_cancellable(work: Callable[[Cancellation], T]) -> T:
     KeyboardInterrupt, cancels the work, which then returns its partial result.
     The main thread takes no lock while it waits: not ``Thread.join`` (in CPython
     3.11 a join interrupted by Ctrl-C can leave ``is_alive()`` false while the
-    thread still runs) and not ``Event.wait``, whose ``with self._cond`` can be
-    interrupted right after acquiring the condition's lock and before the ``try``
-    that releases it; the lock then stays held, the worker's ``Event.set`` blocks
-    on it, and so does the main thread's next wait (a possible cause of a
-    deadlock seen once in CI, not reproduced).
+    thread still runs) and not ``Event.wait`` (a KeyboardInterrupt inside its
+    ``with self._cond`` is best kept away from the lock the worker's ``set`` needs).
     """
     cancellation = Cancellation()
     finished = threading.Event()
