@@ -58,6 +58,10 @@ class Preparation:
 
 _modules: dict[str, types.ModuleType] = {}
 _configured_resources: Path | None = None
+# Read from the resource files once per configure(): every execution and every alias
+# lookup needs them, and the executor only reads them.
+_name_equivalence: dict[str, list[str]] | None = None
+_unity2script: dict[str, str] | None = None
 
 
 def _import_evolving_graph() -> dict[str, types.ModuleType]:
@@ -108,7 +112,7 @@ def _fix_joined_executor(execution: types.ModuleType) -> None:
 
 def configure(resources_dir: Path) -> dict[str, types.ModuleType]:
     """Import the executor and point its resource loaders at ``resources_dir``."""
-    global _configured_resources
+    global _configured_resources, _name_equivalence, _unity2script
     modules = _import_evolving_graph()
     resources_dir = resources_dir.resolve()
     if _configured_resources == resources_dir:
@@ -122,6 +126,7 @@ def configure(resources_dir: Path) -> dict[str, types.ModuleType]:
         # absolute default makes os.path.join return it unchanged.
         getattr(modules["utils"], loader).__defaults__ = (str(path),)
     _configured_resources = resources_dir
+    _name_equivalence = _unity2script = None
     return modules
 
 
@@ -135,8 +140,14 @@ def available() -> str | None:
 
 
 def name_equivalence() -> dict[str, list[str]]:
-    """VirtualHome's class-name equivalence table (needs :func:`configure` first)."""
-    return _modules["utils"].load_name_equivalence()
+    """VirtualHome's class-name equivalence table (needs :func:`configure` first).
+
+    Read once per configuration and shared: callers must not change it.
+    """
+    global _name_equivalence
+    if _name_equivalence is None:
+        _name_equivalence = _modules["utils"].load_name_equivalence()
+    return _name_equivalence
 
 
 # VirtualHome's preparation maps a room the scene lacks to this one
@@ -157,7 +168,10 @@ def script_aliases(name: str) -> list[str]:
     It renames objects to their script names (``build_unity2object_script`` over the
     class-name equivalence table) and rooms the scene lacks to an equivalent room.
     """
-    unity2script = _modules["utils"].build_unity2object_script(name_equivalence())
+    global _unity2script
+    if _unity2script is None:
+        _unity2script = _modules["utils"].build_unity2object_script(name_equivalence())
+    unity2script = _unity2script
     names = []
     renamed = unity2script.get(name.replace("_", ""), unity2script.get(name))
     if renamed is not None:
