@@ -164,12 +164,17 @@ def format_script(lines: Iterable[ScriptLine]) -> str:
     return "".join(line.format() + "\n" for line in lines)
 
 
+def no_aliases(name: str) -> tuple[str, ...]:
+    """No other names for a class: the default alias lookup of :func:`to_node_ids`."""
+    return ()
+
+
 def to_node_ids(
     lines: Iterable[ScriptLine],
     classes: Mapping[int, str],
     id_mapping: Mapping[tuple[str, int], int],
     filename: str = "<script>",
-    aliases: Callable[[str], Iterable[str]] = lambda name: (),
+    aliases: Callable[[str], Iterable[str]] = no_aliases,
 ) -> tuple[ScriptLine, ...]:
     """Resolve every object to a node id of the graph whose classes are ``classes``.
 

@@ -37,7 +37,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Union
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
-from reduction_lab.planner.scripts import ACTION_ARITY, ScriptLine, parse_line
+from reduction_lab.planner.scripts import ACTION_ARITY, ScriptLine, no_aliases, parse_line
 
 # Actions the ground-truth skeleton drops: they only establish the preconditions of
 # later steps (location, closeness, facing), so the planner must put them back.
@@ -568,7 +568,7 @@ def resolve_script_objects(
     skeleton: Skeleton,
     classes: Mapping[int, str],
     id_mapping: Mapping[tuple[str, int], int],
-    aliases: Callable[[str], Iterable[str]] = lambda name: (),
+    aliases: Callable[[str], Iterable[str]] = no_aliases,
 ) -> Skeleton:
     """Resolve the ``<class> (n)`` objects of script-line items against an instance.
 
@@ -602,7 +602,7 @@ def resolve_script_objects(
 def resolve_for_instance(
     skeleton: Skeleton,
     instance: Any,
-    aliases: Callable[[str], Iterable[str]] = lambda name: (),
+    aliases: Callable[[str], Iterable[str]] = no_aliases,
 ) -> Skeleton:
     """:func:`resolve_script_objects` against an instance's graph and id mapping."""
     return resolve_script_objects(skeleton, instance.node_classes(), instance.object_ids(), aliases)
