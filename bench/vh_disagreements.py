@@ -83,11 +83,11 @@ def trace(instance: instances.Instance) -> str:
     )
     grabs = ", ".join(f"line {g} {instance.script[g - 1]}" for g in ambiguous_grabs)
     origin = f"after the [Grab] with several origins at {grabs or 'no line'}"
-    before = simulator.execute(list(instance.script[: line - 1]), instance.init_graph)
     reasons = {
         str(a.arguments[2]) for a in atoms if a.name == "violated" and a.arguments[1].number == line
     }
     if "not_close" in reasons:
+        before = simulator.execute(list(instance.script[: line - 1]), instance.init_graph)
         action = world_model.action_term(lines[line - 1])
         targets = [
             a.arguments[1].number
