@@ -2,7 +2,10 @@
 
 from __future__ import annotations
 
+import importlib.util
 import json
+import sys
+from pathlib import Path
 
 import pytest
 from click.testing import CliRunner
@@ -109,3 +112,50 @@ def test_dask_executor_gives_the_same_results() -> None:
         remote = run_battery(QUICK, samples=60, seed=3, executor=f"dask://{address}")
     local = run_battery(QUICK, samples=60, seed=3, workers=1)
     assert _summary(remote) == _summary(local)
+
+
+def _load_longrun_summariser():
+    path = Path(__file__).resolve().parent.parent / "bench" / "theory_longrun.py"
+    spec = importlib.util.spec_from_file_location("theory_longrun", path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[spec.name] = module  # dataclasses look their module up there
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_long_run_batches_add_up_and_a_cut_batch_does_not_count(tmp_path: Path) -> None:
+    _register_commands()
+    runner = CliRunner()
+    for seed in (1, 2, 4):
+        outcome = runner.invoke(
+            main_group,
+            [
+                "verify",
+                "--claim",
+                "loop-admissible-not-safe",
+                "--claim",
+                "conp-reduction",
+                "--samples",
+                "30",
+                "--seed",
+                str(seed),
+                "--format",
+                "json",
+            ],
+        )
+        assert outcome.exit_code == 0, outcome.output
+        (tmp_path / f"batch.{seed}.json").write_text(outcome.output)
+    (tmp_path / "batch.5.json.part").write_text(outcome.output[:40])  # cut short
+    summariser = _load_longrun_summariser()
+    claims = {c.name: c for c in summariser.totals(sorted(tmp_path.glob("batch.*.json")))}
+    separate = [
+        run_battery(["loop-admissible-not-safe", "conp-reduction"], samples=30, seed=seed)
+        for seed in (1, 2, 4)
+    ]
+    for index, name in enumerate(["loop-admissible-not-safe", "conp-reduction"]):
+        assert claims[name].samples == 90
+        assert claims[name].failing == sum(batch[index].failures for batch in separate)
+        assert summariser.seed_ranges(claims[name].seeds) == "1–2, 4"
+    assert claims["conp-reduction"].verdict == "holds on all samples"
+    table = summariser.table(list(claims.values()))
+    assert "| `conp-reduction` | 90 | 1–2, 4 | 0 |" in table
