@@ -212,8 +212,13 @@ def test_budget_of_sat_calls_gives_unknown() -> None:
 
 
 def test_tiny_timeout_gives_unknown() -> None:
-    report = check_all(parse_program(PI_PRIME), [a, b], timeout=1e-9)
+    report = check_all(parse_program(PI_PRIME), [a], timeout=1e-9)
     assert {r.verdict for r in report.results} == {Verdict.UNKNOWN}
+    # D = HU(Π′) is loop-admissible by definition, decided without a search or a SAT call.
+    whole = check_all(parse_program(PI_PRIME), [a, b], timeout=1e-9)
+    verdicts = {r.property: (r.verdict, r.sat_calls) for r in whole.results}
+    assert verdicts[Property.LOOP_ADMISSIBLE] == (Verdict.HOLDS, 0)
+    assert verdicts[Property.ADMISSIBLE][0] == verdicts[Property.SAFE][0] == Verdict.UNKNOWN
 
 
 def test_cancelled_check_reports_unknown_and_interrupted() -> None:

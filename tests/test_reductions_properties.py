@@ -23,7 +23,13 @@ from reduction_lab.reductions import (
     check_instance,
     prepare_instance,
 )
-from reduction_lab.reductions.loop_admissible import ExtensionScope
+from reduction_lab.reductions.budget import Budget
+from reduction_lab.reductions.loop_admissible import (
+    WHOLE_UNIVERSE,
+    ExtensionScope,
+    find_loop_conflict,
+    find_uncompletable_answer_set,
+)
 from reduction_lab.reductions.witness_check import witness_problems
 from reduction_lab.syntax import parse_program
 
@@ -154,3 +160,20 @@ def test_a_sat_call_budget_never_changes_a_decided_verdict(
     for result in limited.results:
         assert result.verdict in (full[result.property], Verdict.UNKNOWN)
         assert result.sat_calls <= calls
+
+
+@settings(max_examples=40)
+@given(sample=programs_with_domains())
+@example(sample=CONDITION_2_CASE)
+def test_the_search_agrees_that_the_whole_universe_is_loop_admissible(
+    sample: tuple[str, list[str]],
+) -> None:
+    """The checker decides D = HU(Π) without searching (Π|_D is Π|_HU(Π)); the search,
+    run anyway, finds no witness in any scope."""
+    instance = instance_of((sample[0], ["a", "b"]))
+    assert instance.domain == instance.universe
+    assert find_loop_conflict(instance, Budget()) is None
+    for scope in ExtensionScope:
+        assert find_uncompletable_answer_set(instance, Budget(), scope) is None
+    (result,) = check_instance(instance, [Property.LOOP_ADMISSIBLE]).results
+    assert (result.verdict, result.explanation) == (Verdict.HOLDS, WHOLE_UNIVERSE)

@@ -316,6 +316,12 @@ def find_loop_conflict(instance: ReductionInstance, budget: Budget) -> LoopConfl
     return None
 
 
+WHOLE_UNIVERSE = (
+    "D = HU(Π), so Π|_D is Π|_HU(Π): I′ = ∅ completes every answer set of Π|_D (condition 1), "
+    "and the two programs have the same loops (condition 2)."
+)
+"""The explanation of the verdict when D = HU(Π), decided without a search."""
+
 SCOPE_PROPERTIES = {
     ExtensionScope.ANY: Property.LOOP_ADMISSIBLE,
     ExtensionScope.GUARDED: Property.LOOP_ADMISSIBLE_GUARDED,
@@ -351,8 +357,15 @@ def decide_loop_admissible(
     """The verdict on loop-admissibility (or a stricter variant, by ``scope``).
 
     Condition 2 (graphs and SAT, usually cheap) is decided first; condition 1
-    only when condition 2 holds.
+    only when condition 2 holds. When D = HU(Π) nothing is searched: Π|_D is then
+    Π|_HU(Π) itself, so I′ = ∅ completes every answer set (condition 1, in every
+    scope) and the two programs have the same loops (condition 2). The search is
+    checked to agree on that case (``tests/test_reductions_properties.py``).
     """
+    if instance.domain == instance.universe:
+        return decide(
+            SCOPE_PROPERTIES[scope], budget, lambda: None, WHOLE_UNIVERSE, _explain(scope)
+        )
 
     progress = SearchProgress()
 
