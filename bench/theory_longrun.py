@@ -25,12 +25,8 @@ import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 
-_VERDICT_TEXT = {
-    "counterexample": "counterexample found",
-    "witnessed": "witness found",
-    "holds": "holds on all samples",
-    "not witnessed": "no witness found",
-}
+from reduction_lab.theory.battery import VERDICT_TEXT
+
 _BATCH_NAME = re.compile(r"^(?P<prefix>.+)\.(?P<seed>\d+)\.json$")
 
 
@@ -65,7 +61,7 @@ class ClaimTotal:
         # One batch with a counterexample (a witness) decides the run's verdict.
         for verdict in ("counterexample", "witnessed", "holds", "not witnessed"):
             if verdict in self.verdicts:
-                return _VERDICT_TEXT[verdict]
+                return VERDICT_TEXT[verdict]
         raise ValueError(f"{self.name}: unknown verdicts {sorted(self.verdicts)}")
 
 

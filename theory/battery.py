@@ -20,6 +20,13 @@ from reduction_lab.theory.base import DEFAULT_MAX_RULES, Claim, Counterexample, 
 from reduction_lab.theory.claims import CLAIMS, get_claim
 
 VerdictName = Literal["holds", "counterexample", "witnessed", "not witnessed"]
+VERDICT_TEXT: dict[VerdictName, str] = {
+    "holds": "holds on all samples",
+    "counterexample": "counterexample found",
+    "witnessed": "witness found",
+    "not witnessed": "no witness found",
+}
+"""How a verdict reads in ``verify``'s table (and in the long run's, bench/theory_longrun.py)."""
 CHUNK = 50
 """Samples per task sent to a worker."""
 
@@ -105,12 +112,7 @@ class ClaimResult:
 
     @property
     def verdict_text(self) -> str:
-        return {
-            "holds": "holds on all samples",
-            "counterexample": "counterexample found",
-            "witnessed": "witness found",
-            "not witnessed": "no witness found",
-        }[self.verdict]
+        return VERDICT_TEXT[self.verdict]
 
     def to_json(self) -> dict[str, object]:
         return {
