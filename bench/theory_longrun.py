@@ -84,26 +84,26 @@ def seed_ranges(seeds: list[int]) -> str:
     return ", ".join(parts)
 
 
+def _batch(path: Path) -> tuple[str, int, Path]:
+    """A batch file as (prefix, seed, path), the order the batches are added up in."""
+    match = _BATCH_NAME.match(path.name)
+    if match is None:
+        raise SystemExit(f"{path}: not a batch file (expected PREFIX.SEED.json)")
+    return match["prefix"], int(match["seed"]), path
+
+
 def totals(paths: list[Path]) -> list[ClaimTotal]:
     """The claims of the batch files, in the order first met, each added up."""
     by_name: dict[str, ClaimTotal] = {}
-    for path in sorted(paths, key=_batch_key):
-        match = _BATCH_NAME.match(path.name)
-        if match is None:
-            raise SystemExit(f"{path}: not a batch file (expected PREFIX.SEED.json)")
+    for _prefix, seed, path in sorted(map(_batch, paths)):
         try:
             report = json.loads(path.read_text())
         except (OSError, json.JSONDecodeError) as error:
             raise SystemExit(f"{path}: not a finished verify report ({error})") from None
         for result in report["claims"]:
             total = by_name.setdefault(result["name"], ClaimTotal(result["name"]))
-            total.add(int(match["seed"]), result)
+            total.add(seed, result)
     return list(by_name.values())
-
-
-def _batch_key(path: Path) -> tuple[str, int]:
-    match = _BATCH_NAME.match(path.name)
-    return (match["prefix"], int(match["seed"])) if match else (path.name, 0)
 
 
 def table(claims: list[ClaimTotal]) -> str:
