@@ -9,7 +9,8 @@ never counts):
 
 This script reads the finished batches (``PREFIX.S.json``; the seed is taken from the
 file name, since verify's JSON does not repeat it) and prints the table of
-``docs/theory-findings.md``, "The long run": per claim, the samples, the master seeds,
+``docs/theory-findings.md``, "The long run": per claim, the samples (and how many of them
+hold by definition, not checked: ``holds_by_definition``), the master seeds,
 the failing samples, the seconds summed over batches, the verdict over all batches and
 the smallest counterexample found (by the claim's own size measure).
 
@@ -36,6 +37,7 @@ class ClaimTotal:
 
     name: str
     samples: int = 0
+    by_definition: int = 0
     failing: int = 0
     errors: int = 0
     seconds: float = 0.0
@@ -45,6 +47,8 @@ class ClaimTotal:
 
     def add(self, seed: int, result: dict) -> None:
         self.samples += int(result["samples"])
+        # absent from reports written before the field existed, which checked every sample
+        self.by_definition += int(result.get("holds_by_definition") or 0)
         self.failing += int(result.get("failing_samples") or 0)
         self.errors += int(result.get("errors") or 0)
         self.seconds += float(result["seconds"])
@@ -108,13 +112,14 @@ def totals(paths: list[Path]) -> list[ClaimTotal]:
 
 def table(claims: list[ClaimTotal]) -> str:
     lines = [
-        "| claim | samples | master seeds | failing samples | seconds (sum over batches) "
-        "| verdict |",
-        "| --- | ---: | --- | ---: | ---: | --- |",
+        "| claim | samples | of which hold by definition | master seeds | failing samples "
+        "| seconds (sum over batches) | verdict |",
+        "| --- | ---: | ---: | --- | ---: | ---: | --- |",
     ]
     for claim in claims:
         lines.append(
-            f"| `{claim.name}` | {claim.samples} | {seed_ranges(claim.seeds)} | "
+            f"| `{claim.name}` | {claim.samples} | {claim.by_definition} | "
+            f"{seed_ranges(claim.seeds)} | "
             f"{claim.failing} | {claim.seconds:.0f} | {claim.verdict} |"
         )
     return "\n".join(lines)

@@ -80,8 +80,25 @@ def test_verify_json_output_and_exit_code() -> None:
     assert names == ["example-pi-prime", "skeleton-property"]
     for claim in data["claims"]:
         assert set(claim) >= {"name", "samples", "verdict", "counterexample", "seconds"}
+        assert claim["holds_by_definition"] == 0  # neither claim has such samples
         assert claim["verdict"] in ("holds", "counterexample", "witnessed", "not witnessed")
     assert data["claims"][0]["verdict"] == "holds" and data["claims"][0]["counterexample"] is None
+
+
+def test_samples_that_hold_by_definition_are_counted_apart_and_hold_when_checked() -> None:
+    # Property 2 on D* = HU(Π*): the battery counts such samples instead of checking them;
+    # the count is exactly the samples the predicate recognises, and checking them anyway
+    # (by computation, as before the shortcut) finds no counterexample.
+    claim = CLAIMS["planning-reduction-property"]
+    assert claim.holds_by_definition is not None
+    samples = [claim.sample(sample_seed(3, claim.stream, index), 4) for index in range(24)]
+    whole = [problem for problem in samples if claim.holds_by_definition(problem)]
+    assert 0 < len(whole) < len(samples)  # both kinds occur: the count is informative
+    assert all(claim.check(problem) is None for problem in whole)
+    [result] = run_battery([claim.name], samples=24, seed=3)
+    assert result.by_definition == len(whole)
+    assert result.samples == 24 and result.verdict == "holds"
+    assert result.to_json()["holds_by_definition"] == len(whole)
 
 
 def test_verify_text_table() -> None:
@@ -158,4 +175,4 @@ def test_long_run_batches_add_up_and_a_cut_batch_does_not_count(tmp_path: Path) 
         assert summariser.seed_ranges(claims[name].seeds) == "1–2, 4"
     assert claims["conp-reduction"].verdict == "holds on all samples"
     table = summariser.table(list(claims.values()))
-    assert "| `conp-reduction` | 90 | 1–2, 4 | 0 |" in table
+    assert "| `conp-reduction` | 90 | 0 | 1–2, 4 | 0 |" in table

@@ -31,6 +31,10 @@ def test_every_claim_on_a_few_hundred_samples() -> None:
     verdicts = {r.name: r.verdict for r in results}
     assert verdicts == EXPECTED
     assert all(r.errors == 0 for r in results), [r.first_error for r in results]
+    by_definition = {r.name: r.by_definition for r in results}
+    # Only Property 2 has samples that hold by definition (D* = HU(Π*)), and not all.
+    assert 0 < by_definition.pop("planning-reduction-property") < 300
+    assert set(by_definition.values()) == {0}
     for r in results:
         if r.verdict in ("counterexample", "witnessed"):
             assert r.counterexample is not None and r.counterexample.program

@@ -73,6 +73,10 @@ class Claim:
     family: str = ""
     """Claims of one family draw the same samples (same sampler, same seeds), so that a
     run evaluates them together on each sample and shares the grounding work."""
+    holds_by_definition: Callable[[Any], bool] | None = None
+    """Recognises the samples on which a universal claim holds by definition (Property 2
+    when D* = HU(Π*)): a run counts them apart and does not check them, so its report
+    says how many samples were informative. ``check`` still decides them correctly."""
 
     @property
     def stream(self) -> str:

@@ -5,7 +5,9 @@ Sample ``i`` of claim ``c`` in a run with master seed ``s`` is drawn from
 among all samples, the counterexample of smallest
 :func:`~reduction_lab.theory.base.rank` (size, then index). Every sample is
 always evaluated, so the verdict, the counterexample and the number of
-counterexamples do not depend on how the samples are split among workers.
+counterexamples do not depend on how the samples are split among workers. A sample
+that a claim's :attr:`~reduction_lab.theory.base.Claim.holds_by_definition`
+recognises is counted apart instead of checked (``holds_by_definition`` in the report).
 """
 
 from __future__ import annotations
@@ -44,6 +46,8 @@ class ChunkResult:
     first_error: str | None = None
     busy: float = 0.0
     """Seconds spent on this claim's samples in the task."""
+    by_definition: int = 0
+    """Samples that hold by definition (counted, not checked)."""
 
 
 def run_chunk(
@@ -55,13 +59,19 @@ def run_chunk(
     failures = dict.fromkeys(claim_names, 0)
     errors = dict.fromkeys(claim_names, 0)
     busy = dict.fromkeys(claim_names, 0.0)
+    by_definition = dict.fromkeys(claim_names, 0)
     best: dict[str, tuple[int, int, Counterexample] | None] = dict.fromkeys(claim_names)
     first_error: dict[str, str | None] = dict.fromkeys(claim_names)
     for index in range(start, stop):
         for claim in claims:
             began = time.perf_counter()
             try:
-                found = claim.run(sample_seed(seed, claim.stream, index), max_rules)
+                sample = claim.sample(sample_seed(seed, claim.stream, index), max_rules)
+                if claim.holds_by_definition is not None and claim.holds_by_definition(sample):
+                    by_definition[claim.name] += 1
+                    found = None
+                else:
+                    found = claim.check(sample)
             except Exception as error:  # a crash is a finding too: counted, reported
                 errors[claim.name] += 1
                 message = f"sample {index}: {type(error).__name__}: {error}"
@@ -84,6 +94,7 @@ def run_chunk(
             errors[name],
             first_error[name],
             busy[name],
+            by_definition[name],
         )
         for name in claim_names
     )
@@ -103,6 +114,8 @@ class ClaimResult:
     errors: int = 0
     first_error: str | None = None
     sizes: str = ""
+    by_definition: int = 0
+    """Of the samples, those that hold by definition and were not checked."""
 
     @property
     def verdict(self) -> VerdictName:
@@ -119,6 +132,7 @@ class ClaimResult:
             "name": self.name,
             "kind": self.kind,
             "samples": self.samples,
+            "holds_by_definition": self.by_definition,
             "verdict": self.verdict,
             "failing_samples": self.failures,
             "counterexample": None
@@ -159,6 +173,7 @@ def merge(claim: Claim, parts: Iterable[ChunkResult], samples: int, seconds: flo
         sum(p.errors for p in parts),
         first_error,
         claim.sizes,
+        sum(p.by_definition for p in parts),
     )
 
 

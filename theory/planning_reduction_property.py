@@ -11,14 +11,24 @@ constant that is not an object and the objects of the skeleton plan
 in ``exact`` mode (the paper's Π|_D): D* is loop-admissible (the checker, the
 definition read literally), and every answer set of Π*|_D* is contained in an
 answer set of Π* (admissibility: its plan is a plan of the full encoding).
+
+When D* = HU(Π*), Π*|_D* is Π*|_HU(Π*) itself: D* is loop-admissible by the definition
+(I′ = ∅, and every loop of Π* is one of Π*|_D*; ``docs/definitions.md``) and every answer
+set of Π*|_D* is one of Π*. :func:`d_star_is_whole_universe` recognises these samples,
+and the battery counts them as holding by definition instead of checking them (about
+60% of the generated problems); :func:`check` still decides them, by computation.
 """
 
 from __future__ import annotations
 
+from functools import lru_cache
+
+from clingo import Symbol
+
 from reduction_lab.generators.planning import PlanningProblem, trajectory
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.reductions import Property
-from reduction_lab.syntax import parse_program
+from reduction_lab.syntax import Program, parse_program
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample, atoms_text
 from reduction_lab.theory.common import Case
@@ -31,10 +41,26 @@ STATEMENT = (
 )
 
 
-def check(problem: PlanningProblem) -> Counterexample | None:
+@lru_cache(maxsize=4)
+def _encoding(
+    problem: PlanningProblem,
+) -> tuple[str, Program, frozenset[Symbol], frozenset[Symbol]]:
+    """Π*'s text, parsed, HU(Π*) and D* (memoised: the battery asks
+    :func:`d_star_is_whole_universe` and then :func:`check` of the same problem)."""
     text = problem.program_text()
     program = parse_program(text)
-    closure = problem.closure(herbrand_universe(program))
+    universe = herbrand_universe(program)
+    return text, program, universe, problem.closure(universe)
+
+
+def d_star_is_whole_universe(problem: PlanningProblem) -> bool:
+    """D* = HU(Π*): then Property 2 holds by definition (see the module docstring)."""
+    _text, _program, universe, closure = _encoding(problem)
+    return closure == universe
+
+
+def check(problem: PlanningProblem) -> Counterexample | None:
+    text, program, _universe, closure = _encoding(problem)
     case = Case.parsed(text, program, closure)
     failures = []
     if not case.holds(Property.LOOP_ADMISSIBLE):
@@ -63,4 +89,5 @@ CLAIM = Claim(
     check=check,
     sizes=PLANNING_SIZES,
     family="planning",
+    holds_by_definition=d_star_is_whole_universe,
 )

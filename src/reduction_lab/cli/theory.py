@@ -97,9 +97,18 @@ def verify_command(
 
 def render_table(results: list[ClaimResult]) -> str:
     """The results as a table; the counterexamples follow it in clingo syntax."""
-    rows = [("claim", "samples", "verdict", "failing", "seconds")]
+    rows = [("claim", "samples", "by definition", "verdict", "failing", "seconds")]
     for r in results:
-        rows.append((r.name, str(r.samples), r.verdict_text, str(r.failures), f"{r.seconds:.2f}"))
+        rows.append(
+            (
+                r.name,
+                str(r.samples),
+                str(r.by_definition),
+                r.verdict_text,
+                str(r.failures),
+                f"{r.seconds:.2f}",
+            )
+        )
     widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
     lines = [
         "  ".join(cell.ljust(w) for cell, w in zip(row, widths, strict=True)).rstrip()
