@@ -95,6 +95,12 @@ def test_samples_that_hold_by_definition_are_counted_apart_and_hold_when_checked
     whole = [problem for problem in samples if claim.holds_by_definition(problem)]
     assert 0 < len(whole) < len(samples)  # both kinds occur: the count is informative
     assert all(claim.check(problem) is None for problem in whole)
+    # A run decides a sample through Claim.evaluate: by definition exactly when the
+    # predicate says so, and otherwise what the check says.
+    for problem in samples[:8]:
+        outcome = claim.evaluate(problem)
+        assert outcome.by_definition == claim.holds_by_definition(problem)
+        assert outcome.counterexample is None
     [result] = run_battery([claim.name], samples=24, seed=3)
     assert result.by_definition == len(whole)
     assert result.samples == 24 and result.verdict == "holds"

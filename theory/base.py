@@ -56,6 +56,15 @@ def program_size(text: str) -> int:
 
 
 @dataclass(frozen=True)
+class Outcome:
+    """How a run decided one sample: the counterexample the check found (``None`` if
+    none), or that the sample holds by definition and was not checked."""
+
+    counterexample: Counterexample | None = None
+    by_definition: bool = False
+
+
+@dataclass(frozen=True)
 class Claim:
     """One claim of the paper, made executable."""
 
@@ -84,7 +93,15 @@ class Claim:
         return self.family or self.name
 
     def run(self, seed: int, max_rules: int = DEFAULT_MAX_RULES) -> Counterexample | None:
+        """Check the sample of a seed (always by computation, by-definition or not)."""
         return self.check(self.sample(seed, max_rules))
+
+    def evaluate(self, sample: Any) -> Outcome:
+        """Decide a sample as a run does: a sample that :attr:`holds_by_definition` is
+        counted as such without being checked; any other is checked."""
+        if self.holds_by_definition is not None and self.holds_by_definition(sample):
+            return Outcome(by_definition=True)
+        return Outcome(self.check(sample))
 
 
 def sample_seed(seed: int, claim: str, index: int) -> int:
@@ -115,6 +132,7 @@ __all__ = [
     "Claim",
     "Counterexample",
     "Kind",
+    "Outcome",
     "Sampler",
     "atoms_text",
     "choose_shape",

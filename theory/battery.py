@@ -67,11 +67,9 @@ def run_chunk(
             began = time.perf_counter()
             try:
                 sample = claim.sample(sample_seed(seed, claim.stream, index), max_rules)
-                if claim.holds_by_definition is not None and claim.holds_by_definition(sample):
-                    by_definition[claim.name] += 1
-                    found = None
-                else:
-                    found = claim.check(sample)
+                outcome = claim.evaluate(sample)
+                by_definition[claim.name] += outcome.by_definition
+                found = outcome.counterexample
             except Exception as error:  # a crash is a finding too: counted, reported
                 errors[claim.name] += 1
                 message = f"sample {index}: {type(error).__name__}: {error}"
