@@ -41,6 +41,7 @@ from common import markdown_table
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.planner import evaluation, instances, pipeline
 from reduction_lab.planner.instances import Instance
+from reduction_lab.planner.metrics import bounded_statistic
 
 VARIANTS = ("full", "-S", "-R", "-S-R")
 
@@ -167,7 +168,6 @@ def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
     for record in results:
         by_variant.setdefault(record["variant"], []).append(record)
     rows = []
-    medians: dict[str, float] = {}
     for variant in VARIANTS:
         records = by_variant.get(variant, [])
         if not records:
@@ -176,15 +176,16 @@ def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
         certified = [
             r for r in solved if r["certified"]["full_program"] and r["certified"]["simulator"]
         ]
-        # a timeout counts as the timeout (a lower bound), as the paper's "> 2 h"
+        # a timeout counts as the timeout (a lower bound), as the paper's "> 2 h": a
+        # statistic that a timeout can move is printed as "≥ x"
         times = [
             min(r["t_asp"]["total"], timeout) if r["status"] != "timeout" else timeout
             for r in records
         ]
+        cut = [r["status"] == "timeout" for r in records]
         lengths = [r["length"] for r in solved]
         reduced = [r["domain_size"]["reduced"] for r in records if r["domain_size"]["reduced"]]
         rules = [r["ground_rules"] for r in solved if r.get("ground_rules")]
-        medians[variant] = statistics.median(times)
         rows.append(
             [
                 variant,
@@ -192,9 +193,9 @@ def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
                 f"{100 * len(solved) / len(records):.1f}%",
                 f"{100 * len(certified) / max(1, len(solved)):.1f}%",
                 sum(r["status"] == "timeout" for r in records),
-                f"{statistics.mean(times):.2f}",
-                f"{statistics.median(times):.2f}",
-                f"{_quantile(times, 0.9):.2f}",
+                bounded_statistic(times, cut, statistics.fmean).format(),
+                bounded_statistic(times, cut, statistics.median).format(),
+                bounded_statistic(times, cut, lambda values: _quantile(values, 0.9)).format(),
                 (
                     f"({statistics.mean(lengths):.2f}/{statistics.median(lengths):g}/{max(lengths)})"
                     if lengths
@@ -229,14 +230,17 @@ def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
         if not shared:
             continue
         ratio = [
-            min(o["t_asp"]["total"], timeout) / max(1e-3, f["t_asp"]["total"]) for f, o in shared
+            (timeout if o["status"] == "timeout" else min(o["t_asp"]["total"], timeout))
+            / max(1e-3, f["t_asp"]["total"])
+            for f, o in shared
         ]
+        cut = [o["status"] == "timeout" for _f, o in shared]
         ratios.append(
             [
                 f"{variant} / Full",
                 len(shared),
-                f"{statistics.median(ratio):.1f}",
-                f"{statistics.mean(ratio):.1f}",
+                bounded_statistic(ratio, cut, statistics.median).format(1),
+                bounded_statistic(ratio, cut, statistics.fmean).format(1),
             ]
         )
     table += "\n\n" + markdown_table(

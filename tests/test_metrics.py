@@ -121,6 +121,41 @@ def test_time_summary_counts_timeouts_at_the_budget_as_a_lower_bound() -> None:
         metrics.time_summary([1.0], ["solved", "solved"])
 
 
+def test_a_statistic_of_timed_out_runs_is_a_lower_bound_only_when_they_reach_it() -> None:
+    times, cut = [0.1, 0.2, 0.3, 60.0, 60.0], [False, False, False, True, True]
+    median = metrics.bounded_statistic(times, cut, statistics.median)
+    assert median == metrics.Bounded(0.3, lower_bound=False)  # the timeouts lie above it
+    assert median.format() == "0.30"
+    mean = metrics.bounded_statistic(times, cut, statistics.fmean)
+    assert mean.lower_bound and mean.format() == "≥ 24.12"
+    # Most runs cut: the median is one of them, so it is only a lower bound.
+    mostly = [False, True, True, True, True]
+    mostly_cut = metrics.bounded_statistic(times, mostly, statistics.median)
+    assert mostly_cut.lower_bound and mostly_cut.format(1) == "≥ 0.3"
+    with pytest.raises(ReductionLabError):
+        metrics.bounded_statistic([1.0], [True, False], statistics.median)
+
+
+@given(
+    st.lists(
+        st.tuples(st.floats(0, 100), st.booleans(), st.floats(0, 1000)), min_size=1, max_size=12
+    ),
+    st.sampled_from([statistics.median, statistics.fmean, statistics.median_high]),
+)
+def test_an_exact_bounded_statistic_does_not_move_when_the_cut_runs_take_longer(
+    rows: list[tuple[float, bool, float]], statistic
+) -> None:
+    values = [v for v, _cut, _extra in rows]
+    cut = [c for _v, c, _extra in rows]
+    truth = [v + extra if c else v for v, c, extra in rows]  # what the runs would have taken
+    result = metrics.bounded_statistic(values, cut, statistic)
+    assert result.value <= statistic(truth) + 1e-9 * (1 + abs(statistic(truth)))
+    if not result.lower_bound:
+        assert statistic(truth) == pytest.approx(result.value)
+    if not any(cut):
+        assert not result.lower_bound
+
+
 def test_relative_change_is_the_papers_delta() -> None:
     # Table 2, Clingo, Llama-3.1: 32.06s (-S) -> 4.16s (Full) is -87.0%.
     assert metrics.relative_change(4.16, 32.06) == pytest.approx(-0.8702, abs=1e-4)

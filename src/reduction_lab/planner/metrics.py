@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import math
 import statistics
-from collections.abc import Collection, Hashable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Collection, Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -238,6 +238,44 @@ def time_summary(
     return TimeSummary(
         statistics.fmean(values), statistics.median(values), max(values), len(values), timeouts
     )
+
+
+@dataclass(frozen=True)
+class Bounded:
+    """A statistic of values some of which are only lower bounds (a run cut by its
+    timeout), with whether the statistic itself is then only a lower bound."""
+
+    value: float
+    lower_bound: bool
+
+    def format(self, digits: int = 2) -> str:
+        text = f"{self.value:.{digits}f}"
+        return f"≥ {text}" if self.lower_bound else text
+
+
+def bounded_statistic(
+    values: Sequence[float],
+    censored: Sequence[bool],
+    statistic: Callable[[Sequence[float]], float],
+) -> Bounded:
+    """``statistic`` of ``values``, where a ``censored`` value is a lower bound of the true one.
+
+    For a statistic that does not decrease when a value grows (a mean, a median, any
+    quantile), the true statistic lies between its value on ``values`` and its value
+    with every censored value made infinite. When the two agree (the censored values
+    lie beyond the quantile asked for) the statistic is exact; otherwise it is only a
+    lower bound.
+
+    >>> bounded_statistic([1.0, 2.0, 60.0], [False, False, True], statistics.median)
+    Bounded(value=2.0, lower_bound=False)
+    >>> bounded_statistic([1.0, 2.0, 60.0], [False, False, True], statistics.fmean)
+    Bounded(value=21.0, lower_bound=True)
+    """
+    if len(values) != len(censored):
+        raise ReductionLabError("bounded_statistic: values and censored differ in length")
+    value = statistic(values)
+    widened = [math.inf if cut else v for v, cut in zip(values, censored, strict=True)]
+    return Bounded(value, statistic(widened) != value)
 
 
 def relative_change(full: float, ablated: float) -> float:
