@@ -163,6 +163,14 @@ def _quantile(values: Sequence[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
 
 
+def _counted_time(record: dict[str, Any], timeout: float) -> float:
+    """T_ASP as the table counts it: a timeout counts as the timeout (a lower bound, as
+    the paper's "> 2 h"), and no time counts beyond it."""
+    if record["status"] == "timeout":
+        return timeout
+    return min(record["t_asp"]["total"], timeout)
+
+
 def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
     by_variant: dict[str, list[dict[str, Any]]] = {}
     for record in results:
@@ -176,12 +184,8 @@ def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
         certified = [
             r for r in solved if r["certified"]["full_program"] and r["certified"]["simulator"]
         ]
-        # a timeout counts as the timeout (a lower bound), as the paper's "> 2 h": a
-        # statistic that a timeout can move is printed as "≥ x"
-        times = [
-            min(r["t_asp"]["total"], timeout) if r["status"] != "timeout" else timeout
-            for r in records
-        ]
+        # a statistic that a timeout can move is printed as "≥ x"
+        times = [_counted_time(r, timeout) for r in records]
         cut = [r["status"] == "timeout" for r in records]
         lengths = [r["length"] for r in solved]
         reduced = [r["domain_size"]["reduced"] for r in records if r["domain_size"]["reduced"]]
@@ -192,7 +196,7 @@ def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
                 len(records),
                 f"{100 * len(solved) / len(records):.1f}%",
                 f"{100 * len(certified) / max(1, len(solved)):.1f}%",
-                sum(r["status"] == "timeout" for r in records),
+                sum(cut),
                 bounded_statistic(times, cut, statistics.fmean).format(),
                 bounded_statistic(times, cut, statistics.median).format(),
                 bounded_statistic(times, cut, lambda values: _quantile(values, 0.9)).format(),
@@ -229,11 +233,7 @@ def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
         ]
         if not shared:
             continue
-        ratio = [
-            (timeout if o["status"] == "timeout" else min(o["t_asp"]["total"], timeout))
-            / max(1e-3, f["t_asp"]["total"])
-            for f, o in shared
-        ]
+        ratio = [_counted_time(o, timeout) / max(1e-3, f["t_asp"]["total"]) for f, o in shared]
         cut = [o["status"] == "timeout" for _f, o in shared]
         ratios.append(
             [

@@ -96,7 +96,7 @@ def test_samples_that_hold_by_definition_are_counted_apart_and_hold_when_checked
     assert 0 < len(whole) < len(samples)  # both kinds occur: the count is informative
     assert all(claim.check(problem) is None for problem in whole)
     # A run decides a sample through Claim.evaluate: by definition exactly when the
-    # predicate says so, and otherwise what the check says.
+    # predicate says so, and otherwise by the check, which finds nothing on these samples.
     for problem in samples[:8]:
         outcome = claim.evaluate(problem)
         assert outcome.by_definition == claim.holds_by_definition(problem)
