@@ -39,9 +39,11 @@ sys.path.insert(0, str(Path(__file__).parent))
 from common import markdown_table
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import evaluation, instances, pipeline
-from reduction_lab.planner.instances import Instance
-from reduction_lab.planner.metrics import bounded_statistic
+from reduction_lab.evaluation import run as evaluation
+from reduction_lab.evaluation.metrics import bounded_statistic
+from reduction_lab.planning import planner as pipeline
+from reduction_lab.virtualhome import instances
+from reduction_lab.virtualhome.instances import Instance
 
 VARIANTS = ("full", "-S", "-R", "-S-R")
 

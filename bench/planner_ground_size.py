@@ -22,9 +22,11 @@ import clingo
 sys.path.insert(0, str(Path(__file__).parent))
 from common import markdown_table
 
-from reduction_lab.planner import instances, pipeline, reducer, world_model
-from reduction_lab.planner.skeleton import ground_truth_skeleton
-from reduction_lab.planner.skeleton_encoding import encode
+from reduction_lab.planning import planner as pipeline
+from reduction_lab.planning import reducer
+from reduction_lab.planning.goal import ground_truth_skeleton
+from reduction_lab.skeletons.encoding import encode
+from reduction_lab.virtualhome import instances, world_model
 
 
 def first_step(instance: instances.Instance, objects: frozenset[int] | None) -> tuple[int, float]:

@@ -23,7 +23,7 @@ from pathlib import Path
 sys.path.insert(0, str(Path(__file__).parent))
 from common import markdown_table
 
-from reduction_lab.planner import agreement, data, instances, simulator
+from reduction_lab.virtualhome import agreement, data, instances, simulator
 
 
 def _progress_printer(stage: str) -> Callable[[], None]:

@@ -26,7 +26,7 @@ from typing import Any
 
 import clingo
 
-from reduction_lab.planner import agreement, instances, simulator, world_model
+from reduction_lab.virtualhome import agreement, instances, simulator, world_model
 
 _TRACE_SHOW = """
 #show maybe_near/2.

@@ -11,7 +11,7 @@ import pytest
 from hypothesis import HealthCheck, settings
 
 from reduction_lab.cli import main
-from reduction_lab.planner import data, simulator
+from reduction_lab.virtualhome import data, simulator
 
 # Property tests are derandomised (a fixed seed) so CI is reproducible.
 settings.register_profile(

@@ -10,8 +10,10 @@ from pathlib import Path
 import pytest
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import evaluation, home, llm
-from reduction_lab.planner.instances import write_jsonl
+from reduction_lab.evaluation import run as evaluation
+from reduction_lab.planning import examples as home
+from reduction_lab.skeletons import llm
+from reduction_lab.virtualhome.instances import write_jsonl
 
 ROW_FIELDS = {"instance", "variant", "status", "plan", "t_asp", "executable", "gcr", "length"}
 

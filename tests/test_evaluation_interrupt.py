@@ -25,7 +25,8 @@ from pathlib import Path
 import pytest
 from conftest import virtualhome_simulator_or_skip
 
-from reduction_lab.planner import data, evaluation, instances
+from reduction_lab.evaluation import run as evaluation
+from reduction_lab.virtualhome import data, instances
 
 PROGRAMS = (
     "results_intentions_march-13-18/file1004_2",

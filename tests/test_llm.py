@@ -17,11 +17,11 @@ import pytest
 pytest.importorskip("openai")
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import embeddings as em
-from reduction_lab.planner import llm, sgr
-from reduction_lab.planner import skeleton_sources as ss
-from reduction_lab.planner.instances import Instance
-from reduction_lab.planner.scripts import ACTION_ARITY
+from reduction_lab.skeletons import embeddings as em
+from reduction_lab.skeletons import llm, sgr
+from reduction_lab.skeletons import sources as ss
+from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scripts import ACTION_ARITY
 
 PLAN = "Here is the plan:\n```\n1. [Walk] <kitchencounter> (1)\n2. [Switch On] <tv> (1)\n```\n"
 

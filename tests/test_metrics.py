@@ -10,8 +10,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import metrics
-from reduction_lab.planner.world_model import WorldState
+from reduction_lab.evaluation import metrics
+from reduction_lab.virtualhome.world_model import WorldState
 
 
 def _graph(states: dict[int, list[str]], edges: list[tuple[int, str, int]]) -> dict:

@@ -12,8 +12,10 @@ import time
 import pytest
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import bounded, home, incremental, pipeline
-from reduction_lab.planner.skeleton import parse_skeleton
+from reduction_lab.planning import bounded, incremental
+from reduction_lab.planning import examples as home
+from reduction_lab.planning import planner as pipeline
+from reduction_lab.skeletons.language import parse_skeleton
 
 needs_fork = pytest.mark.skipif(
     not bounded.isolation_available(), reason="no fork start method here"

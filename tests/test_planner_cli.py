@@ -10,7 +10,9 @@ from pathlib import Path
 import pytest
 from conftest import virtualhome_data_or_skip
 
-from reduction_lab.planner import data, home, instances, pipeline
+from reduction_lab.planning import examples as home
+from reduction_lab.planning import planner as pipeline
+from reduction_lab.virtualhome import data, instances
 
 
 @pytest.fixture

@@ -9,11 +9,14 @@ import time
 import clingo
 import pytest
 
-from reduction_lab.planner import certify, goal, home, incremental, pipeline, precheck, reducer
-from reduction_lab.planner.instances import Instance
-from reduction_lab.planner.scripts import parse_script
-from reduction_lab.planner.skeleton import Act, ground_truth_skeleton, parse_skeleton
-from reduction_lab.planner.skeleton_encoding import encode
+from reduction_lab.planning import certify, goal, incremental, precheck, reducer
+from reduction_lab.planning import examples as home
+from reduction_lab.planning import planner as pipeline
+from reduction_lab.planning.goal import ground_truth_skeleton
+from reduction_lab.skeletons.encoding import encode
+from reduction_lab.skeletons.language import Act, parse_skeleton
+from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scripts import parse_script
 
 
 def test_the_papers_listing_and_our_encoding_give_the_papers_answer() -> None:

@@ -16,8 +16,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
-from reduction_lab.planner.scripts import parse_script
-from reduction_lab.planner.skeleton import (
+from reduction_lab.skeletons.encoding import encode
+from reduction_lab.skeletons.language import (
     Act,
     And,
     Fluent,
@@ -31,7 +31,7 @@ from reduction_lab.planner.skeleton import (
     satisfies,
     skeleton_from_script,
 )
-from reduction_lab.planner.skeleton_encoding import encode
+from reduction_lab.virtualhome.scripts import parse_script
 
 FIND2, WASH2 = Act("FIND", (2,)), Act("WASH", (2,))
 

@@ -12,9 +12,11 @@ from __future__ import annotations
 import pytest
 from conftest import virtualhome_simulator_or_skip
 
-from reduction_lab.planner import data, instances, pipeline, simulator
-from reduction_lab.planner.scripts import parse_script
-from reduction_lab.planner.skeleton import MOVEMENT_ACTIONS, ground_truth_skeleton
+from reduction_lab.planning import planner as pipeline
+from reduction_lab.planning.goal import ground_truth_skeleton
+from reduction_lab.skeletons.language import MOVEMENT_ACTIONS
+from reduction_lab.virtualhome import data, instances, simulator
+from reduction_lab.virtualhome.scripts import parse_script
 
 
 @pytest.fixture(scope="module")
@@ -63,7 +65,7 @@ def test_full_solves_the_sample_and_every_plan_is_certified_and_executes(sample)
 
 
 def test_without_skeleton_the_goal_condition_is_reached(sample) -> None:  # type: ignore[no-untyped-def]
-    from reduction_lab.planner.goal import goal_condition
+    from reduction_lab.planning.goal import goal_condition
 
     for instance in sample[:4]:
         result = pipeline.plan_instance(instance, None, variant="-S", timeout=60)

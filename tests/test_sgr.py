@@ -12,10 +12,11 @@ import pytest
 from conftest import virtualhome_data_or_skip
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import data, instances, sgr
-from reduction_lab.planner import embeddings as em
-from reduction_lab.planner import skeleton_sources as ss
-from reduction_lab.planner.scripts import ACTION_ARITY, parse_script
+from reduction_lab.skeletons import embeddings as em
+from reduction_lab.skeletons import sgr
+from reduction_lab.skeletons import sources as ss
+from reduction_lab.virtualhome import data, instances
+from reduction_lab.virtualhome.scripts import ACTION_ARITY, parse_script
 
 
 def _graph(*nodes: tuple[int, str, str], inside: dict[int, int] | None = None) -> dict[str, Any]:
@@ -166,7 +167,7 @@ PER_SCENE = 20
 def sample() -> list[instances.Instance]:
     """Programs of the data set on scenes 1-6 that name only classes of the scene."""
     located = virtualhome_data_or_skip()
-    from reduction_lab.planner.sgr_accuracy import scene_program_instances
+    from reduction_lab.skeletons.sgr_accuracy import scene_program_instances
 
     found = scene_program_instances(located, data.SCENES, PER_SCENE)
     assert len(found) == 6 * PER_SCENE
@@ -180,7 +181,7 @@ def vocabulary() -> ss.NoiseVocabulary:
 
 
 def measure(backend: em.EmbeddingBackend, sample, vocabulary, level: str) -> dict[str, Any]:
-    from reduction_lab.planner.sgr_accuracy import accuracy
+    from reduction_lab.skeletons.sgr_accuracy import accuracy
 
     source = ss.SyntheticSource(level, seed=0, vocabulary=vocabulary)
     return accuracy(backend, sample, source)
@@ -227,7 +228,7 @@ def test_minilm_fixes_more_than_lexical(sample, vocabulary, lexical) -> None:
 
 
 def test_accuracy_script_writes_a_report(tmp_path: Path, sample) -> None:
-    from reduction_lab.planner import sgr_accuracy
+    from reduction_lab.skeletons import sgr_accuracy
 
     path = tmp_path / "i.jsonl"
     instances.write_jsonl(sample[:3], path)
@@ -236,7 +237,7 @@ def test_accuracy_script_writes_a_report(tmp_path: Path, sample) -> None:
 
 
 def test_the_clmasp_demo_runs_end_to_end_without_data() -> None:
-    from reduction_lab.planner import clmasp_demo
+    from reduction_lab.planning import demo as clmasp_demo
 
     lines: list[str] = []
     clmasp_demo.run(lambda text: lines.append(str(text)))

@@ -11,10 +11,10 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import skeleton_sources as ss
-from reduction_lab.planner.instances import Instance
-from reduction_lab.planner.scripts import ACTION_ARITY, parse_script
-from reduction_lab.planner.sgr import valid_action
+from reduction_lab.skeletons import sources as ss
+from reduction_lab.skeletons.sgr import valid_action
+from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scripts import ACTION_ARITY, parse_script
 
 GRAPH = {
     "nodes": [

@@ -15,8 +15,8 @@ import pytest
 from conftest import virtualhome_simulator_or_skip
 
 from reduction_lab.cli import main
-from reduction_lab.planner import agreement, data, instances, world_model
-from reduction_lab.planner.scripts import parse_script
+from reduction_lab.virtualhome import agreement, data, instances, world_model
+from reduction_lab.virtualhome.scripts import parse_script
 
 SAMPLE_PROGRAMS = 80
 SAMPLE_SEED = 5

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import data
+from reduction_lab.virtualhome import data
 
 
 def _skeleton(root: Path) -> Path:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner.scripts import (
+from reduction_lab.virtualhome.scripts import (
     ACTION_ARITY,
     ScriptObject,
     format_script,

@@ -13,9 +13,9 @@ import clingo
 import pytest
 from conftest import virtualhome_simulator_or_skip
 
-from reduction_lab.planner import simulator, world_model
-from reduction_lab.planner.home import graph_edges, graph_node
-from reduction_lab.planner.scripts import parse_script
+from reduction_lab.planning.examples import graph_edges, graph_node
+from reduction_lab.virtualhome import simulator, world_model
+from reduction_lab.virtualhome.scripts import parse_script
 
 GRAPH: dict[str, Any] = {
     "nodes": [

@@ -53,7 +53,8 @@ def run(echo: Callable[[str], object]) -> None:
         echo(f"is D a reduction of Π′? {verdicts}")
     # The CLMASP planner (issue 6): the paper's wash example and a built-in home;
     # then the whole pipeline (issue 7): synthetic skeleton, SGR, planner, certificates.
-    from reduction_lab.planner import clmasp_demo, home
+    from reduction_lab.planning import demo as clmasp_demo
+    from reduction_lab.planning import examples as home
 
     echo("")
     home.run(echo)

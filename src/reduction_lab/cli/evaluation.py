@@ -111,7 +111,7 @@ def eval_command(
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
-    from reduction_lab.planner import evaluation
+    from reduction_lab.evaluation import run as evaluation
 
     chosen = evaluation.parse_variants(variants)
     if not instances_path.is_file():
@@ -186,7 +186,7 @@ def _interrupted(out: Path, done: int, total: int) -> NoReturn:
     """Ctrl-C: one line, exit 130. A job abandoned in its thread (clingo's C code does
     not return before its budget) would hold the interpreter's exit back: the process
     then ends at once (results.jsonl is closed, no other output is open)."""
-    from reduction_lab.planner import evaluation
+    from reduction_lab.evaluation import run as evaluation
 
     where = out / evaluation.RESULTS
     message = (
@@ -206,12 +206,12 @@ def _interrupted(out: Path, done: int, total: int) -> NoReturn:
 def _time_left_column() -> Any:
     """A progress column ``left H:MM:SS`` estimated from the pairs finished in this
     session only (resumed pairs took no time now), by
-    :func:`reduction_lab.planner.evaluation.time_left`; rich's own column estimates from
+    :func:`reduction_lab.evaluation.run.time_left`; rich's own column estimates from
     the last 30 s, which says nothing while every pair takes longer than that."""
     from rich.progress import ProgressColumn, Task
     from rich.text import Text
 
-    from reduction_lab.planner import evaluation
+    from reduction_lab.evaluation import run as evaluation
 
     class TimeLeftColumn(ProgressColumn):
         def render(self, task: Task) -> Text:

@@ -15,9 +15,9 @@ from reduction_lab.cli.options import data_dir_option, format_option
 from reduction_lab.errors import ReductionLabError
 
 if TYPE_CHECKING:
-    from reduction_lab.planner.instances import Instance
-    from reduction_lab.planner.pipeline import PlanResult
-    from reduction_lab.planner.skeleton import Skeleton
+    from reduction_lab.planning.planner import PlanResult
+    from reduction_lab.skeletons.language import Skeleton
+    from reduction_lab.virtualhome.instances import Instance
 
 
 def _variant(no_skeleton: bool, no_reduction: bool) -> str:
@@ -35,7 +35,8 @@ def _read_skeleton(value: str, instance: Instance) -> Skeleton:
     or the program's instance numbers); action terms name node ids. Errors name the
     file, or ``--skeleton`` for text, with line and column.
     """
-    from reduction_lab.planner import pipeline, skeleton
+    from reduction_lab.planning import planner as pipeline
+    from reduction_lab.skeletons import language as skeleton
 
     path = Path(value)
     if path.is_file():
@@ -135,7 +136,9 @@ def plan_command(
     demo: bool,
 ) -> None:
     """Plan a task with CLMASP: skeleton plan, D*, clingo multi-shot, certificates."""
-    from reduction_lab.planner import data, home, instances, pipeline
+    from reduction_lab.planning import examples as home
+    from reduction_lab.planning import planner as pipeline
+    from reduction_lab.virtualhome import data, instances
 
     if data_dir is not None:
         data.resolve_data_dir(data_dir)  # a bad --data-dir is an error, not "not checked"

@@ -59,7 +59,7 @@ def instances_command(
     out: Path,
 ) -> None:
     """Map programs onto scenes with VirtualHome's check_script; keep executable ones."""
-    from reduction_lab.planner import data, instances
+    from reduction_lab.virtualhome import data, instances
 
     located = data.resolve_data_dir(data_dir)
     chosen = scenes or data.SCENES
@@ -115,7 +115,7 @@ def agree_command(
     data_dir: str | None,
 ) -> None:
     """Replay and perturbation agreement of the world model with VirtualHome."""
-    from reduction_lab.planner import agreement, instances
+    from reduction_lab.virtualhome import agreement, instances
 
     total = instances.count_jsonl(instances_file)
     agreement.configure_simulator(data_dir)
@@ -145,7 +145,7 @@ def execute_command(
     script_file: Path, instance_id: str, instances_file: Path, data_dir: str | None
 ) -> None:
     """Run a script in VirtualHome's simulator; print the first failing line and why."""
-    from reduction_lab.planner import agreement, instances
+    from reduction_lab.virtualhome import agreement, instances
 
     if not script_file.is_file():
         raise ReductionLabError(f"SCRIPT: {script_file} does not exist")

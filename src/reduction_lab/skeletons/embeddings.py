@@ -226,7 +226,7 @@ class OpenAIBackend(_Cached):
         batch_size: int = 256,
     ) -> None:
         super().__init__()
-        from reduction_lab.planner import llm
+        from reduction_lab.skeletons import llm
 
         self._settings = llm.endpoint_settings(base_url, None, api_key)
         self._model = model or os.environ.get(llm.ENV_EMBEDDING_MODEL) or DEFAULT_EMBEDDING_MODEL
@@ -247,7 +247,7 @@ class OpenAIBackend(_Cached):
         return self._cache_dir / "embeddings" / f"{key}.json"
 
     def _compute(self, texts: list[str]) -> list[Vector]:
-        from reduction_lab.planner import llm
+        from reduction_lab.skeletons import llm
 
         found: dict[str, Vector] = {}
         for text in texts:

@@ -14,8 +14,10 @@ DEMO_SEED = 1
 
 def run(echo: Callable[[str], object]) -> None:
     """Print the run through ``echo``."""
-    from reduction_lab.planner import embeddings, home, pipeline, sgr
-    from reduction_lab.planner import skeleton_sources as ss
+    from reduction_lab.planning import examples as home
+    from reduction_lab.planning import planner as pipeline
+    from reduction_lab.skeletons import embeddings, sgr
+    from reduction_lab.skeletons import sources as ss
 
     instance = home.home_instance()
     source = ss.SyntheticSource("high", seed=DEMO_SEED, vocabulary=ss.NoiseVocabulary.builtin())

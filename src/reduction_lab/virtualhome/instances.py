@@ -21,8 +21,8 @@ from pathlib import Path
 from typing import IO, Any
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
-from reduction_lab.planner import data, simulator
-from reduction_lab.planner.data import DataDir, Program
+from reduction_lab.virtualhome import data, simulator
+from reduction_lab.virtualhome.data import DataDir, Program
 
 
 @dataclass(frozen=True)

@@ -21,9 +21,10 @@ from typing import Any
 
 import clingo
 
-from reduction_lab.planner import simulator, world_model
-from reduction_lab.planner.scripts import ScriptLine
-from reduction_lab.planner.skeleton_encoding import SkeletonEncoding
+from reduction_lab.planning import encodings
+from reduction_lab.skeletons.encoding import SkeletonEncoding
+from reduction_lab.virtualhome import simulator, world_model
+from reduction_lab.virtualhome.scripts import ScriptLine
 
 
 @dataclass(frozen=True)
@@ -45,8 +46,8 @@ def full_program(
     n = len(lines)
     ctl = world_model.control(
         facts.text,
-        world_model.occurs_facts(lines),
-        encodings=("domain", "step", "replay", "enforce"),
+        world_model.occurs_facts(lines) + encodings.load("enforce"),
+        encodings=("domain", "step", "replay"),
     )
     ctl.add("base", [], encoding.base)
     ctl.add("step", ["t"], encoding.step)

@@ -37,7 +37,7 @@ from dataclasses import dataclass, field, replace
 from typing import Any, Union
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
-from reduction_lab.planner.scripts import ACTION_ARITY, ScriptLine, no_aliases, parse_line
+from reduction_lab.virtualhome.scripts import ACTION_ARITY, ScriptLine, no_aliases, parse_line
 
 # Actions the ground-truth skeleton drops: they only establish the preconditions of
 # later steps (location, closeness, facing), so the planner must put them back.
@@ -574,13 +574,13 @@ def resolve_script_objects(
 
     ``classes`` maps the graph's node ids to class names and ``id_mapping`` the
     program's (class, instance number) to node ids; the rule is
-    :func:`reduction_lab.planner.scripts.to_node_ids` (``(n)`` is node n when node n is
+    :func:`reduction_lab.virtualhome.scripts.to_node_ids` (``(n)`` is node n when node n is
     of that class, else instance n of the class or of one of ``aliases(class)``, the
     names VirtualHome's preparation may have renamed it to). Items that are not script lines
     (``find(2)``, fluents) already name node ids and stay. Errors name the item's file
     (or flag), line and column.
     """
-    from reduction_lab.planner.scripts import to_node_ids
+    from reduction_lab.virtualhome.scripts import to_node_ids
 
     def resolve(item: Item) -> Item:
         if not isinstance(item, Act) or item.source is None:
@@ -620,33 +620,3 @@ def as_skeleton(value: Skeleton | Sequence[ScriptLine] | Sequence[Item] | str) -
     if all(isinstance(item, Act | Spec | Subtask) for item in items):
         return _validated(Skeleton(tuple(items)), "<skeleton>")  # type: ignore[arg-type]
     raise ReductionLabError("a skeleton is script lines or skeleton items, not a mixture")
-
-
-def ground_truth_skeleton(
-    instance: Any, goal_test: Callable[[ScriptLine], bool] | None = None
-) -> Skeleton:
-    """The instance's ground-truth script with its preparatory steps removed.
-
-    Dropped: every [Walk], [Run], [Find] and [TurnTo]; and [Open], [Close],
-    [SwitchOn], [SwitchOff], [PlugIn], [PlugOut], [Grab], [StandUp], [Sit], [Lie]
-    whose direct effect is not part of the task's goal condition (the states and
-    relations the ground-truth final graph adds, see :mod:`reduction_lab.planner.goal`).
-    The planner has to put them back. When every step is preparatory, the last one stays.
-    """
-    from reduction_lab.planner import goal
-    from reduction_lab.planner.scripts import parse_script
-
-    lines = parse_script("\n".join(instance.script), f"{instance.id}:script")
-    condition = goal.goal_condition(instance)
-    test = goal_test or (lambda line: goal.contributes(line, condition))
-    kept = [
-        line
-        for line in lines
-        if line.action not in MOVEMENT_ACTIONS
-        and (line.action not in ENABLING_ACTIONS or test(line))
-    ]
-    if not kept and lines:
-        # Every step is preparatory (a task such as "go to the bathroom"): the task is
-        # the movement itself, so its last step stays.
-        kept = [lines[-1]]
-    return skeleton_from_script(kept)

@@ -27,7 +27,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from reduction_lab.planner.skeleton import Act, And, Fluent, Formula, Not, Or, Part, Skeleton
+from reduction_lab.skeletons.language import Act, And, Fluent, Formula, Not, Or, Part, Skeleton
 
 CHECK = "#external query(t).\n:- query(t), not goal(p,t).\n"
 

@@ -19,9 +19,9 @@ from pathlib import Path
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import data, simulator, world_model
-from reduction_lab.planner.instances import Instance
-from reduction_lab.planner.scripts import ScriptLine, format_script, parse_script, to_node_ids
+from reduction_lab.virtualhome import data, simulator, world_model
+from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scripts import ScriptLine, format_script, parse_script, to_node_ids
 
 # Relations compared exactly, and the character's states SITTING/LYING with the rest.
 EXACT_RELATIONS = ("INSIDE", "ON", "HOLDS_RH", "HOLDS_LH")

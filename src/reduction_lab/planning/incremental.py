@@ -12,7 +12,7 @@ Grounding and solving are timed apart. Solving runs asynchronously and is
 cancelled when the time is up, which gives ``timeout``, never ``unsolvable``;
 grounding cannot be interrupted, so the deadline is checked between groundings. A
 hard deadline needs a process that can be killed: the planner runs this loop in a
-forked child (:mod:`reduction_lab.planner.bounded`) and learns where it was from the
+forked child (:mod:`reduction_lab.planning.bounded`) and learns where it was from the
 :class:`Phase` reports of ``on_phase``.
 """
 

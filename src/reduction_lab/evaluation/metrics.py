@@ -30,7 +30,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner.world_model import WorldState
+from reduction_lab.virtualhome.world_model import WorldState
 
 Condition = Hashable
 

@@ -31,8 +31,8 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from reduction_lab.planner import world_model
-from reduction_lab.planner.skeleton import Act, Skeleton, part_objects
+from reduction_lab.skeletons.language import Act, Skeleton, part_objects
+from reduction_lab.virtualhome import world_model
 
 
 @dataclass(frozen=True)

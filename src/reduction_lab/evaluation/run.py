@@ -8,7 +8,7 @@ Variants (Tables 2 and 3):
 - ``-S``: the planner without the skeleton (the task's goal condition only).
 - ``-S-R``: neither.
 - ``-SGR``: the initial plan without SGR (steps that cannot be grounded as written are
-  dropped, :func:`reduction_lab.planner.sgr.ground_unrefined`), then the planner.
+  dropped, :func:`reduction_lab.skeletons.sgr.ground_unrefined`), then the planner.
 - ``-ASP``: SGR's skeleton executed as the plan, no planner.
 - ``-SGR-ASP``: the initial plan executed as written (as far as it can be grounded).
 
@@ -37,10 +37,11 @@ from pathlib import Path
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import embeddings, llm, metrics, sgr
-from reduction_lab.planner import skeleton_sources as ss
-from reduction_lab.planner.instances import Instance
-from reduction_lab.planner.scripts import ScriptLine
+from reduction_lab.evaluation import metrics
+from reduction_lab.skeletons import embeddings, llm, sgr
+from reduction_lab.skeletons import sources as ss
+from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scripts import ScriptLine
 
 VARIANTS = ("full", "-S", "-R", "-S-R", "-SGR", "-ASP", "-SGR-ASP")
 PLANNER_VARIANT = {"full": "full", "-S": "-S", "-R": "-R", "-S-R": "-S-R", "-SGR": "full"}
@@ -87,7 +88,7 @@ def skeleton_source(config: EvalConfig, pool: Sequence[Instance] = ()) -> ss.Ske
     spec = config.skeletons
     if spec == "synthetic" or spec.startswith("synthetic:"):
         level = spec.partition(":")[2] or "low"
-        from reduction_lab.planner import data
+        from reduction_lab.virtualhome import data
 
         located = data.data_dir_available()
         vocabulary = (
@@ -120,7 +121,8 @@ class Execution:
 def execute(instance: Instance, lines: Sequence[ScriptLine]) -> Execution:
     """Run a node-id plan in VirtualHome's simulator from the initial graph; GCR of the
     graph after the last executed line (no plan: the initial graph)."""
-    from reduction_lab.planner import pipeline, simulator
+    from reduction_lab.planning import planner as pipeline
+    from reduction_lab.virtualhome import simulator
 
     if not lines:  # needs no simulator
         value = metrics.gcr(instance.init_graph, instance.init_graph, instance.final_graph)
@@ -143,7 +145,7 @@ def evaluate(
     instance: Instance, variant: str, config: EvalConfig, pool: Sequence[Instance] = ()
 ) -> dict[str, Any]:
     """One row of ``results.jsonl``."""
-    from reduction_lab.planner import pipeline
+    from reduction_lab.planning import planner as pipeline
 
     if config not in _sources:
         _sources[config] = skeleton_source(config, pool)
@@ -184,7 +186,7 @@ def evaluate(
                 timeout=config.timeout,
                 certify=config.certify,
             )
-            from reduction_lab.planner.scripts import parse_script
+            from reduction_lab.virtualhome.scripts import parse_script
 
             lines = parse_script("\n".join(result.plan))
             row |= {
@@ -436,7 +438,8 @@ def environment() -> dict[str, bool]:
     """What of the machine a run's rows depend on, recorded beside its settings: whether a
     data directory was found (the synthetic source's vocabulary comes from its resource
     files, the built-in one otherwise) and whether the simulator runs (R_exec and GCR)."""
-    from reduction_lab.planner import data, pipeline
+    from reduction_lab.planning import planner as pipeline
+    from reduction_lab.virtualhome import data
 
     return {
         "data_dir": data.data_dir_available() is not None,
@@ -857,7 +860,7 @@ def run(
     one-line notices (a truncated last line dropped). A KeyboardInterrupt leaves
     ``results.jsonl`` with whole lines only and every other output as it was.
     """
-    from reduction_lab.planner.instances import iter_jsonl
+    from reduction_lab.virtualhome.instances import iter_jsonl
 
     everything = list(iter_jsonl(instances_path))
     pool = [i for i in everything if llm.reserved_for_prompting(i.id)]

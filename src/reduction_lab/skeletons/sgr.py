@@ -30,15 +30,15 @@ from dataclasses import dataclass
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner.embeddings import EmbeddingBackend, closest, term_text
-from reduction_lab.planner.scripts import ACTION_ARITY, ScriptLine, ScriptObject
-from reduction_lab.planner.skeleton_sources import (
+from reduction_lab.skeletons.embeddings import EmbeddingBackend, closest, term_text
+from reduction_lab.skeletons.sources import (
     InitialPlan,
     RoughObject,
     RoughStep,
     parse_initial_plan,
     scene_classes,
 )
+from reduction_lab.virtualhome.scripts import ACTION_ARITY, ScriptLine, ScriptObject
 
 # The text embedded for each VirtualHome action (its readable name).
 ACTION_TEXT: Mapping[str, str] = {

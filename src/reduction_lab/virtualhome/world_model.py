@@ -21,9 +21,9 @@ from typing import Any
 import clingo
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner.scripts import ScriptLine
+from reduction_lab.virtualhome.scripts import ScriptLine
 
-ENCODINGS = ("domain", "step", "enforce", "generate", "candidates", "replay")
+ENCODINGS = ("domain", "step", "replay")
 
 # Graph relation type -> name in relation/3 facts (the paper writes relation(in,5,2)).
 RELATION_NAMES: Mapping[str, str] = {
@@ -106,7 +106,7 @@ def load_encoding(name: str) -> str:
     if name not in ENCODINGS:
         raise ReductionLabError(f"unknown encoding {name!r}; known: {', '.join(ENCODINGS)}")
     return (
-        resources.files("reduction_lab.planner")
+        resources.files("reduction_lab.virtualhome")
         .joinpath(f"encodings/{name}.lp")
         .read_text(encoding="utf-8")
     )

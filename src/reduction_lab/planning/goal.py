@@ -13,13 +13,25 @@ they are no part of any task.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass
 from typing import Any
 
-from reduction_lab.planner.scripts import ScriptLine
-from reduction_lab.planner.skeleton import And, Fluent, Formula, Not, Or, Skeleton, Spec, holds
-from reduction_lab.planner.world_model import WorldState
+from reduction_lab.skeletons.language import (
+    ENABLING_ACTIONS,
+    MOVEMENT_ACTIONS,
+    And,
+    Fluent,
+    Formula,
+    Not,
+    Or,
+    Skeleton,
+    Spec,
+    holds,
+    skeleton_from_script,
+)
+from reduction_lab.virtualhome.scripts import ScriptLine, parse_script
+from reduction_lab.virtualhome.world_model import WorldState
 
 _RELATION_FLUENT = {"INSIDE": "in", "ON": "on", "CLOSE": "close", "FACING": "facing"}
 
@@ -174,3 +186,30 @@ def fluent_terms(formula: Formula) -> Iterable[str]:
     else:
         for operand in formula.operands:
             yield from fluent_terms(operand)
+
+
+def ground_truth_skeleton(
+    instance: Any, goal_test: Callable[[ScriptLine], bool] | None = None
+) -> Skeleton:
+    """The instance's ground-truth script with its preparatory steps removed.
+
+    Dropped: every [Walk], [Run], [Find] and [TurnTo]; and [Open], [Close],
+    [SwitchOn], [SwitchOff], [PlugIn], [PlugOut], [Grab], [StandUp], [Sit], [Lie]
+    whose direct effect is not part of the task's goal condition (the states and
+    relations the ground-truth final graph adds, see :func:`goal_condition`).
+    The planner has to put them back. When every step is preparatory, the last one stays.
+    """
+    lines = parse_script("\n".join(instance.script), f"{instance.id}:script")
+    condition = goal_condition(instance)
+    test = goal_test or (lambda line: contributes(line, condition))
+    kept = [
+        line
+        for line in lines
+        if line.action not in MOVEMENT_ACTIONS
+        and (line.action not in ENABLING_ACTIONS or test(line))
+    ]
+    if not kept and lines:
+        # Every step is preparatory (a task such as "go to the bathroom"): the task is
+        # the movement itself, so its last step stays.
+        kept = [lines[-1]]
+    return skeleton_from_script(kept)

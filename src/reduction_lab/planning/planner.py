@@ -9,7 +9,7 @@ plan and loop-admissible reduction":
 * ``-R``    the skeleton plan, grounded over all objects;
 * ``-S-R``  the goal condition over all objects.
 
-Every returned plan is certified (:mod:`reduction_lab.planner.certify`); when the
+Every returned plan is certified (:mod:`reduction_lab.planning.certify`); when the
 full-program certificate fails for a reduced domain, D* is widened and the plan is
 searched again in the time left. A plan that fails a certificate is never returned.
 """
@@ -20,37 +20,26 @@ import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, replace
 from functools import cache
-from importlib import resources
 from typing import Any
 
 import clingo
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import bounded, incremental, precheck, reducer, world_model
-from reduction_lab.planner import certify as certificates
-from reduction_lab.planner.goal import goal_condition
-from reduction_lab.planner.instances import Instance
-from reduction_lab.planner.scripts import ScriptLine, ScriptObject
-from reduction_lab.planner.skeleton import (
+from reduction_lab.planning import bounded, encodings, incremental, precheck, reducer
+from reduction_lab.planning import certify as certificates
+from reduction_lab.planning.goal import goal_condition, ground_truth_skeleton
+from reduction_lab.skeletons.encoding import SkeletonEncoding, encode
+from reduction_lab.skeletons.language import (
     Skeleton,
     as_skeleton,
-    ground_truth_skeleton,
     resolve_for_instance,
 )
-from reduction_lab.planner.skeleton_encoding import SkeletonEncoding, encode
+from reduction_lab.virtualhome import world_model
+from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scripts import ScriptLine, ScriptObject
 
 VARIANTS = ("full", "-S", "-R", "-S-R")
 DEFAULT_TMAX = 40
-_PLANNING = ("domain", "step", "generate", "enforce")
-
-
-@cache
-def _own_encoding(name: str) -> str:
-    return (
-        resources.files("reduction_lab.planner")
-        .joinpath(f"encodings/{name}.lp")
-        .read_text(encoding="utf-8")
-    )
 
 
 @dataclass(frozen=True)
@@ -112,7 +101,7 @@ class PlanResult:
 @cache
 def simulator_status() -> str | None:
     """``None`` when VirtualHome's simulator is ready, else why not (configured once)."""
-    from reduction_lab.planner import data, simulator
+    from reduction_lab.virtualhome import data, simulator
 
     located = data.data_dir_available()
     if located is None:
@@ -127,7 +116,7 @@ def simulator_status() -> str | None:
 def script_aliases(name: str) -> list[str]:
     """The names VirtualHome's preparation may have renamed a script class to, as
     ``vh execute`` resolves them; none when the simulator is not ready."""
-    from reduction_lab.planner import simulator
+    from reduction_lab.virtualhome import simulator
 
     return simulator.script_aliases(name) if simulator_status() is None else []
 
@@ -155,11 +144,11 @@ def build_control(
     own action terms, or (``all_actions``) every action of ``candidates.lp``.
     """
     own = "".join(f"candidate({a.term()}).\n" for a in skeleton.actions())
-    if all_actions:
-        ctl = world_model.control(facts, "#show occurs/2.\n", encodings=("candidates", *_PLANNING))
-    else:
-        ctl = world_model.control(facts, "#show occurs/2.\n" + own, encodings=_PLANNING)
-        ctl.add("base", [], _own_encoding("skeleton_candidates"))
+    candidates = (
+        encodings.load("candidates") if all_actions else own + encodings.load("skeleton_candidates")
+    )
+    planning = encodings.load("generate") + encodings.load("enforce")
+    ctl = world_model.control(facts, "#show occurs/2.\n" + candidates + planning)
     ctl.add("base", [], encoding.base)
     ctl.add("step", ["t"], encoding.step)
     ctl.add("check", ["t"], encoding.check)
@@ -197,7 +186,7 @@ def plan_instance(
     The -S variants ignore ``skeleton`` and plan for the task's goal condition.
     ``timeout`` bounds the whole run (search, widening, certificates): the run happens
     in a forked child process that is killed at the deadline (``isolate``; see
-    :mod:`reduction_lab.planner.bounded`), so this returns within ``timeout`` plus
+    :mod:`reduction_lab.planning.bounded`), so this returns within ``timeout`` plus
     :data:`TIMEOUT_SLACK` with status ``timeout`` when the run did not finish.
     """
     if variant not in VARIANTS:

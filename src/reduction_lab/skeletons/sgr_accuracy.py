@@ -7,7 +7,7 @@ line is compared with the reference line over categories (action and classes) an
 over node ids (which also tests the resolution rule). Hallucinated steps are counted
 only: SGR grounds them in some object, as it must.
 
-``python -m reduction_lab.planner.sgr_accuracy --instances FILE [--backend B ...]
+``python -m reduction_lab.skeletons.sgr_accuracy --instances FILE [--backend B ...]
 [--level L ...] [--limit N]`` prints the Markdown table of ``docs/sgr.md``.
 """
 
@@ -21,10 +21,11 @@ from pathlib import Path
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planner import data, instances, sgr
-from reduction_lab.planner import embeddings as em
-from reduction_lab.planner import skeleton_sources as ss
-from reduction_lab.planner.scripts import parse_script
+from reduction_lab.skeletons import embeddings as em
+from reduction_lab.skeletons import sgr
+from reduction_lab.skeletons import sources as ss
+from reduction_lab.virtualhome import data, instances
+from reduction_lab.virtualhome.scripts import parse_script
 
 TERM_KINDS = ("misname:compound", "misname:plural", "misname:synonym", "action_synonym")
 

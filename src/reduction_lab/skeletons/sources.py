@@ -1,10 +1,10 @@
 """Where initial plans τ_s^0 come from: an LLM, a replay file, or a seeded noise model.
 
 CLMASP (Section "Couple LLMs with Answer Set Planning") starts from an LLM's initial
-plan over object categories, which SGR then grounds (:mod:`reduction_lab.planner.sgr`).
-Three sources give such a plan for an :class:`~reduction_lab.planner.instances.Instance`:
+plan over object categories, which SGR then grounds (:mod:`reduction_lab.skeletons.sgr`).
+Three sources give such a plan for an :class:`~reduction_lab.virtualhome.instances.Instance`:
 
-- :class:`LLMSource`: the paper's prompt (:func:`reduction_lab.planner.llm.build_prompt`)
+- :class:`LLMSource`: the paper's prompt (:func:`reduction_lab.skeletons.llm.build_prompt`)
   sent to an OpenAI-compatible endpoint, with three examples from instances reserved
   for prompting.
 - :class:`ReplaySource`: a JSONL file of recorded LLM outputs, one object a line,
@@ -32,10 +32,10 @@ from pathlib import Path
 from typing import Any, Protocol
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
-from reduction_lab.planner import llm
-from reduction_lab.planner.embeddings import cosine, lexical_vector
-from reduction_lab.planner.instances import Instance
-from reduction_lab.planner.scripts import ACTION_ARITY, ScriptLine, parse_script
+from reduction_lab.skeletons import llm
+from reduction_lab.skeletons.embeddings import cosine, lexical_vector
+from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scripts import ACTION_ARITY, ScriptLine, parse_script
 
 # --------------------------------------------------------------------------- initial plans
 
@@ -89,7 +89,7 @@ def parse_initial_plan(text: str) -> tuple[RoughStep, ...]:
     """The steps of an LLM's answer (code fences and prose lines are skipped).
 
     Raises ``ValueError`` when no line holds a step, so that
-    :meth:`reduction_lab.planner.llm.ChatClient.complete` asks again.
+    :meth:`reduction_lab.skeletons.llm.ChatClient.complete` asks again.
     """
     steps = tuple(s for s in map(parse_step, text.splitlines()) if s is not None)
     if not steps:

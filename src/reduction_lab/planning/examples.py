@@ -3,7 +3,7 @@ small home.
 
 * The CLMASP paper's Listing "ASP Encoding for wash and find"
   (``encodings/skeleton_wash.lp``), solved as printed, and the same domain with the
-  skeleton P = find(2); wash(2) encoded by :mod:`reduction_lab.planner.skeleton_encoding`;
+  skeleton P = find(2); wash(2) encoded by :mod:`reduction_lab.skeletons.encoding`;
   the paper's answer is ``occurs(find(2),1). occurs(wash(2),2).``
 * A two-room home in VirtualHome's graph format (a kitchen with a cup, a fridge and
   a coffee maker; a bedroom with a lamp, a bed, a book and a pillow), with the task
@@ -15,15 +15,15 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from functools import cache
-from importlib import resources
 from typing import Any
 
 import clingo
 
-from reduction_lab.planner import incremental, world_model
-from reduction_lab.planner.instances import Instance
-from reduction_lab.planner.skeleton import Skeleton, parse_skeleton
-from reduction_lab.planner.skeleton_encoding import encode
+from reduction_lab.planning import encodings, incremental
+from reduction_lab.skeletons.encoding import encode
+from reduction_lab.skeletons.language import Skeleton, parse_skeleton
+from reduction_lab.virtualhome import world_model
+from reduction_lab.virtualhome.instances import Instance
 
 WASH_SKELETON = "find(2); wash(2)"
 HOME_SKELETON = "[PUTIN] <cup> (4) <fridge> (5); [SWITCHON] <lamp> (7)"
@@ -41,11 +41,7 @@ HOME_SCRIPT = (
 @cache
 def wash_listing() -> str:
     """The text of the paper's Listing (with ``#external query(t)`` for the loop)."""
-    return (
-        resources.files("reduction_lab.planner")
-        .joinpath("encodings/skeleton_wash.lp")
-        .read_text(encoding="utf-8")
-    )
+    return encodings.load("skeleton_wash")
 
 
 def _parts(text: str) -> dict[str, str]:
@@ -179,7 +175,7 @@ def _graph_of(state: world_model.WorldState, init: dict[str, Any]) -> dict[str, 
 def home_instance() -> Instance:
     """The built-in home as a task instance; the final graph is the world model's
     replay of :data:`HOME_SCRIPT` (no simulator needed)."""
-    from reduction_lab.planner.scripts import parse_script
+    from reduction_lab.virtualhome.scripts import parse_script
 
     init = home_graph()
     replay = world_model.replay(init, parse_script("\n".join(HOME_SCRIPT)))
@@ -202,8 +198,9 @@ def _actions(outcome: incremental.Outcome) -> str:
 
 def run(echo: Callable[[str], object]) -> None:
     """Print the planner demo through ``echo`` (part of ``reduction-lab demo``)."""
-    from reduction_lab.planner import pipeline, reducer
-    from reduction_lab.planner.skeleton import ground_truth_skeleton
+    from reduction_lab.planning import planner as pipeline
+    from reduction_lab.planning import reducer
+    from reduction_lab.planning.goal import ground_truth_skeleton
 
     echo('== The paper\'s Listing "ASP Encoding for wash and find" ==')
     listing = solve_wash_listing()

@@ -1,0 +1,1 @@
+"""The paper's evaluation: row evaluation, the run store, metrics, tables and plots."""
