@@ -22,17 +22,30 @@ class SourceLocation:
 
 
 class ReductionLabError(Exception):
-    """A clear, one-line error about the user's input."""
+    """A clear, one-line error about the user's input.
 
-    def __init__(self, message: str, location: SourceLocation | None = None) -> None:
+    ``parameter`` names the library function's parameter the error is about (``seed``,
+    ``relations``); the CLI renders it as the flag that set it (``--seed``,
+    ``--relation``), the library's own message as ``parameter: message``.
+    """
+
+    def __init__(
+        self,
+        message: str,
+        location: SourceLocation | None = None,
+        *,
+        parameter: str | None = None,
+    ) -> None:
         self.message = " ".join(message.split())
         self.location = location
+        self.parameter = parameter
         super().__init__(str(self))
 
     def __str__(self) -> str:
+        text = self.message if self.parameter is None else f"{self.parameter}: {self.message}"
         if self.location is None:
-            return self.message
-        return f"{self.location}: {self.message}"
+            return text
+        return f"{self.location}: {text}"
 
 
 class UnsupportedConstructError(ReductionLabError):

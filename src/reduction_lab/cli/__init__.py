@@ -1,8 +1,9 @@
 """The ``reduction-lab`` command line.
 
-Each family of commands lives in its own module and registers itself on
-:data:`main_group`; :func:`main` turns every user error into one line on stderr
-and exit code 2, never a traceback.
+The root group lives in :mod:`reduction_lab.cli.group`; each family of commands
+lives in its own module and registers itself on it; this module assembles them
+and :func:`main` turns every user error into one line on stderr and exit code 2,
+never a traceback.
 """
 
 from __future__ import annotations
@@ -11,17 +12,16 @@ import sys
 
 import click
 
+from reduction_lab.cli.group import main_group
+from reduction_lab.cli.options import error_text
 from reduction_lab.errors import ReductionLabError
 
-
-@click.group(context_settings={"help_option_names": ["-h", "--help"]})
-@click.version_option(package_name="reduction-lab")
-def main_group() -> None:
-    """Grounding reductions in ASP: theory engine, reduction checker and CLMASP planner."""
+__all__ = ["main", "main_group"]
 
 
 def _register_commands() -> None:
-    # Imported for their side effect of adding commands to main_group.
+    # Imported for their side effect of adding commands to main_group; imported here,
+    # not at the top, so that importing reduction_lab.cli stays light.
     from reduction_lab.cli import (  # noqa: F401
         engine,
         evaluation,
@@ -52,7 +52,7 @@ def main(argv: list[str] | None = None) -> None:
         click.echo(f"reduction-lab: error: {error.format_message()}", err=True)
         sys.exit(2)
     except ReductionLabError as error:
-        click.echo(f"reduction-lab: error: {error}", err=True)
+        click.echo(f"reduction-lab: error: {error_text(error)}", err=True)
         sys.exit(2)
     except KeyboardInterrupt:
         click.echo("reduction-lab: interrupted", err=True)

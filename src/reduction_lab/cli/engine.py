@@ -5,8 +5,10 @@ from __future__ import annotations
 import click
 
 from reduction_lab import demo as demo_module
-from reduction_lab.cli import main_group
+from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import (
+    CLINGO_COUNT,
+    POSITIVE,
     domain_option,
     emit_json,
     format_option,
@@ -22,20 +24,37 @@ from reduction_lab.dependency_graph import (
     strongly_connected_components,
 )
 from reduction_lab.formulas import loop_formula_sympy
+from reduction_lab.ground_program import GroundingMode
 from reduction_lab.loops import count_loops, enumerate_loops, external_supports
 from reduction_lab.semantics import ORACLES, sorted_answer_sets
 
 LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 
 
-@main_group.command("ground")
+def _examples(*lines: str) -> str:
+    """A ``--help`` epilog of example command lines (``-`` reads the program from stdin)."""
+    return "\b\nExamples:\n" + "".join(f"  reduction-lab {line}\n" for line in lines)
+
+
+@main_group.command(
+    "ground",
+    epilog=_examples(
+        "ground pi_prime.lp --domain a",
+        "ground pi_prime.lp --mode clingo --format json",
+        "echo 'p(a). q(X) :- p(X).' | reduction-lab ground -",
+    ),
+)
 @program_arguments
 @domain_option
 @mode_option
 @max_rules_option
 @format_option("text", "json")
 def ground_command(
-    files: tuple[str, ...], domain_text: str | None, mode: str, max_rules: int, output_format: str
+    files: tuple[str, ...],
+    domain_text: str | None,
+    mode: GroundingMode,
+    max_rules: int,
+    output_format: str,
 ) -> None:
     """Print Π|_D, the ground program of PROG.lp over D."""
     _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
@@ -54,14 +73,21 @@ def ground_command(
     click.echo(ground_program.text(), nl=False)
 
 
-@main_group.command("graph")
+@main_group.command(
+    "graph",
+    epilog=_examples("graph loops.lp", "graph loops.lp --format dot | dot -Tpdf > g.pdf"),
+)
 @program_arguments
 @domain_option
 @mode_option
 @max_rules_option
 @format_option("text", "json", "dot")
 def graph_command(
-    files: tuple[str, ...], domain_text: str | None, mode: str, max_rules: int, output_format: str
+    files: tuple[str, ...],
+    domain_text: str | None,
+    mode: GroundingMode,
+    max_rules: int,
+    output_format: str,
 ) -> None:
     """Print the positive dependency graph G_Π of Π|_D: atoms, arcs and SCCs."""
     _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
@@ -108,18 +134,21 @@ def _dot(graph: object, components: list[frozenset]) -> str:
     return "\n".join(lines) + "\n"
 
 
-@main_group.command("loops")
+@main_group.command(
+    "loops",
+    epilog=_examples("loops loops.lp --formulas", "loops loops.lp --limit 10 --format json"),
+)
 @program_arguments
 @domain_option
 @mode_option
 @max_rules_option
-@click.option("--limit", type=click.IntRange(min=1), default=None, help="Stop after N loops.")
+@click.option("--limit", type=POSITIVE, default=None, metavar="N", help="Stop after N loops.")
 @click.option("--formulas", is_flag=True, help="Print each loop's external supports and LF(L, Π).")
 @format_option("text", "json")
 def loops_command(
     files: tuple[str, ...],
     domain_text: str | None,
-    mode: str,
+    mode: GroundingMode,
     max_rules: int,
     limit: int | None,
     formulas: bool,
@@ -156,7 +185,10 @@ def loops_command(
             click.echo(f"% SCC {{{', '.join(symbols(component))}}}: {shown} loops")
 
 
-@main_group.command("models")
+@main_group.command(
+    "models",
+    epilog=_examples("models pi_prime.lp", "models pi_prime.lp --oracle sat -n 1 --format json"),
+)
 @program_arguments
 @domain_option
 @mode_option
@@ -171,7 +203,7 @@ def loops_command(
 @click.option(
     "-n",
     "number",
-    type=click.IntRange(min=0),
+    type=CLINGO_COUNT,
     default=0,
     show_default=True,
     help="At most N answer sets (0: all).",
@@ -180,7 +212,7 @@ def loops_command(
 def models_command(
     files: tuple[str, ...],
     domain_text: str | None,
-    mode: str,
+    mode: GroundingMode,
     max_rules: int,
     oracle: str,
     number: int,
@@ -197,7 +229,7 @@ def models_command(
     click.echo(f"% {len(answers)} answer set{'s' if len(answers) != 1 else ''} ({oracle})")
 
 
-@main_group.command("demo")
+@main_group.command("demo", epilog=_examples("demo"))
 def demo_command() -> None:
     """Run the main job on the built-in examples (no data needed)."""
     demo_module.run(click.echo)

@@ -7,15 +7,17 @@ Exit codes: 0 every requested property holds (or ``reduce`` without
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable
 from typing import Any, TypeVar
 
 import click
 from clingo import Symbol
 
-from reduction_lab.cli import main_group
+from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import (
+    POSITIVE,
+    PROPERTIES,
+    RELATION,
     emit_json,
     format_option,
     max_rules_option,
@@ -23,11 +25,12 @@ from reduction_lab.cli.options import (
     program_arguments,
     read_program,
     symbols,
+    timeout_option,
 )
-from reduction_lab.errors import ReductionLabError
+from reduction_lab.ground_program import GroundingMode
 from reduction_lab.herbrand import herbrand_universe, parse_domain
 from reduction_lab.reductions.check import check_instance_interruptibly
-from reduction_lab.reductions.domain_closure import compute_closure, parse_relation
+from reduction_lab.reductions.domain_closure import Signature, compute_closure
 from reduction_lab.reductions.instance import prepare_instance
 from reduction_lab.reductions.verdicts import PAPER_PROPERTIES, CheckReport, Property
 from reduction_lab.syntax import Program
@@ -36,23 +39,18 @@ F = TypeVar("F", bound=Callable[..., Any])
 
 _PROPERTY_NAMES = ", ".join(str(p) for p in Property)
 
+CHECK_EXAMPLES = """\b
+Examples:
+  reduction-lab check pi_prime.lp --domain a
+  reduction-lab check pi_prime.lp --domain a,b --property safe --format json
+  cat pi_prime.lp | reduction-lab check - --domain a --timeout 10
+"""
 
-def parse_properties(text: str) -> list[Property]:
-    """``admissible,safe`` as properties, in the order given, without repeats."""
-    names = [name.strip() for name in text.split(",") if name.strip()]
-    if not names:
-        raise ReductionLabError(f"--property: no property given (choose from {_PROPERTY_NAMES})")
-    chosen: list[Property] = []
-    for name in names:
-        try:
-            prop = Property(name)
-        except ValueError:
-            raise ReductionLabError(
-                f"--property: unknown property '{name}' (choose from {_PROPERTY_NAMES})"
-            ) from None
-        if prop not in chosen:
-            chosen.append(prop)
-    return chosen
+REDUCE_EXAMPLES = """\b
+Examples:
+  reduction-lab reduce house.lp --seed cup
+  reduction-lab reduce house.lp --seed cup --relation on/2 --check --format json
+"""
 
 
 def _check_options(function: F) -> F:
@@ -60,23 +58,17 @@ def _check_options(function: F) -> F:
     options = [
         click.option(
             "--property",
-            "properties_text",
+            "properties",
+            type=PROPERTIES,
             default=",".join(str(p) for p in PAPER_PROPERTIES),
             show_default=True,
-            metavar="P1,P2,...",
             help=f"Properties to decide: {_PROPERTY_NAMES}.",
         ),
         mode_option,
-        click.option(
-            "--timeout",
-            type=click.FloatRange(min=0, min_open=True),
-            default=None,
-            metavar="SECONDS",
-            help="Time allowed for each property; undecided ones are 'unknown'.",
-        ),
+        timeout_option("Seconds allowed for each property; undecided ones are 'unknown'"),
         click.option(
             "--max-sat-calls",
-            type=click.IntRange(min=1),
+            type=POSITIVE,
             default=None,
             metavar="N",
             help="SAT calls allowed for each property; undecided ones are 'unknown'.",
@@ -89,24 +81,18 @@ def _check_options(function: F) -> F:
     return function
 
 
-def _check_timeout(timeout: float | None) -> None:
-    if timeout is not None and not math.isfinite(timeout):
-        raise ReductionLabError(f"--timeout: give a finite number of seconds, not {timeout}")
-
-
 def _run_checks(
     program: Program,
     domain: frozenset[Symbol],
-    properties_text: str,
-    mode: str,
+    universe: frozenset[Symbol],
+    properties: tuple[Property, ...],
+    mode: GroundingMode,
     timeout: float | None,
     max_sat_calls: int | None,
     max_rules: int,
 ) -> CheckReport:
-    properties = parse_properties(properties_text)
-    _check_timeout(timeout)
-    instance = prepare_instance(program, domain, mode, max_rules)  # type: ignore[arg-type]
-    return check_instance_interruptibly(instance, properties, timeout, max_sat_calls)
+    instance = prepare_instance(program, domain, mode, max_rules, universe=universe)
+    return check_instance_interruptibly(instance, list(properties), timeout, max_sat_calls)
 
 
 def _indent(text: str, prefix: str = "  ") -> str:
@@ -130,7 +116,7 @@ def print_report(report: CheckReport) -> None:
         click.echo("reduction-lab: interrupted; undecided properties are unknown", err=True)
 
 
-@main_group.command("check")
+@main_group.command("check", epilog=CHECK_EXAMPLES)
 @program_arguments
 @click.option(
     "--domain",
@@ -143,19 +129,23 @@ def print_report(report: CheckReport) -> None:
 def check_command(
     files: tuple[str, ...],
     domain_text: str,
-    properties_text: str,
-    mode: str,
+    properties: tuple[Property, ...],
+    mode: GroundingMode,
     timeout: float | None,
     max_sat_calls: int | None,
     max_rules: int,
     output_format: str,
 ) -> int:
-    """Decide whether D is an admissible, safe and loop-admissible reduction of PROG.lp."""
+    """Decide whether D is an admissible, safe and loop-admissible reduction of PROG.lp.
+
+    PROG.lp `-` reads the program from standard input.
+    """
     program = read_program(files)
-    parse_properties(properties_text)  # bad flags before any grounding
-    _check_timeout(timeout)
-    domain = parse_domain(domain_text, herbrand_universe(program))
-    report = _run_checks(program, domain, properties_text, mode, timeout, max_sat_calls, max_rules)
+    universe = herbrand_universe(program)
+    domain = parse_domain(domain_text, universe)
+    report = _run_checks(
+        program, domain, universe, properties, mode, timeout, max_sat_calls, max_rules
+    )
     if output_format == "json":
         emit_json(report.to_json())
     else:
@@ -163,7 +153,7 @@ def check_command(
     return report.exit_code
 
 
-@main_group.command("reduce")
+@main_group.command("reduce", epilog=REDUCE_EXAMPLES)
 @program_arguments
 @click.option(
     "--seed",
@@ -174,9 +164,9 @@ def check_command(
 )
 @click.option(
     "--relation",
-    "relation_texts",
+    "relations",
+    type=RELATION,
     multiple=True,
-    metavar="NAME/2",
     help="A binary relation of facts to close under (repeatable); default: every binary "
     "predicate defined only by facts.",
 )
@@ -185,27 +175,34 @@ def check_command(
 def reduce_command(
     files: tuple[str, ...],
     seed_text: str,
-    relation_texts: tuple[str, ...],
+    relations: tuple[Signature, ...],
     run_check: bool,
-    properties_text: str,
-    mode: str,
+    properties: tuple[Property, ...],
+    mode: GroundingMode,
     timeout: float | None,
     max_sat_calls: int | None,
     max_rules: int,
     output_format: str,
 ) -> int:
-    """Compute D*, the least superset of the seed closed under the fact relations."""
+    """Compute D*, the least superset of the seed closed under the fact relations.
+
+    PROG.lp `-` reads the program from standard input.
+    """
     program = read_program(files)
-    if run_check:
-        parse_properties(properties_text)
-        _check_timeout(timeout)
-    relations = [parse_relation(text) for text in relation_texts] or None
-    seed = parse_domain(seed_text, herbrand_universe(program), flag="--seed")
-    closure = compute_closure(program, seed, relations)
+    universe = herbrand_universe(program)
+    seed = parse_domain(seed_text, universe, flag="--seed")
+    closure = compute_closure(program, seed, list(relations) or None, universe=universe)
     report = None
     if run_check:
         report = _run_checks(
-            program, closure.domain, properties_text, mode, timeout, max_sat_calls, max_rules
+            program,
+            closure.domain,
+            universe,
+            properties,
+            mode,
+            timeout,
+            max_sat_calls,
+            max_rules,
         )
     relation_names = [f"{name}/{arity}" for name, arity in closure.relations]
     if output_format == "json":

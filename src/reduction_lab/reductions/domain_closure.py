@@ -45,9 +45,11 @@ def parse_relation(text: str) -> Signature:
     """``name/2`` as a signature (only binary relations make sense for D*)."""
     name, slash, arity = text.strip().rpartition("/")
     if not slash or not name or not arity.isdigit():
-        raise ReductionLabError(f"--relation: '{text}' is not of the form name/2")
+        raise ReductionLabError(f"'{text}' is not of the form name/2", parameter="relations")
     if int(arity) != 2:
-        raise ReductionLabError(f"--relation: '{text}' is not a binary relation (arity 2)")
+        raise ReductionLabError(
+            f"'{text}' is not a binary relation (arity 2)", parameter="relations"
+        )
     return (name, 2)
 
 
@@ -147,17 +149,23 @@ def compute_closure(
     program: Program,
     seed: Iterable[Symbol],
     relations: Sequence[Signature] | None = None,
+    *,
+    universe: frozenset[Symbol] | None = None,
 ) -> DomainClosure:
-    """D*: the least D* ⊇ seed closed under the relations (default :func:`fact_relations`)."""
-    universe = herbrand_universe(program)
-    seed_set = validate_domain(seed, universe, flag="--seed")
+    """D*: the least D* ⊇ seed closed under the relations (default :func:`fact_relations`).
+
+    ``universe`` is HU(Π) when the caller has computed it already.
+    """
+    if universe is None:
+        universe = herbrand_universe(program)
+    seed_set = validate_domain(seed, universe, parameter="seed")
     chosen = fact_relations(program) if relations is None else tuple(relations)
     if relations is not None:
         known = {s for rule in program.rules for s in _head_signatures(rule)}
         unknown = [f"{name}/{arity}" for name, arity in chosen if (name, arity) not in known]
         if unknown:
             raise ReductionLabError(
-                f"--relation: no rule of the program defines {', '.join(unknown)}"
+                f"no rule of the program defines {', '.join(unknown)}", parameter="relations"
             )
     pairs = relation_pairs(program, chosen)
     closed = closed_under(seed_set, pairs)

@@ -47,16 +47,18 @@ class ReductionInstance:
 
 
 def validate_domain(
-    domain: Iterable[Symbol], universe: frozenset[Symbol], flag: str = "--domain"
+    domain: Iterable[Symbol], universe: frozenset[Symbol], parameter: str = "domain"
 ) -> frozenset[Symbol]:
-    """D as a set, after checking it is non-empty and inside HU(Π)."""
+    """D as a set, after checking it is non-empty and inside HU(Π); errors name
+    ``parameter`` (the caller's name for D)."""
     constants = frozenset(domain)
     if not constants:
-        raise DomainError(f"{flag}: the domain is empty (give at least one constant)")
+        raise DomainError("the domain is empty (give at least one constant)", parameter=parameter)
     outside = sorted(constants - universe)
     if outside:
         raise DomainError(
-            f"{flag}: {', '.join(map(str, outside))} not in HU(Π) = {describe_universe(universe)}"
+            f"{', '.join(map(str, outside))} not in HU(Π) = {describe_universe(universe)}",
+            parameter=parameter,
         )
     return constants
 
@@ -66,10 +68,17 @@ def prepare_instance(
     domain: Iterable[Symbol],
     mode: GroundingMode = "exact",
     max_rules: int = DEFAULT_MAX_GROUND_RULES,
+    *,
+    universe: frozenset[Symbol] | None = None,
 ) -> ReductionInstance:
-    """Ground Π over HU(Π) and over D (raises the engine's errors on bad input)."""
-    universe = herbrand_universe(program)
+    """Ground Π over HU(Π) and over D (raises the engine's errors on bad input).
+
+    ``universe`` is HU(Π) when the caller has computed it already (it is computed
+    once, here, otherwise).
+    """
+    if universe is None:
+        universe = herbrand_universe(program)
     constants = validate_domain(domain, universe)
-    full = ground(program, None, mode, max_rules)
+    full = ground(program, universe, mode, max_rules)
     reduced = ground(program, constants, mode, max_rules)
     return ReductionInstance(program, constants, universe, mode, full, reduced)

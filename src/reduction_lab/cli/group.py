@@ -1,0 +1,11 @@
+"""The root ``reduction-lab`` click group, on which every command module registers."""
+
+from __future__ import annotations
+
+import click
+
+
+@click.group(context_settings={"help_option_names": ["-h", "--help"]})
+@click.version_option(package_name="reduction-lab")
+def main_group() -> None:
+    """Grounding reductions in ASP: theory engine, reduction checker and CLMASP planner."""
