@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import click
 
 from reduction_lab import demo as demo_module
@@ -160,10 +162,11 @@ def loops_command(
     loops = list(enumerate_loops(graph, limit=None if limit is None else limit + 1))
     complete = limit is None or len(loops) <= limit
     loops = loops[:limit] if limit is not None else loops
-    entries = []
+    described = formulas or output_format == "json"
+    entries: list[dict[str, Any]] = []
     for loop in loops:
-        entry: dict[str, object] = {"atoms": symbols(loop)}
-        if formulas or output_format == "json":
+        entry: dict[str, Any] = {"atoms": symbols(loop)}
+        if described:
             entry["external_supports"] = [str(r) for r in external_supports(loop, ground_program)]
             entry["formula"] = str(loop_formula_sympy(loop, ground_program))
         entries.append(entry)
@@ -171,9 +174,9 @@ def loops_command(
         emit_json({"loops": entries, "complete": complete})
         return
     for entry in entries:
-        click.echo("{" + ", ".join(entry["atoms"]) + "}")  # type: ignore[arg-type]
+        click.echo("{" + ", ".join(entry["atoms"]) + "}")
         if formulas:
-            for rule in entry["external_supports"]:  # type: ignore[union-attr]
+            for rule in entry["external_supports"]:
                 click.echo(f"    support: {rule}")
             click.echo(f"    LF: {entry['formula']}")
     suffix = "" if complete else f" (stopped at --limit {limit}; there are more)"
