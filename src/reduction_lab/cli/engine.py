@@ -13,6 +13,7 @@ from reduction_lab.cli.options import (
     POSITIVE,
     domain_option,
     emit_json,
+    examples,
     format_option,
     ground_from_options,
     max_rules_option,
@@ -33,17 +34,12 @@ from reduction_lab.semantics import ORACLES, sorted_answer_sets
 LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 
 
-def _examples(*lines: str) -> str:
-    """A ``--help`` epilog of example command lines (``-`` reads the program from stdin)."""
-    return "\b\nExamples:\n" + "".join(f"  reduction-lab {line}\n" for line in lines)
-
-
 @main_group.command(
     "ground",
-    epilog=_examples(
+    epilog=examples(
         "ground pi_prime.lp --domain a",
         "ground pi_prime.lp --mode clingo --format json",
-        "echo 'p(a). q(X) :- p(X).' | reduction-lab ground -",
+        "ground - --format json < pi_prime.lp",
     ),
 )
 @program_arguments
@@ -77,7 +73,7 @@ def ground_command(
 
 @main_group.command(
     "graph",
-    epilog=_examples("graph loops.lp", "graph loops.lp --format dot | dot -Tpdf > g.pdf"),
+    epilog=examples("graph loops.lp", "graph loops.lp --format dot | dot -Tpdf > g.pdf"),
 )
 @program_arguments
 @domain_option
@@ -138,7 +134,7 @@ def _dot(graph: object, components: list[frozenset]) -> str:
 
 @main_group.command(
     "loops",
-    epilog=_examples("loops loops.lp --formulas", "loops loops.lp --limit 10 --format json"),
+    epilog=examples("loops loops.lp --formulas", "loops loops.lp --limit 10 --format json"),
 )
 @program_arguments
 @domain_option
@@ -190,7 +186,7 @@ def loops_command(
 
 @main_group.command(
     "models",
-    epilog=_examples("models pi_prime.lp", "models pi_prime.lp --oracle sat -n 1 --format json"),
+    epilog=examples("models pi_prime.lp", "models pi_prime.lp --oracle sat -n 1 --format json"),
 )
 @program_arguments
 @domain_option
@@ -232,7 +228,7 @@ def models_command(
     click.echo(f"% {len(answers)} answer set{'s' if len(answers) != 1 else ''} ({oracle})")
 
 
-@main_group.command("demo", epilog=_examples("demo"))
+@main_group.command("demo", epilog=examples("demo"))
 def demo_command() -> None:
     """Run the main job on the built-in examples (no data needed)."""
     demo_module.run(click.echo)

@@ -272,6 +272,11 @@ DASK_ADDRESS = DaskAddress()
 # --- options -----------------------------------------------------------------------
 
 
+def examples(*lines: str) -> str:
+    """A ``--help`` epilog of example command lines, each after ``reduction-lab``."""
+    return "\b\nExamples:\n" + "".join(f"  reduction-lab {line}\n" for line in lines)
+
+
 def program_arguments(function: F) -> F:
     """``PROG.lp...``: one or more program files read as one program (``-``: stdin)."""
     return click.argument(

@@ -19,6 +19,7 @@ from reduction_lab.cli.options import (
     PROPERTIES,
     RELATION,
     emit_json,
+    examples,
     format_option,
     max_rules_option,
     mode_option,
@@ -39,18 +40,16 @@ F = TypeVar("F", bound=Callable[..., Any])
 
 _PROPERTY_NAMES = ", ".join(str(p) for p in Property)
 
-CHECK_EXAMPLES = """\b
-Examples:
-  reduction-lab check pi_prime.lp --domain a
-  reduction-lab check pi_prime.lp --domain a,b --property safe --format json
-  cat pi_prime.lp | reduction-lab check - --domain a --timeout 10
-"""
+CHECK_EXAMPLES = examples(
+    "check pi_prime.lp --domain a",
+    "check pi_prime.lp --domain a,b --property safe --format json",
+    "check - --domain a --timeout 10 < pi_prime.lp",
+)
 
-REDUCE_EXAMPLES = """\b
-Examples:
-  reduction-lab reduce house.lp --seed cup
-  reduction-lab reduce house.lp --seed cup --relation on/2 --check --format json
-"""
+REDUCE_EXAMPLES = examples(
+    "reduce house.lp --seed cup",
+    "reduce house.lp --seed cup --relation on/2 --check --format json",
+)
 
 
 def _check_options(function: F) -> F:
