@@ -222,7 +222,7 @@ def _imports(path: Path) -> set[str]:
     return found
 
 
-@pytest.mark.parametrize("module", ["engine", "reductions", "options", "group"])
+@pytest.mark.parametrize("module", ["engine", "reductions", "options", "params", "group"])
 def test_command_modules_do_not_import_the_cli_package(module: str) -> None:
     imports = _imports(CLI / f"{module}.py")
     assert "reduction_lab.cli" not in imports

@@ -4,6 +4,8 @@ A flag is parsed and validated here, at the CLI edge, by a click parameter type;
 a bad value is a one-line usage error naming the flag, before any file is read.
 The commands take the parsed values (floats, :class:`Property` tuples,
 :class:`Variant` tuples, :class:`SkeletonSource` records) and pass them down.
+The types themselves live in :mod:`reduction_lab.cli.params` and are re-exported
+here, so that a command module imports its whole vocabulary from one place.
 Library errors name the library's parameter (``ReductionLabError.parameter``);
 :func:`error_text` renders it as the flag (:data:`PARAMETER_FLAGS`).
 """
@@ -11,33 +13,42 @@ Library errors name the library's parameter (``ReductionLabError.parameter``);
 from __future__ import annotations
 
 import json
-import math
-import re
 import sys
 from collections.abc import Callable, Iterable
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
 import click
 from clingo import Symbol
 
+from reduction_lab.cli.params import (
+    CLINGO_COUNT,
+    CLINGO_INT_MAX,
+    DASK_ADDRESS,
+    MAX_SECONDS,
+    POSITIVE,
+    PROPERTIES,
+    RELATION,
+    SECONDS,
+    SKELETON,
+    VARIANTS,
+    DaskAddress,
+    PropertyList,
+    RelationSignature,
+    Seconds,
+    SkeletonSource,
+    SkeletonSpec,
+    VariantList,
+    count,
+    parse_properties,
+)
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, ground
 from reduction_lab.herbrand import herbrand_universe, parse_domain
-from reduction_lab.planning.variants import Variant, parse_variants
-from reduction_lab.reductions.domain_closure import parse_relation
-from reduction_lab.reductions.verdicts import Property
 from reduction_lab.syntax import Program, load_program, parse_program
 
 F = TypeVar("F", bound=Callable[..., Any])
-
-MAX_SECONDS = 86_400.0
-"""The largest ``--timeout`` (one day): any budget is finite, positive and at most this."""
-
-CLINGO_INT_MAX = 2**31 - 1
-"""clingo reads counts such as the number of models as a 32-bit signed integer."""
 
 STDIN = "-"
 """The program file name that means standard input, as for clingo."""
@@ -63,210 +74,6 @@ def error_text(error: ReductionLabError) -> str:
     flag = PARAMETER_FLAGS.get(error.parameter, error.parameter)
     where = "" if error.location is None else f"{error.location}: "
     return f"{where}{flag}: {error.message}"
-
-
-# --- parameter types ---------------------------------------------------------------
-
-
-class Seconds(click.ParamType):
-    """A duration: a finite number of seconds, more than 0 and at most :data:`MAX_SECONDS`.
-
-    ``inf``, ``nan``, ``1e300``, ``0`` and negative numbers are usage errors.
-    """
-
-    name = "seconds"
-
-    def get_metavar(self, param: click.Parameter, ctx: click.Context | None = None) -> str:
-        return "SECONDS"
-
-    def convert(
-        self, value: Any, param: click.Parameter | None, ctx: click.Context | None
-    ) -> float:
-        if isinstance(value, float | int) and not isinstance(value, bool):
-            number = float(value)
-        else:
-            try:
-                number = float(str(value).strip())
-            except ValueError:
-                self.fail(f"{value!r} is not a number of seconds", param, ctx)
-        if not math.isfinite(number):
-            self.fail(f"give a finite number of seconds, not {value}", param, ctx)
-        if number <= 0:
-            self.fail(f"give more than 0 seconds, not {value}", param, ctx)
-        if number > MAX_SECONDS:
-            self.fail(f"{value} s is more than one day ({MAX_SECONDS:g} s)", param, ctx)
-        return number
-
-
-SECONDS = Seconds()
-
-
-def count(minimum: int = 1, maximum: int | None = None) -> click.IntRange:
-    """An integer in ``[minimum, maximum]`` (no upper bound when ``maximum`` is ``None``)."""
-    return click.IntRange(min=minimum, max=maximum)
-
-
-POSITIVE = count(1)
-"""A positive integer (a limit, a number of processes, a number of samples)."""
-
-CLINGO_COUNT = count(0, CLINGO_INT_MAX)
-"""A count clingo takes as a 32-bit integer, 0 meaning all (``models -n``)."""
-
-_PROPERTY_NAMES = ", ".join(str(p) for p in Property)
-
-
-def parse_properties(text: str) -> tuple[Property, ...]:
-    """``admissible,safe`` as properties, in the order given, without repeats."""
-    names = [name.strip() for name in text.split(",") if name.strip()]
-    if not names:
-        raise ReductionLabError(f"no property given (choose from {_PROPERTY_NAMES})")
-    chosen: list[Property] = []
-    for name in names:
-        try:
-            prop = Property(name)
-        except ValueError:
-            raise ReductionLabError(
-                f"unknown property '{name}' (choose from {_PROPERTY_NAMES})"
-            ) from None
-        if prop not in chosen:
-            chosen.append(prop)
-    return tuple(chosen)
-
-
-class _Parsed(click.ParamType):
-    """A parameter type from a parser that raises :class:`ReductionLabError`."""
-
-    def parse(self, text: str) -> Any:
-        raise NotImplementedError
-
-    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
-        if not isinstance(value, str):
-            return value  # already parsed (a default given as a parsed value)
-        try:
-            return self.parse(value)
-        except ReductionLabError as error:
-            self.fail(error.message, param, ctx)
-
-
-class PropertyList(_Parsed):
-    """``P1,P2,...``: properties of a reduction (admissible, safe, loop-admissible, ...)."""
-
-    name = "properties"
-
-    def get_metavar(self, param: click.Parameter, ctx: click.Context | None = None) -> str:
-        return "P1,P2,..."
-
-    def parse(self, text: str) -> tuple[Property, ...]:
-        return parse_properties(text)
-
-
-PROPERTIES = PropertyList()
-
-
-class VariantList(_Parsed):
-    """``V1,V2,...``: variants of the paper (full, -S, -R, ...), by
-    :func:`reduction_lab.planning.variants.parse_variants`."""
-
-    name = "variants"
-
-    def get_metavar(self, param: click.Parameter, ctx: click.Context | None = None) -> str:
-        return "V1,V2,..."
-
-    def parse(self, text: str) -> tuple[Variant, ...]:
-        return parse_variants(text)
-
-
-VARIANTS = VariantList()
-
-
-class RelationSignature(_Parsed):
-    """``NAME/2``: a binary relation of facts (the ℛ of D*)."""
-
-    name = "relation"
-
-    def get_metavar(self, param: click.Parameter, ctx: click.Context | None = None) -> str:
-        return "NAME/2"
-
-    def parse(self, text: str) -> tuple[str, int]:
-        return parse_relation(text)
-
-
-RELATION = RelationSignature()
-
-
-@dataclass(frozen=True)
-class SkeletonSource:
-    """A skeleton plan's text and the name its errors use (the file, or the flag)."""
-
-    text: str
-    filename: str
-
-
-_PATH_LIKE = re.compile(r"[\w.~/\\-]+")
-
-
-def _looks_like_path(value: str) -> bool:
-    """A single word of path characters with a directory separator or a file suffix
-    (``plans/wash.txt``, ``wash.json``); skeleton items have brackets or parentheses."""
-    return bool(_PATH_LIKE.fullmatch(value)) and (
-        "/" in value or "\\" in value or bool(re.search(r"\.[A-Za-z]\w*$", value))
-    )
-
-
-class SkeletonSpec(click.ParamType):
-    """A skeleton plan given as text or as FILE: an existing file is read; a value that
-    looks like a path but names no file is "no such file", not a malformed item."""
-
-    name = "skeleton"
-
-    def get_metavar(self, param: click.Parameter, ctx: click.Context | None = None) -> str:
-        return "TEXT|FILE"
-
-    def convert(
-        self, value: Any, param: click.Parameter | None, ctx: click.Context | None
-    ) -> SkeletonSource:
-        if isinstance(value, SkeletonSource):
-            return value
-        text = str(value)
-        path = Path(text)
-        if path.is_file():
-            try:
-                content = path.read_text(encoding="utf-8")
-            except (OSError, UnicodeDecodeError) as error:
-                self.fail(f"{text}: cannot read: {error}", param, ctx)
-            source = SkeletonSource(content, text)
-        elif path.exists():
-            self.fail(f"{text}: not a file", param, ctx)
-        elif _looks_like_path(text):
-            self.fail(f"{text}: no such file", param, ctx)
-        else:
-            flag = param.opts[0] if param is not None and param.opts else "--skeleton"
-            source = SkeletonSource(text.replace("\\n", "\n"), flag)
-        if not source.text.strip():
-            self.fail(f"{source.filename}: the skeleton is empty", param, ctx)
-        return source
-
-
-SKELETON = SkeletonSpec()
-
-
-class DaskAddress(click.ParamType):
-    """``dask://HOST:PORT``: the scheduler of an existing Dask distributed cluster."""
-
-    name = "dask-address"
-
-    def get_metavar(self, param: click.Parameter, ctx: click.Context | None = None) -> str:
-        return "dask://HOST:PORT"
-
-    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> str:
-        text = str(value)
-        host, _, port = text.removeprefix("dask://").rpartition(":")
-        if not text.startswith("dask://") or not host or not port.isdigit():
-            self.fail("expected dask://HOST:PORT", param, ctx)
-        return text
-
-
-DASK_ADDRESS = DaskAddress()
 
 
 # --- options -----------------------------------------------------------------------
@@ -464,3 +271,42 @@ def symbols(atoms: Iterable[Symbol]) -> list[str]:
 def emit_json(data: object) -> None:
     json.dump(data, sys.stdout, indent=2, ensure_ascii=False)
     sys.stdout.write("\n")
+
+
+__all__ = [
+    "CLINGO_COUNT",
+    "CLINGO_INT_MAX",
+    "DASK_ADDRESS",
+    "MAX_SECONDS",
+    "POSITIVE",
+    "PROPERTIES",
+    "RELATION",
+    "SECONDS",
+    "SKELETON",
+    "VARIANTS",
+    "DaskAddress",
+    "PropertyList",
+    "RelationSignature",
+    "Seconds",
+    "SkeletonSource",
+    "SkeletonSpec",
+    "VariantList",
+    "count",
+    "data_dir_option",
+    "domain_option",
+    "emit_json",
+    "error_text",
+    "examples",
+    "format_option",
+    "ground_from_options",
+    "max_rules_option",
+    "mode_option",
+    "parse_properties",
+    "processes_option",
+    "program_arguments",
+    "read_program",
+    "resolve_domain",
+    "symbols",
+    "timeout_option",
+    "workers_option",
+]
