@@ -2,13 +2,18 @@
 
 from __future__ import annotations
 
+from typing import Any
+
 import click
 
 from reduction_lab import demo as demo_module
-from reduction_lab.cli import main_group
+from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import (
+    CLINGO_COUNT,
+    POSITIVE,
     domain_option,
     emit_json,
+    examples,
     format_option,
     ground_from_options,
     max_rules_option,
@@ -22,20 +27,32 @@ from reduction_lab.dependency_graph import (
     strongly_connected_components,
 )
 from reduction_lab.formulas import loop_formula_sympy
+from reduction_lab.ground_program import GroundingMode
 from reduction_lab.loops import count_loops, enumerate_loops, external_supports
 from reduction_lab.semantics import ORACLES, sorted_answer_sets
 
 LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 
 
-@main_group.command("ground")
+@main_group.command(
+    "ground",
+    epilog=examples(
+        "ground pi_prime.lp --domain a",
+        "ground pi_prime.lp --mode clingo --format json",
+        "ground - --format json < pi_prime.lp",
+    ),
+)
 @program_arguments
 @domain_option
 @mode_option
 @max_rules_option
 @format_option("text", "json")
 def ground_command(
-    files: tuple[str, ...], domain_text: str | None, mode: str, max_rules: int, output_format: str
+    files: tuple[str, ...],
+    domain_text: str | None,
+    mode: GroundingMode,
+    max_rules: int,
+    output_format: str,
 ) -> None:
     """Print Π|_D, the ground program of PROG.lp over D."""
     _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
@@ -54,14 +71,21 @@ def ground_command(
     click.echo(ground_program.text(), nl=False)
 
 
-@main_group.command("graph")
+@main_group.command(
+    "graph",
+    epilog=examples("graph loops.lp", "graph loops.lp --format dot | dot -Tpdf > g.pdf"),
+)
 @program_arguments
 @domain_option
 @mode_option
 @max_rules_option
 @format_option("text", "json", "dot")
 def graph_command(
-    files: tuple[str, ...], domain_text: str | None, mode: str, max_rules: int, output_format: str
+    files: tuple[str, ...],
+    domain_text: str | None,
+    mode: GroundingMode,
+    max_rules: int,
+    output_format: str,
 ) -> None:
     """Print the positive dependency graph G_Π of Π|_D: atoms, arcs and SCCs."""
     _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
@@ -108,18 +132,21 @@ def _dot(graph: object, components: list[frozenset]) -> str:
     return "\n".join(lines) + "\n"
 
 
-@main_group.command("loops")
+@main_group.command(
+    "loops",
+    epilog=examples("loops loops.lp --formulas", "loops loops.lp --limit 10 --format json"),
+)
 @program_arguments
 @domain_option
 @mode_option
 @max_rules_option
-@click.option("--limit", type=click.IntRange(min=1), default=None, help="Stop after N loops.")
+@click.option("--limit", type=POSITIVE, default=None, metavar="N", help="Stop after N loops.")
 @click.option("--formulas", is_flag=True, help="Print each loop's external supports and LF(L, Π).")
 @format_option("text", "json")
 def loops_command(
     files: tuple[str, ...],
     domain_text: str | None,
-    mode: str,
+    mode: GroundingMode,
     max_rules: int,
     limit: int | None,
     formulas: bool,
@@ -131,10 +158,11 @@ def loops_command(
     loops = list(enumerate_loops(graph, limit=None if limit is None else limit + 1))
     complete = limit is None or len(loops) <= limit
     loops = loops[:limit] if limit is not None else loops
-    entries = []
+    described = formulas or output_format == "json"
+    entries: list[dict[str, Any]] = []
     for loop in loops:
-        entry: dict[str, object] = {"atoms": symbols(loop)}
-        if formulas or output_format == "json":
+        entry: dict[str, Any] = {"atoms": symbols(loop)}
+        if described:
             entry["external_supports"] = [str(r) for r in external_supports(loop, ground_program)]
             entry["formula"] = str(loop_formula_sympy(loop, ground_program))
         entries.append(entry)
@@ -142,9 +170,9 @@ def loops_command(
         emit_json({"loops": entries, "complete": complete})
         return
     for entry in entries:
-        click.echo("{" + ", ".join(entry["atoms"]) + "}")  # type: ignore[arg-type]
+        click.echo("{" + ", ".join(entry["atoms"]) + "}")
         if formulas:
-            for rule in entry["external_supports"]:  # type: ignore[union-attr]
+            for rule in entry["external_supports"]:
                 click.echo(f"    support: {rule}")
             click.echo(f"    LF: {entry['formula']}")
     suffix = "" if complete else f" (stopped at --limit {limit}; there are more)"
@@ -156,7 +184,10 @@ def loops_command(
             click.echo(f"% SCC {{{', '.join(symbols(component))}}}: {shown} loops")
 
 
-@main_group.command("models")
+@main_group.command(
+    "models",
+    epilog=examples("models pi_prime.lp", "models pi_prime.lp --oracle sat -n 1 --format json"),
+)
 @program_arguments
 @domain_option
 @mode_option
@@ -171,7 +202,7 @@ def loops_command(
 @click.option(
     "-n",
     "number",
-    type=click.IntRange(min=0),
+    type=CLINGO_COUNT,
     default=0,
     show_default=True,
     help="At most N answer sets (0: all).",
@@ -180,7 +211,7 @@ def loops_command(
 def models_command(
     files: tuple[str, ...],
     domain_text: str | None,
-    mode: str,
+    mode: GroundingMode,
     max_rules: int,
     oracle: str,
     number: int,
@@ -197,7 +228,7 @@ def models_command(
     click.echo(f"% {len(answers)} answer set{'s' if len(answers) != 1 else ''} ({oracle})")
 
 
-@main_group.command("demo")
+@main_group.command("demo", epilog=examples("demo"))
 def demo_command() -> None:
     """Run the main job on the built-in examples (no data needed)."""
     demo_module.run(click.echo)

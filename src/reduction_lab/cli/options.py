@@ -1,28 +1,97 @@
-"""Options and helpers shared by the command modules (program files, --domain, --mode, ...)."""
+"""The vocabulary of the command line: every flag's type and option, defined once.
+
+A flag is parsed and validated here, at the CLI edge, by a click parameter type;
+a bad value is a one-line usage error naming the flag, before any file is read.
+The commands take the parsed values (floats, :class:`Property` tuples,
+:class:`Variant` tuples, :class:`SkeletonSource` records) and pass them down.
+The types themselves live in :mod:`reduction_lab.cli.params` and are re-exported
+here, so that a command module imports its whole vocabulary from one place.
+Library errors name the library's parameter (``ReductionLabError.parameter``);
+:func:`error_text` renders it as the flag (:data:`PARAMETER_FLAGS`).
+"""
 
 from __future__ import annotations
 
 import json
 import sys
 from collections.abc import Callable, Iterable
+from pathlib import Path
 from typing import Any, TypeVar
 
 import click
 from clingo import Symbol
 
+from reduction_lab.cli.params import (
+    CLINGO_COUNT,
+    CLINGO_INT_MAX,
+    DASK_ADDRESS,
+    MAX_SECONDS,
+    POSITIVE,
+    PROPERTIES,
+    RELATION,
+    SECONDS,
+    SKELETON,
+    VARIANTS,
+    DaskAddress,
+    PropertyList,
+    RelationSignature,
+    Seconds,
+    SkeletonSource,
+    SkeletonSpec,
+    VariantList,
+    count,
+    parse_properties,
+)
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, ground
 from reduction_lab.herbrand import herbrand_universe, parse_domain
-from reduction_lab.syntax import Program, load_program
+from reduction_lab.syntax import Program, load_program, parse_program
 
 F = TypeVar("F", bound=Callable[..., Any])
 
+STDIN = "-"
+"""The program file name that means standard input, as for clingo."""
+
+STDIN_NAME = "<stdin>"
+"""How errors name a program read from standard input (``<stdin>:line:col``)."""
+
+PARAMETER_FLAGS: dict[str, str] = {
+    "domain": "--domain",
+    "seed": "--seed",
+    "relations": "--relation",
+    "mode": "--mode",
+    "max_rules": "--max-ground-rules",
+    "oracle": "--oracle",
+}
+"""The flag of each library parameter that a :class:`ReductionLabError` may name."""
+
+
+def error_text(error: ReductionLabError) -> str:
+    """The one-line message of a library error, its parameter rendered as the flag."""
+    if error.parameter is None:
+        return str(error)
+    flag = PARAMETER_FLAGS.get(error.parameter, error.parameter)
+    where = "" if error.location is None else f"{error.location}: "
+    return f"{where}{flag}: {error.message}"
+
+
+# --- options -----------------------------------------------------------------------
+
+
+def examples(*lines: str) -> str:
+    """A ``--help`` epilog of example command lines, each after ``reduction-lab``."""
+    return "\b\nExamples:\n" + "".join(f"  reduction-lab {line}\n" for line in lines)
+
 
 def program_arguments(function: F) -> F:
-    """``PROG.lp...``: one or more program files read as one program."""
+    """``PROG.lp...``: one or more program files read as one program (``-``: stdin)."""
     return click.argument(
-        "files", nargs=-1, required=True, type=click.Path(dir_okay=False), metavar="PROG.lp..."
+        "files",
+        nargs=-1,
+        required=True,
+        type=click.Path(dir_okay=False, allow_dash=True),
+        metavar="PROG.lp...",
     )(function)
 
 
@@ -50,11 +119,26 @@ def max_rules_option(function: F) -> F:
     return click.option(
         "--max-ground-rules",
         "max_rules",
-        type=click.IntRange(min=1),
+        type=POSITIVE,
         default=DEFAULT_MAX_GROUND_RULES,
         show_default=True,
         help="Refuse ground programs larger than this.",
     )(function)
+
+
+def timeout_option(scope: str, default: float | None = None) -> Callable[[F], F]:
+    """``--timeout SECONDS`` (:class:`Seconds`); ``scope`` says what the time is for."""
+
+    def decorate(function: F) -> F:
+        return click.option(
+            "--timeout",
+            type=SECONDS,
+            default=default,
+            show_default=default is not None,
+            help=f"{scope} (more than 0, at most {MAX_SECONDS:g} s).",
+        )(function)
+
+    return decorate
 
 
 def format_option(*choices: str) -> Callable[[F], F]:
@@ -79,19 +163,39 @@ def data_dir_option(purpose: str = "") -> Callable[[F], F]:
         return click.option(
             "--data-dir",
             default=None,
+            metavar="DIR",
             help=f"{what} (default: $REDUCTION_LAB_DATA_DIR, else ../shared/virtualhome).",
         )(function)
 
     return decorate
 
 
-def processes_option(flag: str) -> Callable[[F], F]:
-    """The number of worker processes, under the command's own flag name."""
+class _AliasedOption(click.Option):
+    """An option whose extra names are accepted but not shown in ``--help``."""
+
+    def __init__(self, *args: Any, hidden_aliases: tuple[str, ...] = (), **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.hidden_aliases = hidden_aliases
+
+    def get_help_record(self, ctx: click.Context) -> tuple[str, str] | None:
+        shown, self.opts = self.opts, [o for o in self.opts if o not in self.hidden_aliases]
+        try:
+            return super().get_help_record(ctx)
+        finally:
+            self.opts = shown
+
+
+def workers_option(*, jobs_alias: bool = False) -> Callable[[F], F]:
+    """``--workers N``: local worker processes (``--jobs`` a hidden alias when asked)."""
+    names = ("--workers", "--jobs") if jobs_alias else ("--workers",)
 
     def decorate(function: F) -> F:
         return click.option(
-            flag,
-            type=click.IntRange(min=1),
+            *names,
+            "workers",
+            cls=_AliasedOption,
+            hidden_aliases=("--jobs",),
+            type=POSITIVE,
             default=1,
             show_default=True,
             help="Worker processes.",
@@ -100,25 +204,63 @@ def processes_option(flag: str) -> Callable[[F], F]:
     return decorate
 
 
+def processes_option(flag: str) -> Callable[[F], F]:
+    """The number of worker processes under ``flag`` (superseded by :func:`workers_option`)."""
+
+    def decorate(function: F) -> F:
+        return click.option(
+            flag, type=POSITIVE, default=1, show_default=True, help="Worker processes."
+        )(function)
+
+    return decorate
+
+
+# --- reading programs --------------------------------------------------------------
+
+
 def read_program(files: Iterable[str]) -> Program:
-    return load_program(list(files))
+    """The program of the files, ``-`` meaning standard input (named ``<stdin>``)."""
+    paths = list(files)
+    if STDIN not in paths:
+        return load_program(paths)
+    if paths.count(STDIN) > 1:
+        raise ReductionLabError(f"{STDIN}: standard input given more than once")
+    for path in paths:
+        if path != STDIN and not Path(path).is_file():
+            raise ReductionLabError(f"{path}: no such file")
+    parts = [
+        parse_program(sys.stdin.read(), STDIN_NAME) if path == STDIN else load_program([path])
+        for path in paths
+    ]
+    return Program(
+        tuple(rule for part in parts for rule in part.rules),
+        tuple(definition for part in parts for definition in part.definitions),
+        tuple(STDIN_NAME if path == STDIN else path for path in paths),
+    )
 
 
 def resolve_domain(
-    program: Program, domain_text: str | None, flag: str = "--domain"
+    program: Program,
+    domain_text: str | None,
+    flag: str = "--domain",
+    universe: frozenset[Symbol] | None = None,
 ) -> frozenset[Symbol] | None:
     """Parse --domain against HU(Π); ``None`` (meaning HU(Π)) when the flag is absent."""
     if domain_text is None:
         return None
-    return parse_domain(domain_text, herbrand_universe(program), flag)
+    return parse_domain(
+        domain_text, herbrand_universe(program) if universe is None else universe, flag
+    )
 
 
 def ground_from_options(
     files: Iterable[str], domain_text: str | None, mode: GroundingMode, max_rules: int
 ) -> tuple[Program, GroundProgram]:
+    """Π and Π|_D, HU(Π) computed once."""
     program = read_program(files)
-    domain = resolve_domain(program, domain_text)
-    return program, ground(program, domain, mode, max_rules)
+    universe = herbrand_universe(program)
+    domain = resolve_domain(program, domain_text, universe=universe)
+    return program, ground(program, universe if domain is None else domain, mode, max_rules)
 
 
 def symbols(atoms: Iterable[Symbol]) -> list[str]:
@@ -131,7 +273,40 @@ def emit_json(data: object) -> None:
     sys.stdout.write("\n")
 
 
-def positive_int(value: int | None, flag: str) -> int | None:
-    if value is not None and value < 1:
-        raise ReductionLabError(f"{flag}: must be a positive integer, got {value}")
-    return value
+__all__ = [
+    "CLINGO_COUNT",
+    "CLINGO_INT_MAX",
+    "DASK_ADDRESS",
+    "MAX_SECONDS",
+    "POSITIVE",
+    "PROPERTIES",
+    "RELATION",
+    "SECONDS",
+    "SKELETON",
+    "VARIANTS",
+    "DaskAddress",
+    "PropertyList",
+    "RelationSignature",
+    "Seconds",
+    "SkeletonSource",
+    "SkeletonSpec",
+    "VariantList",
+    "count",
+    "data_dir_option",
+    "domain_option",
+    "emit_json",
+    "error_text",
+    "examples",
+    "format_option",
+    "ground_from_options",
+    "max_rules_option",
+    "mode_option",
+    "parse_properties",
+    "processes_option",
+    "program_arguments",
+    "read_program",
+    "resolve_domain",
+    "symbols",
+    "timeout_option",
+    "workers_option",
+]
