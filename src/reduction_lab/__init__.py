@@ -7,4 +7,9 @@ dependency graph, loops and loop formulas, three answer-set oracles, the
 admissible / safe / loop-admissible reduction checks, and a VirtualHome planner.
 """
 
-__version__ = "0.1.0"
+from importlib.metadata import PackageNotFoundError, version
+
+try:
+    __version__ = version("reduction-lab")
+except PackageNotFoundError:  # run from a source tree that was never installed
+    __version__ = "0+unknown"
