@@ -17,7 +17,7 @@ from __future__ import annotations
 import random
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any, Protocol, TypeVar
+from typing import Protocol, TypeVar
 
 from hypothesis import strategies as st
 
@@ -72,10 +72,10 @@ class RandomChooser:
 class DrawChooser:
     """Choices drawn by hypothesis, so that every one of them can be shrunk."""
 
-    draw: Callable[[st.SearchStrategy[Any]], Any]
+    draw: st.DrawFn
 
     def integer(self, low: int, high: int) -> int:
-        return int(self.draw(st.integers(low, high)))
+        return self.draw(st.integers(low, high))
 
     def choice(self, options: Sequence[T]) -> T:
         return options[self.draw(st.integers(0, len(options) - 1))]

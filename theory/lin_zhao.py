@@ -96,7 +96,7 @@ def check(spec: ProgramSpec) -> Counterexample | None:
     for oracle in ("clingo", "sat", "reduct"):
         if oracle == "reduct" and len(program.head_atoms) > 20:
             continue
-        found = set(answer_sets(program, oracle))  # type: ignore[arg-type]
+        found = set(answer_sets(program, oracle))
         if exhaustive and found != lf_models:
             extra = sorted(found ^ lf_models, key=sorted)[0]
             return fail(f"models satisfying every LF vs the {oracle} oracle", extra)

@@ -42,4 +42,4 @@ def is_nontrivial(graph: nx.DiGraph, component: frozenset[Symbol]) -> bool:
     if len(component) > 1:
         return True
     (atom,) = component
-    return graph.has_edge(atom, atom)
+    return bool(graph.has_edge(atom, atom))

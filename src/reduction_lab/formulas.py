@@ -83,7 +83,7 @@ class Encoding:
 
     def new_variable(self) -> int:
         """A fresh auxiliary variable."""
-        return self.pool.id()
+        return int(self.pool.id())
 
     def body_definition(self, rule: GroundRule) -> list[Clause]:
         """Clauses for β_r ↔ body(r)."""

@@ -248,7 +248,9 @@ def _variables(nodes: Iterable[ast.AST]) -> list[str]:
 def _split_body(
     literals: Iterable[ast.AST],
 ) -> tuple[list[ast.AST], list[ast.AST], list[str]]:
-    positive, negative, builtins = [], [], []
+    positive: list[ast.AST] = []
+    negative: list[ast.AST] = []
+    builtins: list[str] = []
     for literal in literals:
         atom = literal.atom
         if atom.ast_type == _T.SymbolicAtom:

@@ -40,7 +40,11 @@ def is_loop(graph: nx.DiGraph, atoms: Collection[Symbol]) -> bool:
     return _reach(graph.succ, atoms, start) == atoms and _reach(graph.pred, atoms, start) == atoms
 
 
-def _reach(adjacency: nx.classes.coreviews.AdjacencyView, allowed: frozenset, start: Symbol) -> set:
+def _reach(
+    adjacency: nx.classes.coreviews.AdjacencyView,
+    allowed: frozenset[Symbol],
+    start: Symbol,
+) -> set[Symbol]:
     seen = {start}
     stack = [start]
     while stack:
@@ -52,7 +56,7 @@ def _reach(adjacency: nx.classes.coreviews.AdjacencyView, allowed: frozenset, st
     return seen
 
 
-def _scc_of(graph: nx.DiGraph, allowed: frozenset, start: Symbol) -> frozenset:
+def _scc_of(graph: nx.DiGraph, allowed: frozenset[Symbol], start: Symbol) -> frozenset[Symbol]:
     return frozenset(_reach(graph.succ, allowed, start) & _reach(graph.pred, allowed, start))
 
 
@@ -67,7 +71,9 @@ def loops_in_component(
         yield from _extend(graph, frozenset([first]), allowed)
 
 
-def _extend(graph: nx.DiGraph, included: frozenset, allowed: frozenset) -> Iterator[frozenset]:
+def _extend(
+    graph: nx.DiGraph, included: frozenset[Symbol], allowed: frozenset[Symbol]
+) -> Iterator[frozenset[Symbol]]:
     scc = _scc_of(graph, allowed, next(iter(included)))
     if not included <= scc:
         return

@@ -26,11 +26,12 @@ and its ``file:line:column``.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from clingo import ast
+from clingo.core import MessageCode
 
 from reduction_lab.errors import (
     ProgramSyntaxError,
@@ -95,12 +96,21 @@ def load_program(paths: Sequence[str | Path]) -> Program:
             ast.parse_files(
                 [str(path)],
                 statements.append,
-                logger=lambda _code, message, messages=messages: messages.append(message),
+                logger=_collect_into(messages),
                 message_limit=1,
             )
         except RuntimeError:
             raise _syntax_error(messages, str(path)) from None
     return _build(statements, tuple(str(path) for path in paths))
+
+
+def _collect_into(messages: list[str]) -> Callable[[MessageCode, str], None]:
+    """A clingo logger that appends each message to ``messages``."""
+
+    def log(_code: MessageCode, message: str) -> None:
+        messages.append(message)
+
+    return log
 
 
 def _parse(sources: Iterable[tuple[str, str]]) -> Program:
@@ -114,7 +124,7 @@ def _parse(sources: Iterable[tuple[str, str]]) -> Program:
             ast.parse_string(
                 text,
                 collected.append,
-                logger=lambda _code, message, messages=messages: messages.append(message),
+                logger=_collect_into(messages),
                 message_limit=1,
             )
         except RuntimeError:
@@ -127,7 +137,7 @@ def _rename_locations(node: ast.AST, name: str) -> ast.AST:
     """clingo reports text input as "<string>"; put the caller's name in every location."""
     if name == "<string>":
         return node
-    changes = {}
+    changes: dict[str, ast.ASTUpdate] = {}
     for key in node.keys():  # noqa: SIM118 (a clingo AST node, not a dict)
         value = getattr(node, key)
         if key == "location":

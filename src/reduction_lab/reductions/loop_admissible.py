@@ -308,11 +308,11 @@ def find_loop_conflict(instance: ReductionInstance, budget: Budget) -> LoopConfl
         inner_arcs = full_graph.subgraph(component).edges
         if all(reduced_graph.has_edge(u, w) for u, w in inner_arcs):
             continue
-        loop = _missing_reduced_loop(full_graph, reduced_graph, component, anchors, budget)
-        if loop is not None:
-            anchor = min(loop & supported)
+        missing = _missing_reduced_loop(full_graph, reduced_graph, component, anchors, budget)
+        if missing is not None:
+            anchor = min(missing & supported)
             reason = "its subgraph in the dependency graph of Π|_D is not strongly connected"
-            return _conflict(instance, loop, anchor, reason)
+            return _conflict(instance, missing, anchor, reason)
     return None
 
 

@@ -53,7 +53,7 @@ def reduct(
 ) -> list[tuple[Symbol, tuple[Symbol, ...]]]:
     """Π^I as definite rules ``(head, positive body)`` (constraints are left out)."""
     interpretation = frozenset(interpretation)
-    definite = []
+    definite: list[tuple[Symbol, tuple[Symbol, ...]]] = []
     for rule in program.rules:
         if any(a in interpretation for a in rule.negative):
             continue
@@ -131,10 +131,10 @@ class IndexedProgram:
         derived: set[int] = set()
         outside: set[Symbol] = set()
         queue: list[int] = []
-        for atom in base:
-            k = index.get(atom)
+        for symbol in base:
+            k = index.get(symbol)
             if k is None:
-                outside.add(atom)
+                outside.add(symbol)
             elif k not in derived:
                 derived.add(k)
                 queue.append(k)
