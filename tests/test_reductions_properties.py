@@ -149,17 +149,40 @@ def test_stricter_variants_imply_admissible_and_loop_admissible(
         assert verdict[Property.ADMISSIBLE] == Verdict.HOLDS
 
 
-@settings(max_examples=40)
-@given(sample=programs_with_domains(), calls=st.integers(1, 3))
-def test_a_sat_call_budget_never_changes_a_decided_verdict(
-    sample: tuple[str, list[str]], calls: int
-) -> None:
-    instance = instance_of(sample)
-    full = {r.property: r.verdict for r in check_instance(instance, list(Property)).results}
-    limited = check_instance(instance, list(Property), max_sat_calls=calls)
-    for result in limited.results:
-        assert result.verdict in (full[result.property], Verdict.UNKNOWN)
-        assert result.sat_calls <= calls
+def test_a_sat_call_budget_never_changes_a_decided_verdict() -> None:
+    """Under a budget of 1 to 3 SAT calls a property is decided as the brute force decides
+    it, or is ``unknown`` because the budget ran out; a budget of as many calls as the
+    unlimited run made decides every property. Budgets this small still decide a good
+    share of the properties, some of them with a SAT call, so that the agreement is
+    tested on something (a checker that always gave up would fail here)."""
+    decided: list[int] = []  # the SAT calls of each verdict decided under a budget
+    undecided = 0
+
+    @settings(max_examples=40)
+    @given(sample=programs_with_domains(), calls=st.integers(1, 3))
+    @example(sample=THEOREM_COUNTEREXAMPLE, calls=1)
+    @example(sample=CONDITION_2_CASE, calls=2)
+    def budgets(sample: tuple[str, list[str]], calls: int) -> None:
+        nonlocal undecided
+        instance = instance_of(sample)
+        expected = brute_force_verdicts(instance)
+        limited = check_instance(instance, list(Property), max_sat_calls=calls)
+        for result in limited.results:
+            assert result.sat_calls <= calls
+            if result.verdict == Verdict.UNKNOWN:
+                assert result.explanation.startswith("Undecided")
+                undecided += 1
+            else:
+                assert result.verdict == expected[result.property]
+                decided.append(result.sat_calls)
+        needed = max(r.sat_calls for r in check_instance(instance, list(Property)).results)
+        enough = check_instance(instance, list(Property), max_sat_calls=needed)
+        assert {r.property: r.verdict for r in enough.results} == expected
+
+    budgets()
+    total = len(decided) + undecided
+    assert len(decided) >= total / 4, (len(decided), total)
+    assert sum(1 for calls in decided if calls > 0) >= total / 10, (decided, total)
 
 
 @settings(max_examples=40)

@@ -136,13 +136,16 @@ def test_the_counterexample_breaks_case_2_of_the_proof() -> None:
 
 @SLOW
 @given(pairs)
+@example(SMALLEST_LOOP_ADMISSIBLE_NOT_ADMISSIBLE)
+@example(ProgramWithDomain(spec("f(a). f(b).\n:- f(X), f(Y), X != Y.\n"), frozenset([A, B])))
 def test_loop_admissible_implies_admissible_check_runs(sample: ProgramWithDomain) -> None:
-    # Counterexamples are rare in random samples (about 1 in 1000); the property test
-    # only asserts the check is consistent with the checker on what it reports.
+    # Counterexamples are rare in random samples (about 1 in 1000), so the examples give
+    # one of each answer; on every input the check reports exactly the checker's
+    # counterexamples.
     found = loop_admissible_implies_admissible.check(sample)
-    if found is not None:
-        case = Case.of(sample)
-        assert case.holds(Property.LOOP_ADMISSIBLE) and not case.holds(Property.ADMISSIBLE)
+    case = Case.of(sample)
+    counterexample = case.holds(Property.LOOP_ADMISSIBLE) and not case.holds(Property.ADMISSIBLE)
+    assert (found is not None) == counterexample
 
 
 # --- the repaired theorem ----------------------------------------------------------------

@@ -6,7 +6,7 @@ from __future__ import annotations
 import random
 from itertools import combinations
 
-from hypothesis import example, given, settings
+from hypothesis import assume, example, given, settings
 from hypothesis import strategies as st
 
 from reduction_lab.dependency_graph import dependency_graph
@@ -74,8 +74,7 @@ def _condition_1_by_enumeration(case: Case, small: frozenset, preserve_supports:
 @example(SMALLEST_LOOP_ADMISSIBLE_NOT_ADMISSIBLE)
 def test_condition_1_is_the_answer_set_question(sample: ProgramWithDomain) -> None:
     case = Case.of(sample)
-    if len(case.full.atoms) > 10:
-        return
+    assume(len(case.full.atoms) <= 10)  # the enumeration is over every subset of the atoms
     for small in reference.all_answer_sets(case.reduced):
         for preserve in (False, True):
             avoid = reference.supporting_negatives(case.reduced, small) if preserve else ()
