@@ -22,9 +22,9 @@ import clingo
 sys.path.insert(0, str(Path(__file__).parent))
 from common import markdown_table
 
-from reduction_lab.planning import planner as pipeline
 from reduction_lab.planning import reducer
 from reduction_lab.planning.goal import ground_truth_skeleton
+from reduction_lab.planning.program import build_control
 from reduction_lab.skeletons.encoding import encode
 from reduction_lab.virtualhome import instances, world_model
 
@@ -32,7 +32,7 @@ from reduction_lab.virtualhome import instances, world_model
 def first_step(instance: instances.Instance, objects: frozenset[int] | None) -> tuple[int, float]:
     skeleton = ground_truth_skeleton(instance)
     facts = world_model.graph_facts(instance.init_graph, objects)
-    ctl = pipeline.build_control(facts.text, encode(skeleton), skeleton)
+    ctl = build_control(facts.text, encode(skeleton), skeleton)
     began = time.perf_counter()
     ctl.ground([("base", []), ("step", [clingo.Number(1)]), ("check", [clingo.Number(1)])])
     seconds = time.perf_counter() - began

@@ -5,7 +5,7 @@
 The CLMASP paper's Property 2 says the expanded set D* is a loop-admissible
 reduction of Π* (Section "Application to Answer Set Planning"). The planner builds
 D* from the skeleton's objects and closes it under the initial state's binary
-relations (``planner/reducer.py``, level 0: INSIDE and ON forwards, HOLDS from the
+relations (``planning/reducer.py``, level 0: INSIDE and ON forwards, HOLDS from the
 robot). The theory suite's small planning programs (``generators/planning.py``,
 the paper's encoding style) have the same relations as facts ``in``, ``on`` and
 ``holds``; for each, D* = the constants that are not objects (time steps, subtask

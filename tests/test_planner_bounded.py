@@ -15,7 +15,11 @@ from reduction_lab.errors import ReductionLabError
 from reduction_lab.planning import bounded, incremental
 from reduction_lab.planning import examples as home
 from reduction_lab.planning import planner as pipeline
+from reduction_lab.planning.status import Ended, Status
 from reduction_lab.skeletons.language import parse_skeleton
+from reduction_lab.virtualhome import environment
+
+OFFLINE = environment.offline()
 
 needs_fork = pytest.mark.skipif(
     not bounded.isolation_available(), reason="no fork start method here"
@@ -41,7 +45,11 @@ def test_a_task_past_its_deadline_is_killed_and_its_last_report_kept() -> None:
 
 @needs_fork
 def test_a_result_an_input_error_and_a_bug_come_back() -> None:
-    finished = bounded.run_bounded(lambda report: (report(1), ("done", 42))[1], 10)
+    def done(report: bounded.Report) -> tuple[str, int]:
+        report(1)
+        return ("done", 42)
+
+    finished = bounded.run_bounded(done, 10)
     assert isinstance(finished, bounded.Finished) and finished.isolated
     assert finished.value == ("done", 42)
 
@@ -70,13 +78,17 @@ def test_no_widening_after_the_deadline(monkeypatch: pytest.MonkeyPatch) -> None
     def slow_unsolvable(ctl, **options):  # type: ignore[no-untyped-def]
         outcome = real(ctl, **options)
         time.sleep(options["timeout"] + 0.05)
-        return incremental.Outcome("unsolvable", (), 1, outcome.t_ground, 0.0, 0)
+        return incremental.Outcome(Status.UNSOLVABLE, (), 1, outcome.t_ground, 0.0, 0)
 
     monkeypatch.setattr(incremental, "solve", slow_unsolvable)
     result = pipeline.plan_instance(
-        home.home_instance(), parse_skeleton("switchon(7)"), timeout=1.0, isolate=False
+        home.home_instance(),
+        parse_skeleton("switchon(7)"),
+        environment=OFFLINE,
+        timeout=1.0,
+        isolate=False,
     )
-    assert result.status == "timeout" and result.ended == "deadline"
+    assert result.status == Status.TIMEOUT and result.ended == Ended.DEADLINE
     assert re.match(r"deadline reached before widening to level \d \(\d+ objects\)", result.reason)
     assert result.widenings == 1
 
@@ -90,9 +102,11 @@ def test_the_planner_reports_where_it_was_stopped(monkeypatch: pytest.MonkeyPatc
 
     monkeypatch.setattr(incremental, "solve", endless)
     began = time.perf_counter()
-    result = pipeline.plan_instance(home.home_instance(), parse_skeleton("switchon(7)"), timeout=1)
+    result = pipeline.plan_instance(
+        home.home_instance(), parse_skeleton("switchon(7)"), environment=OFFLINE, timeout=1
+    )
     assert time.perf_counter() - began < 1 + pipeline.TIMEOUT_SLACK
-    assert result.status == "timeout" and result.ended == "deadline"
+    assert result.status == Status.TIMEOUT and result.ended == Ended.DEADLINE
     assert result.reason.startswith("stopped at the deadline (1 s) while grounding step(2) over")
     # the time since the last report is counted as grounding (what it was doing)
     assert 0.5 < result.t_ground == result.t_asp <= result.t_wall

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import os
 import time
 from pathlib import Path
 
@@ -79,6 +80,7 @@ def test_a_skeleton_file_of_script_lines(run_cli, home_file: str, tmp_path: Path
         "--format",
         "json",
     )
+    assert result.exit_code == 0, result.stderr
     record = json.loads(result.stdout)
     assert record["plan"][-1] == "[PUTIN] <cup> (4) <fridge> (5)"
 
@@ -172,6 +174,18 @@ def test_a_bad_data_dir_is_an_error(run_cli, home_file: str, tmp_path: Path) -> 
         ),
         "--data-dir",
     )
+
+
+def test_the_data_dir_is_passed_down_not_put_into_the_environment(run_cli, home_file: str) -> None:
+    located = virtualhome_data_or_skip()
+    before = dict(os.environ)
+    result = run_cli(
+        "plan", "--instance", "builtin/home", "--instances", home_file,
+        "--data-dir", str(located.root), "--format", "json",
+    )  # fmt: skip
+    assert result.exit_code == 0, result.stderr
+    assert dict(os.environ) == before
+    assert json.loads(result.stdout)["status"] == "solved"
 
 
 @pytest.fixture

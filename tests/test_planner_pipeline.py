@@ -1,5 +1,6 @@
-"""The planner on built-in examples (no data needed): the paper's wash Listing, the
-built-in home under the four variants, D*, widening, certificates and timeouts."""
+"""The planner on built-in examples: the paper's wash Listing, the built-in home under
+the four variants, D*, widening, certificates and timeouts. No data is needed, but for
+the simulator's certificate (skipped without ../shared/virtualhome)."""
 
 from __future__ import annotations
 
@@ -8,15 +9,23 @@ import time
 
 import clingo
 import pytest
+from conftest import virtualhome_simulator_or_skip
 
+from reduction_lab.errors import ReductionLabError
 from reduction_lab.planning import certify, goal, incremental, precheck, reducer
 from reduction_lab.planning import examples as home
 from reduction_lab.planning import planner as pipeline
 from reduction_lab.planning.goal import ground_truth_skeleton
+from reduction_lab.planning.result import PlanResult
+from reduction_lab.planning.status import Ended, Status
+from reduction_lab.planning.variants import NO_SGR, PLANNER_VARIANTS, Variant
 from reduction_lab.skeletons.encoding import encode
-from reduction_lab.skeletons.language import Act, parse_skeleton
+from reduction_lab.skeletons.language import Act, holds, parse_skeleton
+from reduction_lab.virtualhome import environment, world_model
 from reduction_lab.virtualhome.instances import Instance
 from reduction_lab.virtualhome.scripts import parse_script
+
+OFFLINE = environment.offline()
 
 
 def test_the_papers_listing_and_our_encoding_give_the_papers_answer() -> None:
@@ -45,21 +54,29 @@ def test_goal_condition_and_ground_truth_skeleton_of_the_home() -> None:
     assert [a.term() for a in skeleton.actions()] == ["open(5)", "putin(4,5)", "switchon(7)"]
 
 
-@pytest.mark.parametrize("variant", pipeline.VARIANTS)
-def test_every_variant_solves_the_home_with_a_certified_shortest_plan(variant: str) -> None:
+@pytest.mark.parametrize("variant", PLANNER_VARIANTS, ids=str)
+def test_every_variant_solves_the_home_with_a_certified_shortest_plan(variant: Variant) -> None:
     instance = home.home_instance()
     result = pipeline.plan_instance(
-        instance, parse_skeleton(home.HOME_SKELETON), variant=variant, timeout=60
+        instance,
+        parse_skeleton(home.HOME_SKELETON),
+        variant=variant,
+        environment=OFFLINE,
+        timeout=60,
     )
-    assert result.status == "solved", result.reason
+    assert result.status == Status.SOLVED, result.reason
+    assert result.variant == variant
     assert result.length == 7  # the ground-truth script's length is the shortest
-    assert result.certified_full_program is True
+    assert result.certified_full_program is True and result.certified_simulator is None
     lines = parse_script("\n".join(result.plan))
-    if variant in ("full", "-R"):
-        actions = [line.action for line in lines]
-        assert actions[-1] == "SWITCHON" and "PUTIN" in actions
-    reduced = variant in ("full", "-S")
-    assert (result.domain_reduced < result.domain_full) == reduced
+    # every variant reaches the task's goal; the skeleton's last item is the plan's last
+    replay = world_model.replay(instance.init_graph, lines)
+    assert replay.consistent
+    assert holds(goal.goal_condition(instance).formula(), goal.state_terms(replay.final))
+    actions = [line.action for line in lines]
+    assert "PUTIN" in actions and "SWITCHON" in actions
+    assert (actions[-1] == "SWITCHON") or not variant.skeleton
+    assert (result.domain_reduced < result.domain_full) == variant.reduction
     record = result.to_json()
     assert set(record) >= {
         "instance",
@@ -75,6 +92,33 @@ def test_every_variant_solves_the_home_with_a_certified_shortest_plan(variant: s
     assert record["t_asp"]["total"] == pytest.approx(
         record["t_asp"]["ground"] + record["t_asp"]["solve"], abs=1e-3
     )
+    assert record["variant"] == variant.name and record["status"] == "solved"
+    # from_json reads what to_json wrote; T_ASP's total is rounded on its own, so it
+    # may differ from the sum of the rounded parts in the last digit
+    again = PlanResult.from_json(record)
+    assert again.variant is variant and again.status is Status.SOLVED
+    assert again.ended is Ended.PLAN and again.plan == result.plan
+    written = again.to_json()
+    assert written["t_asp"]["total"] == pytest.approx(record["t_asp"]["total"], abs=2e-4)
+    assert {**written, "t_asp": None} == {**record, "t_asp": None}
+    assert written["t_asp"]["ground"] == record["t_asp"]["ground"]
+    assert written["t_asp"]["solve"] == record["t_asp"]["solve"]
+
+
+def test_a_plan_result_round_trips_through_json() -> None:
+    result = PlanResult(
+        "x/1", NO_SGR.planner_variant, Status.UNSOLVABLE, (), 0, 0.125, 0.5, 8, 12, 900,
+        False, None, "no certified plan", 2, ("a", "b"), Ended.CERTIFICATE, 1.25,
+    )  # fmt: skip
+    assert PlanResult.from_json(result.to_json()) == result
+    assert result.to_json()["ended"] == "certificate" and result.to_json()["variant"] == "full"
+
+
+def test_a_variant_that_does_not_plan_is_refused_by_name() -> None:
+    from reduction_lab.planning.variants import NO_ASP
+
+    with pytest.raises(ReductionLabError, match="'-ASP'"):
+        pipeline.plan_instance(home.home_instance(), None, variant=NO_ASP, environment=OFFLINE)
 
 
 def test_the_reduced_domain_is_the_closure() -> None:
@@ -110,13 +154,23 @@ def test_a_rejected_plan_widens_the_domain_and_is_never_returned() -> None:
     # D* at level 0 misses the towel ON the chair, so the chair looks free; over all
     # objects it is full (one seat). The certificate rejects the plan, D* widens.
     instance = _home_with_a_towel_on_the_chair()
-    result = pipeline.plan_instance(instance, parse_skeleton("sit(13)"), variant="full")
-    assert result.status == "solved"
+    result = pipeline.plan_instance(instance, parse_skeleton("sit(13)"), environment=OFFLINE)
+    assert result.status == Status.SOLVED and result.ended == Ended.PLAN
     assert result.widenings >= 1
     assert "not executable over all objects (full)" in result.notes[0]
     assert result.plan[-1] == "[SIT] <chair> (13)"
-    assert any(line == "[GRAB] <towel> (14)" for line in result.plan)
-    assert result.certified_full_program is True
+    assert "[GRAB] <towel> (14)" in result.plan
+    assert result.certified_full_program is True and result.certified_simulator is None
+    assert result.reason == f"simulator not checked: {OFFLINE.simulator_problem}"
+
+
+def test_the_simulator_certifies_the_widened_plan() -> None:
+    located = virtualhome_simulator_or_skip()
+    with_simulator = environment.Environment(located, None)
+    instance = _home_with_a_towel_on_the_chair()
+    result = pipeline.plan_instance(instance, parse_skeleton("sit(13)"), environment=with_simulator)
+    assert result.status == Status.SOLVED and result.widenings >= 1
+    assert result.certified_full_program is True and result.certified_simulator is True
     assert result.reason == ""
 
 
@@ -134,9 +188,11 @@ def test_the_full_program_certificate_rejects_a_bad_plan() -> None:
 
 
 def test_unknown_objects_in_a_skeleton_are_unsolvable_with_the_reason() -> None:
-    result = pipeline.plan_instance(home.home_instance(), [Act("GRAB", (999,))])
-    assert result.status == "unsolvable" and "999" in result.reason
-    assert result.ended == "precheck"
+    result = pipeline.plan_instance(
+        home.home_instance(), [Act("GRAB", (999,))], environment=OFFLINE
+    )
+    assert result.status == Status.UNSOLVABLE and "999" in result.reason
+    assert result.ended == Ended.PRECHECK
     assert "skeleton item 1 grab(999): node id 999 is not in the scene" in result.reason
 
 
@@ -144,16 +200,18 @@ def test_a_statically_impossible_step_is_unsolvable_at_once() -> None:
     # a lamp (node 7) has no CAN_OPEN: [OPEN] can never apply, at no level of D*
     began = time.perf_counter()
     result = pipeline.plan_instance(
-        home.home_instance(), parse_skeleton("switchon(7); open(7)"), tmax=40
+        home.home_instance(), parse_skeleton("switchon(7); open(7)"), environment=OFFLINE, tmax=40
     )
     assert time.perf_counter() - began < 5
-    assert result.status == "unsolvable" and result.ended == "precheck"
+    assert result.status == Status.UNSOLVABLE and result.ended == Ended.PRECHECK
     assert result.widenings == 0 and result.t_asp == 0.0
     assert result.reason.startswith("skeleton item 2 open(7): [OPEN] is never applicable")
     assert "<lamp> (7) has properties" in result.reason and "HAS_SWITCH" in result.reason
     # two objects: a room cannot be poured (node 1 is a room)
-    result = pipeline.plan_instance(home.home_instance(), parse_skeleton("pour(1,1)"))
-    assert result.ended == "precheck" and "skeleton item 1 pour(1,1)" in result.reason
+    result = pipeline.plan_instance(
+        home.home_instance(), parse_skeleton("pour(1,1)"), environment=OFFLINE
+    )
+    assert result.ended == Ended.PRECHECK and "skeleton item 1 pour(1,1)" in result.reason
 
 
 def test_the_precheck_only_judges_static_facts() -> None:
@@ -171,8 +229,10 @@ def test_the_precheck_only_judges_static_facts() -> None:
 
 def test_no_plan_up_to_tmax_tries_every_level() -> None:
     # switching on the lamp needs a walk first: not within one step, at no level
-    result = pipeline.plan_instance(home.home_instance(), parse_skeleton("switchon(7)"), tmax=1)
-    assert result.status == "unsolvable" and result.ended == "tmax"
+    result = pipeline.plan_instance(
+        home.home_instance(), parse_skeleton("switchon(7)"), environment=OFFLINE, tmax=1
+    )
+    assert result.status == Status.UNSOLVABLE and result.ended == Ended.TMAX
     assert result.widenings >= 1  # every level was tried
 
 

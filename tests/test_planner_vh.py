@@ -14,14 +14,24 @@ from conftest import virtualhome_simulator_or_skip
 
 from reduction_lab.planning import planner as pipeline
 from reduction_lab.planning.goal import ground_truth_skeleton
+from reduction_lab.planning.status import Status
+from reduction_lab.planning.variants import FULL, NO_SKELETON
 from reduction_lab.skeletons.language import MOVEMENT_ACTIONS
 from reduction_lab.virtualhome import data, instances, simulator
+from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.scripts import parse_script
 
 
 @pytest.fixture(scope="module")
-def sample(tmp_path_factory: pytest.TempPathFactory) -> list[instances.Instance]:
-    located = virtualhome_simulator_or_skip()
+def with_simulator() -> Environment:
+    return Environment(virtualhome_simulator_or_skip(), None)
+
+
+@pytest.fixture(scope="module")
+def sample(
+    tmp_path_factory: pytest.TempPathFactory, with_simulator: Environment
+) -> list[instances.Instance]:
+    located = with_simulator.require_data()
     outcomes = instances.generate(located, data.SCENES, limit=20, seed=7)
     path = tmp_path_factory.mktemp("vh") / "sample.jsonl"
     instances.write_jsonl((o.instance for o in outcomes if o.instance is not None), path)
@@ -41,9 +51,14 @@ def test_ground_truth_skeletons_drop_the_preparatory_steps(sample) -> None:  # t
         )
 
 
-def test_full_solves_the_sample_and_every_plan_is_certified_and_executes(sample) -> None:  # type: ignore[no-untyped-def]
-    results = [pipeline.plan_instance(i, None, variant="full", timeout=60) for i in sample]
-    solved = [r for r in results if r.status == "solved"]
+def test_full_solves_the_sample_and_every_plan_is_certified_and_executes(  # type: ignore[no-untyped-def]
+    sample, with_simulator: Environment
+) -> None:
+    results = [
+        pipeline.plan_instance(i, None, variant=FULL, environment=with_simulator, timeout=60)
+        for i in sample
+    ]
+    solved = [r for r in results if r.status == Status.SOLVED]
     assert len(solved) >= 0.9 * len(results), [
         (r.instance, r.reason) for r in results if r.status != "solved"
     ]
@@ -64,12 +79,16 @@ def test_full_solves_the_sample_and_every_plan_is_certified_and_executes(sample)
         assert position == len(skeleton) and terms[-1] == skeleton[-1]
 
 
-def test_without_skeleton_the_goal_condition_is_reached(sample) -> None:  # type: ignore[no-untyped-def]
+def test_without_skeleton_the_goal_condition_is_reached(  # type: ignore[no-untyped-def]
+    sample, with_simulator: Environment
+) -> None:
     from reduction_lab.planning.goal import goal_condition
 
     for instance in sample[:4]:
-        result = pipeline.plan_instance(instance, None, variant="-S", timeout=60)
-        assert result.status == "solved", result.reason
+        result = pipeline.plan_instance(
+            instance, None, variant=NO_SKELETON, environment=with_simulator, timeout=60
+        )
+        assert result.status == Status.SOLVED, result.reason
         assert result.certified_simulator is True
         final = simulator.execute(list(result.plan), instance.init_graph).final_graph
         assert goal_condition(instance).achieved(final)

@@ -7,8 +7,9 @@ reduction checker's verdicts (admissible, safe, loop-admissible).
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from importlib.resources import files
+from typing import TYPE_CHECKING
 
 from clingo import Function
 
@@ -16,6 +17,9 @@ from reduction_lab.grounding import ground
 from reduction_lab.reductions import check_all
 from reduction_lab.semantics import ORACLES, sorted_answer_sets
 from reduction_lab.syntax import Program, parse_program
+
+if TYPE_CHECKING:
+    from reduction_lab.virtualhome.environment import Environment
 
 
 def example_text(name: str) -> str:
@@ -28,14 +32,15 @@ def example_program(name: str) -> Program:
     return parse_program(example_text(name), f"{name}.lp")
 
 
-def _format_answers(answers: list[list[object]]) -> str:
+def _format_answers(answers: Sequence[Sequence[object]]) -> str:
     if not answers:
         return "none"
     return "  ".join("{" + ", ".join(map(str, answer)) + "}" for answer in answers)
 
 
-def run(echo: Callable[[str], object]) -> None:
-    """Print the demo through ``echo``."""
+def run(echo: Callable[[str], object], environment: Environment) -> None:
+    """Print the demo through ``echo``; the planner's part uses the simulator when
+    ``environment`` has it."""
     program = example_program("pi_prime")
     echo('== The paper\'s Π′ (Section "Reduce Domains of Variables") ==')
     echo(example_text("pi_prime").rstrip("\n"))
@@ -51,12 +56,12 @@ def run(echo: Callable[[str], object]) -> None:
         report = check_all(program, frozenset(domain))
         verdicts = ", ".join(f"{result.property}: {result.verdict}" for result in report.results)
         echo(f"is D a reduction of Π′? {verdicts}")
-    # The CLMASP planner (issue 6): the paper's wash example and a built-in home;
-    # then the whole pipeline (issue 7): synthetic skeleton, SGR, planner, certificates.
+    # The CLMASP planner: the paper's wash example and a built-in home; then the whole
+    # pipeline: synthetic skeleton, SGR, planner, certificates.
     from reduction_lab.planning import demo as clmasp_demo
     from reduction_lab.planning import examples as home
 
     echo("")
-    home.run(echo)
+    home.run(echo, environment)
     echo("")
-    clmasp_demo.run(echo)
+    clmasp_demo.run(echo, environment)

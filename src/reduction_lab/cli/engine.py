@@ -200,4 +200,6 @@ def models_command(
 @main_group.command("demo")
 def demo_command() -> None:
     """Run the main job on the built-in examples (no data needed)."""
-    demo_module.run(click.echo)
+    from reduction_lab.virtualhome import environment
+
+    demo_module.run(click.echo, environment.detect())

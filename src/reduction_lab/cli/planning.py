@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -15,18 +14,13 @@ from reduction_lab.cli.options import data_dir_option, format_option
 from reduction_lab.errors import ReductionLabError
 
 if TYPE_CHECKING:
-    from reduction_lab.planning.planner import PlanResult
+    from reduction_lab.planning.result import PlanResult
     from reduction_lab.skeletons.language import Skeleton
+    from reduction_lab.virtualhome.environment import Environment
     from reduction_lab.virtualhome.instances import Instance
 
 
-def _variant(no_skeleton: bool, no_reduction: bool) -> str:
-    return {(False, False): "full", (True, False): "-S", (False, True): "-R", (True, True): "-S-R"}[
-        (no_skeleton, no_reduction)
-    ]
-
-
-def _read_skeleton(value: str, instance: Instance) -> Skeleton:
+def _read_skeleton(value: str, instance: Instance, environment: Environment) -> Skeleton:
     """``--skeleton`` as a file or as text.
 
     Items are separated by ``;`` or by lines, in any mixture of the forms (action terms
@@ -35,6 +29,8 @@ def _read_skeleton(value: str, instance: Instance) -> Skeleton:
     or the program's instance numbers); action terms name node ids. Errors name the
     file, or ``--skeleton`` for text, with line and column.
     """
+    from functools import partial
+
     from reduction_lab.planning import planner as pipeline
     from reduction_lab.skeletons import language as skeleton
 
@@ -46,7 +42,8 @@ def _read_skeleton(value: str, instance: Instance) -> Skeleton:
     if not text.strip():
         raise ReductionLabError(f"{filename}: the skeleton is empty")
     parsed = skeleton.parse_skeleton(text, filename)
-    return skeleton.resolve_for_instance(parsed, instance, pipeline.script_aliases)
+    aliases = partial(pipeline.script_aliases, environment=environment)
+    return skeleton.resolve_for_instance(parsed, instance, aliases)
 
 
 def _text(result: PlanResult) -> str:
@@ -138,14 +135,15 @@ def plan_command(
     """Plan a task with CLMASP: skeleton plan, D*, clingo multi-shot, certificates."""
     from reduction_lab.planning import examples as home
     from reduction_lab.planning import planner as pipeline
-    from reduction_lab.virtualhome import data, instances
+    from reduction_lab.planning.status import Status
+    from reduction_lab.planning.variants import planner_variant_of
+    from reduction_lab.virtualhome import environment, instances
 
-    if data_dir is not None:
-        data.resolve_data_dir(data_dir)  # a bad --data-dir is an error, not "not checked"
-        os.environ[data.ENV_VAR] = data_dir
+    # a bad --data-dir is an error, not "not checked"
+    located = environment.detect(data_dir)
 
     if demo:
-        home.run(click.echo)
+        home.run(click.echo, located)
         return
     if instance_id is None or instances_file is None:
         raise click.UsageError("--instance and --instances are required (or --demo)")
@@ -154,11 +152,12 @@ def plan_command(
     found = instances.find_instance(instances_file, instance_id)
     if found is None:
         raise ReductionLabError(f"--instance: no instance {instance_id!r} in {instances_file}")
-    skeleton = None if skeleton_value is None else _read_skeleton(skeleton_value, found)
+    skeleton = None if skeleton_value is None else _read_skeleton(skeleton_value, found, located)
     result = pipeline.plan_instance(
         found,
         skeleton,
-        variant=_variant(no_skeleton, no_reduction),
+        variant=planner_variant_of(skeleton=not no_skeleton, reduction=not no_reduction),
+        environment=located,
         tmax=pipeline.DEFAULT_TMAX if tmax is None else tmax,
         timeout=timeout,
         certify=not no_certify,
@@ -168,5 +167,5 @@ def plan_command(
         click.echo(json.dumps(result.to_json(), indent=2))
     else:
         click.echo(_text(result))
-    if result.status != "solved":
+    if result.status != Status.SOLVED:
         sys.exit(1)

@@ -6,16 +6,22 @@ VirtualHome's script format (paper, Figure "CLMASP workflow")."""
 from __future__ import annotations
 
 from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from reduction_lab.virtualhome.environment import Environment
 
 # Seed 1 of level "high" on the home shows every kind of repair: dropped preparatory
 # steps, a hallucinated object, a plural and a synonym ("refrigerator").
 DEMO_SEED = 1
 
 
-def run(echo: Callable[[str], object]) -> None:
-    """Print the run through ``echo``."""
+def run(echo: Callable[[str], object], environment: Environment) -> None:
+    """Print the run through ``echo``; the simulator certifies the plan when
+    ``environment`` has it."""
     from reduction_lab.planning import examples as home
     from reduction_lab.planning import planner as pipeline
+    from reduction_lab.planning.variants import FULL
     from reduction_lab.skeletons import embeddings, sgr
     from reduction_lab.skeletons import sources as ss
 
@@ -42,7 +48,9 @@ def run(echo: Callable[[str], object]) -> None:
     echo("skeleton τ_s (node ids):")
     for line in result.lines:
         echo(f"  {line.format()}")
-    planned = pipeline.plan_instance(instance, result.lines, variant="full", timeout=30.0)
+    planned = pipeline.plan_instance(
+        instance, result.lines, variant=FULL, environment=environment, timeout=30.0
+    )
     mark = {True: "yes", False: "NO", None: "not checked (simulator not installed)"}
     echo(
         f"planner with D*: {planned.status}, |D*| {planned.domain_reduced} of "
@@ -53,7 +61,7 @@ def run(echo: Callable[[str], object]) -> None:
         f"VirtualHome's simulator: {mark[planned.certified_simulator]}"
     )
     echo("final plan τ_f (VirtualHome script):")
-    for line in planned.plan:
-        echo(f"  {line}")
+    for text in planned.plan:
+        echo(f"  {text}")
     if planned.reason:
         echo(f"  ({planned.reason})")

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from functools import cache
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import clingo
 
@@ -24,6 +24,9 @@ from reduction_lab.skeletons.encoding import encode
 from reduction_lab.skeletons.language import Skeleton, parse_skeleton
 from reduction_lab.virtualhome import world_model
 from reduction_lab.virtualhome.instances import Instance
+
+if TYPE_CHECKING:
+    from reduction_lab.virtualhome.environment import Environment
 
 WASH_SKELETON = "find(2); wash(2)"
 HOME_SKELETON = "[PUTIN] <cup> (4) <fridge> (5); [SWITCHON] <lamp> (7)"
@@ -196,11 +199,13 @@ def _actions(outcome: incremental.Outcome) -> str:
     return " ".join(f"occurs({a},{t})." for t, a in enumerate(outcome.actions, start=1))
 
 
-def run(echo: Callable[[str], object]) -> None:
-    """Print the planner demo through ``echo`` (part of ``reduction-lab demo``)."""
+def run(echo: Callable[[str], object], environment: Environment) -> None:
+    """Print the planner demo through ``echo`` (part of ``reduction-lab demo``); the
+    simulator certifies the plans when ``environment`` has it."""
     from reduction_lab.planning import planner as pipeline
     from reduction_lab.planning import reducer
     from reduction_lab.planning.goal import ground_truth_skeleton
+    from reduction_lab.planning.variants import PLANNER_VARIANTS
 
     echo('== The paper\'s Listing "ASP Encoding for wash and find" ==')
     listing = solve_wash_listing()
@@ -223,8 +228,10 @@ def run(echo: Callable[[str], object]) -> None:
         f"D* = {{{', '.join(f'{classes[i]}({i})' for i in sorted(domain.domain))}}} "
         f"({domain.size} of {domain.full} nodes)"
     )
-    for variant in pipeline.VARIANTS:
-        result = pipeline.plan_instance(instance, skeleton, variant=variant, timeout=30.0)
+    for variant in PLANNER_VARIANTS:
+        result = pipeline.plan_instance(
+            instance, skeleton, variant=variant, environment=environment, timeout=30.0
+        )
         certified = {True: "yes", False: "NO", None: "not checked"}
         echo("")
         echo(

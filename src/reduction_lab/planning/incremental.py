@@ -24,6 +24,8 @@ from dataclasses import dataclass
 
 import clingo
 
+from reduction_lab.planning.status import Status
+
 
 @dataclass(frozen=True)
 class Phase:
@@ -45,7 +47,7 @@ class Phase:
 class Outcome:
     """The result of an incremental run: a shortest plan or why there is none."""
 
-    status: str  # "solved" | "unsolvable" | "timeout"
+    status: Status
     actions: tuple[clingo.Symbol, ...]  # a_1, ..., a_n (the occurs/2 atoms by step)
     horizon: int  # the plan length n, or the last horizon tried
     t_ground: float
@@ -100,7 +102,7 @@ def solve(
     for t in range(0, t_max + 1):
         if time.perf_counter() >= deadline:
             return Outcome(
-                "timeout",
+                Status.TIMEOUT,
                 (),
                 t,
                 t_ground,
@@ -136,10 +138,10 @@ def solve(
         t_solve += time.perf_counter() - began
         rules = _rules(ctl)
         if found:
-            return Outcome("solved", found[0], t, t_ground, t_solve, rules)
+            return Outcome(Status.SOLVED, found[0], t, t_ground, t_solve, rules)
         if not finished or result.interrupted:
             return Outcome(
-                "timeout",
+                Status.TIMEOUT,
                 (),
                 t,
                 t_ground,
@@ -148,7 +150,13 @@ def solve(
                 f"no plan of length < {t} found; length {t} undecided after {timeout:g} s",
             )
     return Outcome(
-        "unsolvable", (), t_max, t_ground, t_solve, rules, f"no plan of length {t_min}..{t_max}"
+        Status.UNSOLVABLE,
+        (),
+        t_max,
+        t_ground,
+        t_solve,
+        rules,
+        f"no plan of length {t_min}..{t_max}",
     )
 
 

@@ -82,6 +82,18 @@ loop-admissible reduction")."""
 _BY_NAME = {v.name: v for v in VARIANTS}
 
 
+def planner_variant_of(*, skeleton: bool, reduction: bool) -> Variant:
+    """The planner's variant with (or without) the skeleton plan and the reduction D*.
+
+    >>> planner_variant_of(skeleton=False, reduction=True).name
+    '-S'
+    """
+    for candidate in PLANNER_VARIANTS:
+        if (candidate.skeleton, candidate.reduction) == (skeleton, reduction):
+            return candidate
+    raise AssertionError("PLANNER_VARIANTS has every pair of skeleton and reduction")
+
+
 def variant(name: str, among: Iterable[Variant] = VARIANTS) -> Variant:
     """The variant called ``name``; a :class:`ReductionLabError` names the known ones.
 
