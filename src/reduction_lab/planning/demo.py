@@ -16,14 +16,15 @@ if TYPE_CHECKING:
 DEMO_SEED = 1
 
 
-def run(echo: Callable[[str], object], environment: Environment) -> None:
+def run(echo: Callable[[str], object], environment: Environment | None = None) -> None:
     """Print the run through ``echo``; the simulator certifies the plan when
-    ``environment`` has it."""
+    ``environment`` has it (by default there is no data and no simulator)."""
     from reduction_lab.planning import examples as home
     from reduction_lab.planning import planner as pipeline
     from reduction_lab.planning.variants import FULL
     from reduction_lab.skeletons import embeddings, sgr
     from reduction_lab.skeletons import sources as ss
+    from reduction_lab.virtualhome.environment import offline
 
     instance = home.home_instance()
     source = ss.SyntheticSource("high", seed=DEMO_SEED, vocabulary=ss.NoiseVocabulary.builtin())
@@ -49,7 +50,11 @@ def run(echo: Callable[[str], object], environment: Environment) -> None:
     for line in result.lines:
         echo(f"  {line.format()}")
     planned = pipeline.plan_instance(
-        instance, result.lines, variant=FULL, environment=environment, timeout=30.0
+        instance,
+        result.lines,
+        variant=FULL,
+        environment=offline() if environment is None else environment,
+        timeout=30.0,
     )
     mark = {True: "yes", False: "NO", None: "not checked (simulator not installed)"}
     echo(
