@@ -39,36 +39,59 @@ sys.path.insert(0, str(Path(__file__).parent))
 from common import markdown_table
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.evaluation import run as evaluation
+from reduction_lab.evaluation import store
 from reduction_lab.evaluation.metrics import bounded_statistic
+from reduction_lab.evaluation.rows import EvalRow
 from reduction_lab.planning import planner as pipeline
-from reduction_lab.virtualhome import instances
+from reduction_lab.planning.status import Status
+from reduction_lab.planning.variants import (
+    FULL,
+    NEITHER,
+    NO_REDUCTION,
+    NO_SKELETON,
+    PLANNER_VARIANTS,
+    Variant,
+    parse_variants,
+)
+from reduction_lab.virtualhome import environment, instances
 from reduction_lab.virtualhome.instances import Instance
 
-VARIANTS = ("full", "-S", "-R", "-S-R")
 
-
-def _child(instance: Instance, variant: str, timeout: float, connection: Any) -> None:
+def _child(
+    instance: Instance,
+    variant: Variant,
+    timeout: float,
+    located: environment.Environment,
+    connection: Any,
+) -> None:
+    # The record crosses the pipe as the planner's JSON, the shape the file holds.
     try:
-        result = pipeline.plan_instance(instance, None, variant=variant, timeout=timeout)
+        result = pipeline.plan_instance(
+            instance,
+            None,
+            # merge: variant=variant, environment=located
+            variant=variant.name,
+            timeout=timeout,
+        )
         connection.send(result.to_json())
     except Exception as error:  # reported, not hidden: counts as a failure in the table
         connection.send(
             {
                 "instance": instance.id,
-                "variant": variant,
-                "status": "error",
+                "variant": variant.name,
+                "status": Status.ERROR.value,
                 "reason": f"{type(error).__name__}: {error}",
             }
         )
     connection.close()
 
 
-def _killed(instance: Instance, variant: str, seconds: float) -> dict[str, Any]:
+def _killed(instance: Instance, variant: Variant, seconds: float) -> dict[str, Any]:
+    """The planner's record of a run killed at the timeout (the file's shape)."""
     return {
         "instance": instance.id,
-        "variant": variant,
-        "status": "timeout",
+        "variant": variant.name,
+        "status": Status.TIMEOUT.value,
         "plan": [],
         "length": 0,
         "t_asp": {"ground": seconds, "solve": 0.0, "total": seconds},
@@ -94,40 +117,44 @@ def current_commit() -> str:
     return (commit or "unknown") + ("+dirty" if dirty else "")
 
 
-def read_results(path: Path) -> list[dict[str, Any]]:
+def read_results(path: Path) -> list[EvalRow]:
     """The complete records of ``path``, as ``reduction-lab eval`` reads its rows: a
     truncated last line (a killed run) is dropped with a notice; other damage is an error."""
     try:
-        notice = evaluation.drop_truncated_tail(path)
+        notice = store.drop_truncated_tail(path)
         if notice is not None:
             print(notice, file=sys.stderr)
-        return evaluation.read_results(path)
+        return store.read_results(path)
     except ReductionLabError as error:
         raise SystemExit(str(error)) from None
 
 
 def run(
-    tasks: Sequence[tuple[Instance, str]],
+    tasks: Sequence[tuple[Instance, Variant]],
     timeout: float,
     jobs: int,
     out: Path,
     stamp: dict[str, Any],
-    done: Sequence[dict[str, Any]] = (),
-) -> list[dict[str, Any]]:
-    """Run the tasks, ``jobs`` processes at a time; write ``done`` and then each new
-    result to ``out`` (rewritten through a temporary file first, so a truncated line
-    of an earlier run disappears), each record stamped with ``stamp``."""
+    located: environment.Environment,
+    done: Sequence[EvalRow] = (),
+) -> list[EvalRow]:
+    """Run the tasks, ``jobs`` processes at a time; append each new result to ``out``,
+    stamped with ``stamp``, after the records ``done`` (which :func:`read_results` read
+    from ``out``, its truncated last line dropped); without ``done``, ``out`` starts empty."""
     context = multiprocessing.get_context("fork")
     pending = list(tasks)
-    running: list[tuple[Any, Any, Instance, str, float]] = []
-    results: list[dict[str, Any]] = list(done)
-    evaluation.write_atomic(out, "".join(json.dumps(record) + "\n" for record in done))
+    running: list[tuple[Any, Any, Instance, Variant, float]] = []
+    results: list[EvalRow] = list(done)
+    if not done:
+        store.write_atomic(out, "")
     with out.open("a", encoding="utf-8") as handle:
         while pending or running:
             while pending and len(running) < jobs:
                 instance, variant = pending.pop(0)
                 receiver, sender = context.Pipe(duplex=False)
-                process = context.Process(target=_child, args=(instance, variant, timeout, sender))
+                process = context.Process(
+                    target=_child, args=(instance, variant, timeout, located, sender)
+                )
                 process.start()
                 sender.close()
                 running.append((process, receiver, instance, variant, time.perf_counter()))
@@ -145,14 +172,15 @@ def run(
                     record = _killed(instance, variant, elapsed)
                 if record is not None:
                     record = {**record, **stamp}
+                    row = EvalRow.from_json(record)
                     running.remove(entry)
-                    results.append(record)
+                    results.append(row)
                     handle.write(json.dumps(record) + "\n")
                     handle.flush()
                     print(
-                        f"{len(results):4d}/{len(tasks) + len(done)} {variant:5s}"
-                        f" {record['status']:10s}"
-                        f" {record.get('t_asp', {}).get('total', 0):7.2f} s "
+                        f"{len(results):4d}/{len(tasks) + len(done)} {variant.name:5s}"
+                        f" {row.status:10s}"
+                        f" {row.t_asp or 0:7.2f} s "
                         f"{instance.id}",
                         file=sys.stderr,
                         flush=True,
@@ -165,36 +193,39 @@ def _quantile(values: Sequence[float], q: float) -> float:
     return ordered[min(len(ordered) - 1, int(q * len(ordered)))]
 
 
-def _counted_time(record: dict[str, Any], timeout: float) -> float:
+def _t_asp(row: EvalRow) -> float:
+    """The planner's T_ASP of a record (none: a record of a run that failed)."""
+    return row.t_asp if row.t_asp is not None else 0.0
+
+
+def _counted_time(row: EvalRow, timeout: float) -> float:
     """T_ASP as the table counts it: a timeout counts as the timeout (a lower bound, as
     the paper's "> 2 h"), and no time counts beyond it."""
-    if record["status"] == "timeout":
+    if row.status is Status.TIMEOUT:
         return timeout
-    return min(record["t_asp"]["total"], timeout)
+    return min(_t_asp(row), timeout)
 
 
-def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
-    by_variant: dict[str, list[dict[str, Any]]] = {}
+def summarize(results: Sequence[EvalRow], timeout: float) -> str:
+    by_variant: dict[Variant, list[EvalRow]] = {}
     for record in results:
-        by_variant.setdefault(record["variant"], []).append(record)
+        by_variant.setdefault(record.variant, []).append(record)
     rows = []
-    for variant in VARIANTS:
+    for variant in PLANNER_VARIANTS:
         records = by_variant.get(variant, [])
         if not records:
             continue
-        solved = [r for r in records if r["status"] == "solved"]
-        certified = [
-            r for r in solved if r["certified"]["full_program"] and r["certified"]["simulator"]
-        ]
+        solved = [r for r in records if r.status is Status.SOLVED]
+        certified = [r for r in solved if r.certified_full_program and r.certified_simulator]
         # a statistic that a timeout can move is printed as "≥ x"
         times = [_counted_time(r, timeout) for r in records]
-        cut = [r["status"] == "timeout" for r in records]
-        lengths = [r["length"] for r in solved]
-        reduced = [r["domain_size"]["reduced"] for r in records if r["domain_size"]["reduced"]]
-        rules = [r["ground_rules"] for r in solved if r.get("ground_rules")]
+        cut = [r.status is Status.TIMEOUT for r in records]
+        lengths = [r.length for r in solved]
+        reduced = [r.domain for r in records if r.domain]
+        rules = [r.ground_rules for r in solved if r.ground_rules]
         rows.append(
             [
-                variant,
+                variant.name,
                 len(records),
                 f"{100 * len(solved) / len(records):.1f}%",
                 f"{100 * len(certified) / max(1, len(solved)):.1f}%",
@@ -228,18 +259,16 @@ def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
         rows,
     )
     ratios = []
-    full = {r["instance"]: r for r in by_variant.get("full", [])}
-    for variant in ("-S", "-R", "-S-R"):
-        shared = [
-            (full[r["instance"]], r) for r in by_variant.get(variant, []) if r["instance"] in full
-        ]
+    full = {r.instance: r for r in by_variant.get(FULL, [])}
+    for variant in (NO_SKELETON, NO_REDUCTION, NEITHER):
+        shared = [(full[r.instance], r) for r in by_variant.get(variant, []) if r.instance in full]
         if not shared:
             continue
-        ratio = [_counted_time(o, timeout) / max(1e-3, f["t_asp"]["total"]) for f, o in shared]
-        cut = [o["status"] == "timeout" for _f, o in shared]
+        ratio = [_counted_time(o, timeout) / max(1e-3, _t_asp(f)) for f, o in shared]
+        cut = [o.status is Status.TIMEOUT for _f, o in shared]
         ratios.append(
             [
-                f"{variant} / Full",
+                f"{variant.name} / Full",
                 len(shared),
                 bounded_statistic(ratio, cut, statistics.median).format(1),
                 bounded_statistic(ratio, cut, statistics.fmean).format(1),
@@ -251,18 +280,18 @@ def summarize(results: Sequence[dict[str, Any]], timeout: float) -> str:
     return table
 
 
-def plot(results: Sequence[dict[str, Any]], timeout: float, path: Path) -> None:
+def plot(results: Sequence[EvalRow], timeout: float, path: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     figure, axis = plt.subplots(figsize=(7, 4))
-    for variant in VARIANTS:
+    for variant in PLANNER_VARIANTS:
         times = sorted(
-            min(r["t_asp"]["total"], timeout) if r["status"] == "solved" else float("inf")
+            min(_t_asp(r), timeout) if r.status is Status.SOLVED else float("inf")
             for r in results
-            if r["variant"] == variant
+            if r.variant == variant
         )
         if not times:
             continue
@@ -293,7 +322,7 @@ def main() -> None:
     )
     parser.add_argument("--timeout", type=float, default=60.0)
     parser.add_argument("--jobs", type=int, default=2)
-    parser.add_argument("--variants", default=",".join(VARIANTS))
+    parser.add_argument("--variants", default=",".join(v.name for v in PLANNER_VARIANTS))
     parser.add_argument("--reduced-off-sample", type=int, default=None)
     parser.add_argument("--out", type=Path, default=Path("planner_ablation.jsonl"))
     parser.add_argument("--plot", type=Path, default=None)
@@ -310,19 +339,20 @@ def main() -> None:
         results = read_results(args.out)
     else:
         stamp = {"commit": current_commit(), "timeout": args.timeout}
-        done: list[dict[str, Any]] = []
+        done: list[EvalRow] = []
         if args.resume and args.out.exists():
             done = read_results(args.out)
             for record in done:
-                mismatch = [key for key in stamp if record.get(key) != stamp[key]]
+                recorded = {"commit": record.commit, "timeout": record.budget}
+                mismatch = [key for key in stamp if recorded[key] != stamp[key]]
                 if mismatch:
                     raise SystemExit(
-                        f"--resume: {args.out} has a record of {record['instance']} "
-                        f"{record['variant']} with another {mismatch[0]} "
-                        f"({record.get(mismatch[0])!r}, now {stamp[mismatch[0]]!r})"
+                        f"--resume: {args.out} has a record of {record.instance} "
+                        f"{record.variant} with another {mismatch[0]} "
+                        f"({recorded[mismatch[0]]!r}, now {stamp[mismatch[0]]!r})"
                     )
-        finished = {(record["instance"], record["variant"]) for record in done}
-        pipeline.simulator_status()  # configure once; the forked workers inherit it
+        finished = {(record.instance, record.variant) for record in done}
+        located = environment.detect()  # configures the simulator; forked workers inherit it
         chosen = instances.read_jsonl(args.instances)
         if args.per_scene is not None:
             by_scene: dict[int, list[Instance]] = {}
@@ -331,17 +361,20 @@ def main() -> None:
             chosen = [i for scene in sorted(by_scene) for i in by_scene[scene][: args.per_scene]]
             random.Random(0).shuffle(chosen)
         chosen = chosen[: args.limit]
-        variants = args.variants.split(",")
+        try:
+            variants = parse_variants(args.variants, PLANNER_VARIANTS)
+        except ReductionLabError as error:
+            raise SystemExit(f"--variants: {error}") from None
         tasks = []
         for index, instance in enumerate(chosen):
             for variant in variants:
-                off = variant in ("-R", "-S-R")
+                off = not variant.reduction
                 if off and args.reduced_off_sample is not None and index >= args.reduced_off_sample:
                     continue
                 if (instance.id, variant) not in finished:
                     tasks.append((instance, variant))
         began = time.perf_counter()
-        results = run(tasks, args.timeout, args.jobs, args.out, stamp, done)
+        results = run(tasks, args.timeout, args.jobs, args.out, stamp, located, done)
         print(
             f"{len(tasks)} runs in {time.perf_counter() - began:.0f} s ({args.jobs} processes)",
             file=sys.stderr,

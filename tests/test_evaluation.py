@@ -11,8 +11,15 @@ import pytest
 
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.evaluation import run as evaluation
+from reduction_lab.evaluation import store
+from reduction_lab.evaluation.config import EvalConfig
+from reduction_lab.evaluation.rows import EvalRow
+from reduction_lab.evaluation.tables import summarize, tables_markdown
 from reduction_lab.planning import examples as home
+from reduction_lab.planning.status import Status
+from reduction_lab.planning.variants import FULL, NO_ASP, NO_SGR, NO_SGR_NO_ASP, VARIANTS
 from reduction_lab.skeletons import llm
+from reduction_lab.virtualhome import environment
 from reduction_lab.virtualhome.instances import write_jsonl
 
 ROW_FIELDS = {"instance", "variant", "status", "plan", "t_asp", "executable", "gcr", "length"}
@@ -37,34 +44,44 @@ def instances_file(tmp_path: Path) -> Path:
 
 
 # No noise: every variant solves the home quickly, so the rows can be compared exactly.
-CONFIG = evaluation.EvalConfig(skeletons="synthetic:none", seed=1, timeout=20.0)
+# The machine as the CLI sees it (the simulator when it is installed).
+CONFIG = EvalConfig(
+    skeletons="synthetic:none", seed=1, timeout=20.0, environment=environment.detect()
+)
 
 
-def _comparable(rows: list[dict]) -> list[tuple]:
-    return sorted(
-        (r["instance"], r["variant"], r["status"], tuple(r["plan"]), r["gcr"]) for r in rows
-    )
+def _comparable(rows: list[EvalRow]) -> list[tuple]:
+    return sorted((r.instance, r.variant.name, r.status, r.plan, r.gcr) for r in rows)
 
 
 def test_every_variant_writes_rows_tables_and_plots(instances_file: Path, tmp_path: Path) -> None:
     out = tmp_path / "out"
-    report = evaluation.run(instances_file, out, CONFIG, evaluation.VARIANTS)
-    rows = evaluation.read_results(out / "results.jsonl")
-    assert report.new_rows == len(rows) == 2 * len(evaluation.VARIANTS)
+    report = evaluation.run(instances_file, out, CONFIG, VARIANTS)
+    rows = store.read_results(out / "results.jsonl")
+    assert report.new_rows == len(rows) == 2 * len(VARIANTS)
+    by = {(r.instance, r.variant): r for r in rows}
+    assert len(by) == len(rows)  # one row per (instance, variant)
+    assert {v for _, v in by} == set(VARIANTS)
     for row in rows:
-        assert set(row) >= ROW_FIELDS
-        for line in row["plan"]:
+        assert set(row.to_json()) >= ROW_FIELDS
+        for line in row.plan:
             assert line.startswith("[") and line.rstrip().endswith(")")
-    by = {(r["instance"].split("@")[0][-1], r["variant"]): r for r in rows}
-    full = next(r for r in rows if r["variant"] == "full")
-    assert full["status"] == "solved" and full["length"] == len(full["plan"]) > 0
-    asp_free = next(r for r in rows if r["variant"] == "-ASP")
-    assert asp_free["status"] == evaluation.NO_ASP and asp_free["t_asp"] is None
-    assert asp_free["plan"] == asp_free["skeleton"]
-    assert by  # rows are keyed by instance and variant
-    if full["executable"] is not None:  # the simulator is installed
-        assert full["executable"] is True and full["executed_fraction"] == 1.0
-        assert 0.0 <= full["gcr"] <= 1.0
+    for (_, variant), row in by.items():
+        if variant.asp:
+            assert row.status is Status.SOLVED and row.length == len(row.plan) > 0, row
+            assert row.t_asp is not None and row.domain is not None
+        else:
+            assert row.status is Status.NO_ASP and row.t_asp is None
+            assert row.plan == row.skeleton
+        assert (row.initial_plan is not None) == variant.skeleton
+    full = [r for (_, v), r in by.items() if v == FULL]
+    assert len(full) == 2
+    for row in full:
+        if CONFIG.environment.simulator:
+            assert row.executable is True and row.executed_fraction == 1.0
+            assert row.gcr is not None and 0.0 <= row.gcr <= 1.0
+        else:
+            assert row.executable is None and row.message.startswith("no simulator: ")
     tables = (out / "tables.md").read_text()
     for heading in ("Table 1", "Table 2", "Table 3", "| -SGR-ASP | -ASP | -SGR | Full |"):
         assert heading in tables
@@ -74,48 +91,48 @@ def test_every_variant_writes_rows_tables_and_plots(instances_file: Path, tmp_pa
 
 def test_an_interrupted_run_resumes_where_it_stopped(instances_file: Path, tmp_path: Path) -> None:
     out = tmp_path / "out"
-    variants = ("full", "-ASP", "-SGR-ASP")
+    variants = (FULL, NO_ASP, NO_SGR_NO_ASP)
     evaluation.run(instances_file, out, CONFIG, variants)
     results = out / "results.jsonl"
-    before = evaluation.read_results(results)
+    before = store.read_results(results)
     # An interrupt during the last write: half a line.
     text = results.read_text()
     results.write_text(text[: len(text) - 20])
     again = evaluation.run(instances_file, out, CONFIG, variants)
     assert (again.new_rows, again.resumed_rows) == (1, 5)
-    assert _comparable(evaluation.read_results(results)) == _comparable(before)
+    assert _comparable(store.read_results(results)) == _comparable(before)
     assert evaluation.run(instances_file, out, CONFIG, variants).new_rows == 0
     with pytest.raises(ReductionLabError, match=r"other settings .*skeletons"):
         evaluation.run(instances_file, out, replace(CONFIG, skeletons="synthetic:low"), variants)
 
 
 def test_a_run_is_not_resumed_without_the_simulator_it_had(
-    instances_file: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+    instances_file: Path, tmp_path: Path
 ) -> None:
     # Rows made with the simulator have R_exec and GCR, rows made without it have none:
     # the machine's data directory and simulator are recorded in run.json with the settings.
     out = tmp_path / "out"
-    evaluation.run(instances_file, out, CONFIG, ("-ASP",))
+    evaluation.run(instances_file, out, CONFIG, (NO_ASP,))
     recorded = json.loads((out / "run.json").read_text())
-    assert {"data_dir", "simulator"} <= set(recorded)
-    flipped = {"data_dir": recorded["data_dir"], "simulator": not recorded["simulator"]}
-    monkeypatch.setattr(evaluation, "environment", lambda: flipped)
+    assert {k: recorded[k] for k in ("data_dir", "simulator")} == CONFIG.environment.record()
+    here = CONFIG.environment
+    flipped = replace(here, simulator_problem=None if here.simulator_problem else "gone")
     with pytest.raises(ReductionLabError, match=r"other settings \(VirtualHome's simulator: "):
-        evaluation.run(instances_file, out, CONFIG, ("-ASP",))
+        evaluation.run(instances_file, out, replace(CONFIG, environment=flipped), (NO_ASP,))
 
 
 def test_workers_give_the_same_rows(instances_file: Path, tmp_path: Path) -> None:
-    variants = ("full", "-SGR", "-ASP")
+    variants = (FULL, NO_SGR, NO_ASP)
     evaluation.run(instances_file, tmp_path / "a", CONFIG, variants)
     evaluation.run(instances_file, tmp_path / "b", CONFIG, variants, workers=2)
-    a = evaluation.read_results(tmp_path / "a" / "results.jsonl")
-    b = evaluation.read_results(tmp_path / "b" / "results.jsonl")
+    a = store.read_results(tmp_path / "a" / "results.jsonl")
+    b = store.read_results(tmp_path / "b" / "results.jsonl")
     assert _comparable(a) == _comparable(b)
 
 
 def test_a_dask_local_cluster_gives_the_same_rows(instances_file: Path, tmp_path: Path) -> None:
     distributed = pytest.importorskip("distributed")
-    variants = ("full", "-ASP")
+    variants = (FULL, NO_ASP)
     evaluation.run(instances_file, tmp_path / "a", CONFIG, variants)
     with distributed.LocalCluster(
         n_workers=1, threads_per_worker=1, processes=True, dashboard_address=None
@@ -125,48 +142,58 @@ def test_a_dask_local_cluster_gives_the_same_rows(instances_file: Path, tmp_path
             instances_file, tmp_path / "d", CONFIG, variants, executor=f"dask://{address}"
         )
     assert report.new_rows == 4
-    a = evaluation.read_results(tmp_path / "a" / "results.jsonl")
-    d = evaluation.read_results(tmp_path / "d" / "results.jsonl")
+    a = store.read_results(tmp_path / "a" / "results.jsonl")
+    d = store.read_results(tmp_path / "d" / "results.jsonl")
     assert _comparable(a) == _comparable(d)
 
 
 def test_summaries_follow_the_metrics() -> None:
     rows = [
-        {
-            "variant": "full",
-            "status": "solved",
-            "t_asp": 1.0,
-            "length": 4,
-            "gcr": 1.0,
-            "executed_fraction": 1.0,
-            "executable": True,
-        },
-        {
-            "variant": "full",
-            "status": "timeout",
-            "t_asp": 5.0,
-            "length": 0,
-            "gcr": 0.0,
-            "executed_fraction": 0.0,
-            "executable": False,
-        },
-        {
-            "variant": "-ASP",
-            "status": "no_asp",
-            "t_asp": None,
-            "length": 3,
-            "gcr": 0.5,
-            "executed_fraction": 0.5,
-            "executable": False,
-        },
+        EvalRow(
+            "a",
+            FULL,
+            Status.SOLVED,
+            ("x",) * 4,
+            1.0,
+            4,
+            "",
+            executable=True,
+            gcr=1.0,
+            executed_fraction=1.0,
+        ),
+        EvalRow(
+            "b",
+            FULL,
+            Status.TIMEOUT,
+            (),
+            5.0,
+            0,
+            "",
+            executable=False,
+            gcr=0.0,
+            executed_fraction=0.0,
+        ),
+        EvalRow(
+            "a",
+            NO_ASP,
+            Status.NO_ASP,
+            ("x",) * 3,
+            None,
+            3,
+            "",
+            executable=False,
+            gcr=0.5,
+            executed_fraction=0.5,
+        ),
     ]
-    summary = evaluation.summarize(rows, budget=10.0)
-    assert summary["full"].r_sol == 0.5
-    assert summary["full"].t_asp.mean == 5.5 and summary["full"].t_asp.timeouts == 1
-    assert summary["full"].lengths.max == 4 and summary["full"].lengths.n == 1
-    assert summary["full"].gcr.mean == 0.5 and summary["full"].r_exec_strict == 0.5
-    assert summary["-ASP"].t_asp.n == 0 and summary["-ASP"].lengths.n == 1
-    text = evaluation.tables_markdown(summary, "t")
+    summary = summarize(rows, budget=10.0)
+    assert list(summary) == [FULL, NO_ASP]
+    assert summary[FULL].r_sol == 0.5
+    assert summary[FULL].t_asp.mean == 5.5 and summary[FULL].t_asp.timeouts == 1
+    assert summary[FULL].lengths.max == 4 and summary[FULL].lengths.n == 1
+    assert summary[FULL].gcr.mean == 0.5 and summary[FULL].r_exec_strict == 0.5
+    assert summary[NO_ASP].t_asp.n == 0 and summary[NO_ASP].lengths.n == 1
+    text = tables_markdown(summary, "t")
     assert ">5.50s" in text and "50.00 ± 50.00%" in text
 
 
@@ -211,16 +238,16 @@ def test_a_truncated_last_line_is_dropped_with_a_notice(
     instances_file: Path, tmp_path: Path
 ) -> None:
     out = tmp_path / "out"
-    evaluation.run(instances_file, out, CONFIG, ("-ASP",))
+    evaluation.run(instances_file, out, CONFIG, (NO_ASP,))
     results = out / "results.jsonl"
     whole = results.read_bytes()
     results.write_bytes(whole + whole.splitlines()[0][:-7])  # a hard kill mid-write
     notices: list[str] = []
-    again = evaluation.run(instances_file, out, CONFIG, ("-ASP",), notice=notices.append)
+    again = evaluation.run(instances_file, out, CONFIG, (NO_ASP,), notice=notices.append)
     assert (again.new_rows, again.resumed_rows) == (0, 2)
     assert results.read_bytes() == whole
     assert len(notices) == 1 and f"{results}:3: dropped a truncated last line" in notices[0]
-    assert evaluation.run(instances_file, out, CONFIG, ("-ASP",), notice=notices.append)
+    assert evaluation.run(instances_file, out, CONFIG, (NO_ASP,), notice=notices.append)
     assert len(notices) == 1  # nothing to drop the second time
 
 
@@ -270,27 +297,27 @@ def test_one_run_at_a_time_on_an_out_directory(instances_file: Path, tmp_path: P
     with (out / ".lock").open("w") as handle:
         fcntl.flock(handle, fcntl.LOCK_EX)
         with pytest.raises(ReductionLabError, match="another reduction-lab eval is running"):
-            evaluation.run(instances_file, out, CONFIG, ("-ASP",))
-    assert evaluation.run(instances_file, out, CONFIG, ("-ASP",)).new_rows == 2
+            evaluation.run(instances_file, out, CONFIG, (NO_ASP,))
+    assert evaluation.run(instances_file, out, CONFIG, (NO_ASP,)).new_rows == 2
 
 
 def test_outputs_are_replaced_whole_or_not_at_all(
     instances_file: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     out = tmp_path / "out"
-    evaluation.run(instances_file, out, CONFIG, ("-ASP",))
+    evaluation.run(instances_file, out, CONFIG, (NO_ASP,))
     tables = (out / "tables.md").read_bytes()
     (out / "plots" / ".gcr.png.999.tmp").write_bytes(b"half")  # a hard kill's leftover
 
     def interrupted(_source: object, _target: object) -> None:
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(evaluation.os, "replace", interrupted)
+    monkeypatch.setattr(store.os, "replace", interrupted)
     with pytest.raises(KeyboardInterrupt):
-        evaluation.run(instances_file, out, CONFIG, ("full",), limit=1)
+        evaluation.run(instances_file, out, CONFIG, (FULL,), limit=1)
     assert (out / "tables.md").read_bytes() == tables
     assert [p.name for p in out.rglob("*.tmp")] == []
-    assert evaluation.read_results(out / "results.jsonl")[-1]["variant"] == "full"
+    assert store.read_results(out / "results.jsonl")[-1].variant == FULL
 
 
 def test_error_rows_are_retried_when_resuming(instances_file: Path, tmp_path: Path) -> None:
@@ -302,15 +329,15 @@ def test_error_rows_are_retried_when_resuming(instances_file: Path, tmp_path: Pa
     replay.write_text(json.dumps(record) + "\n")
     config = replace(CONFIG, skeletons=f"replay:{replay}")
     out = tmp_path / "out"
-    evaluation.run(instances_file, out, config, ("full",))
-    rows = {r["instance"]: r for r in evaluation.read_results(out / "results.jsonl")}
-    assert rows[first.id]["status"] == "solved"
-    assert rows[second.id]["status"] == "error" and "no plan" in rows[second.id]["reason"]
+    evaluation.run(instances_file, out, config, (FULL,))
+    rows = {r.instance: r for r in store.read_results(out / "results.jsonl")}
+    assert rows[first.id].status is Status.SOLVED
+    assert rows[second.id].status is Status.ERROR and "no plan" in rows[second.id].reason
     # The missing record arrives (the user reran the LLM for that instance).
     record_2 = {"instance": second.id, "plan": list(second.script)}
     replay.write_text(json.dumps(record) + "\n" + json.dumps(record_2) + "\n")
-    again = evaluation.run(instances_file, out, config, ("full",))
+    again = evaluation.run(instances_file, out, config, (FULL,))
     assert (again.new_rows, again.resumed_rows) == (1, 1)
-    rows_after = evaluation.read_results(out / "results.jsonl")
-    assert sorted(r["instance"] for r in rows_after) == sorted([first.id, second.id])
-    assert {r["status"] for r in rows_after} == {"solved"}
+    rows_after = store.read_results(out / "results.jsonl")
+    assert sorted(r.instance for r in rows_after) == sorted([first.id, second.id])
+    assert {r.status for r in rows_after} == {Status.SOLVED}

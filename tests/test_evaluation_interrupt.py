@@ -26,18 +26,22 @@ import pytest
 from conftest import virtualhome_simulator_or_skip
 
 from reduction_lab.evaluation import run as evaluation
-from reduction_lab.virtualhome import data, instances
+from reduction_lab.evaluation import store
+from reduction_lab.evaluation.config import EvalConfig
+from reduction_lab.evaluation.rows import EvalRow
+from reduction_lab.planning.status import Status
+from reduction_lab.planning.variants import FULL, NO_SKELETON
+from reduction_lab.virtualhome import data, environment, instances
 
 PROGRAMS = (
     "results_intentions_march-13-18/file1004_2",
     "results_intentions_march-13-18/file240_2",
     "results_intentions_march-13-18/file255_2",
 )
-VARIANTS = ("full", "-S")
+VARIANTS = (FULL, NO_SKELETON)
 # A budget far above what the three need, so that the load of the machine cannot turn a
 # solved row into a timeout between the reference run and the interrupted ones.
 SETTINGS = ("--skeletons", "synthetic:low", "--seed", "3", "--timeout", "60")
-CONFIG = evaluation.EvalConfig(skeletons="synthetic:low", seed=3, timeout=60.0)
 
 
 @pytest.fixture(scope="module")
@@ -53,16 +57,22 @@ def real(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict]:
     path = directory / "instances.jsonl"
     instances.write_jsonl((o.instance for o in outcomes if o.instance is not None), path)
     reference = directory / "reference"
-    evaluation.run(path, reference, CONFIG, VARIANTS)
-    rows = evaluation.read_results(reference / "results.jsonl")
-    assert "timeout" not in {r["status"] for r in rows}, rows  # nothing near the budget
+    config = EvalConfig(
+        skeletons="synthetic:low",
+        seed=3,
+        timeout=60.0,
+        environment=environment.detect(str(located.root)),
+    )
+    evaluation.run(path, reference, config, VARIANTS)
+    rows = store.read_results(reference / "results.jsonl")
+    assert Status.TIMEOUT not in {r.status for r in rows}, rows  # nothing near the budget
     return path, located.root, _by_pair(rows)
 
 
-def _by_pair(rows: list[dict]) -> dict:
-    pairs = [(r["instance"], r["variant"]) for r in rows]
+def _by_pair(rows: list[EvalRow]) -> dict:
+    pairs = [(r.instance, r.variant.name) for r in rows]
     assert len(pairs) == len(set(pairs)), "a pair has two rows"
-    return {(r["instance"], r["variant"]): evaluation.without_timing(r) for r in rows}
+    return {(r.instance, r.variant.name): store.without_timing(r) for r in rows}
 
 
 def _start(instances_file: Path, data_dir: Path, out: Path, *extra: str) -> subprocess.Popen:
@@ -148,19 +158,23 @@ def _resume(instances_file: Path, data_dir: Path, out: Path, *extra: str) -> str
 
 
 def _assert_rows_equal_reference(out: Path, reference: dict) -> None:
-    rows = evaluation.read_results(out / "results.jsonl")
+    rows = store.read_results(out / "results.jsonl")
     assert _by_pair(rows) == reference
 
 
 def test_ctrl_c_serial_then_the_same_command_resumes(real, tmp_path: Path, run_cli) -> None:  # type: ignore[no-untyped-def]
     instances_file, data_dir, reference = real
     out = tmp_path / "out"
-    process = _start(instances_file, data_dir, out, "--variants", ",".join(VARIANTS))
+    process = _start(
+        instances_file, data_dir, out, "--variants", ",".join(v.name for v in VARIANTS)
+    )
     _wait_for_first_row(process, out / "results.jsonl")
     _assert_clean_interrupt(process, out)
-    before = len(evaluation.read_results(out / "results.jsonl"))
+    before = len(store.read_results(out / "results.jsonl"))
     assert 1 <= before < len(reference)
-    stderr = _resume(instances_file, data_dir, out, "--variants", ",".join(VARIANTS))
+    stderr = _resume(
+        instances_file, data_dir, out, "--variants", ",".join(v.name for v in VARIANTS)
+    )
     # The bar starts at the rows found and estimates the time left from the new ones.
     assert f"({before} resumed)" in stderr and "left 0:00:00" in stderr
     _assert_rows_equal_reference(out, reference)
@@ -188,7 +202,7 @@ def test_ctrl_c_serial_then_the_same_command_resumes(real, tmp_path: Path, run_c
 def test_ctrl_c_with_workers_and_a_truncated_last_line(real, tmp_path: Path) -> None:  # type: ignore[no-untyped-def]
     instances_file, data_dir, reference = real
     out = tmp_path / "out"
-    flags = ("--variants", ",".join(VARIANTS), "--workers", "2")
+    flags = ("--variants", ",".join(v.name for v in VARIANTS), "--workers", "2")
     process = _start(instances_file, data_dir, out, *flags)
     _wait_for_first_row(process, out / "results.jsonl")
     _assert_clean_interrupt(process, out)
@@ -223,10 +237,10 @@ def test_ctrl_c_stops_a_job_in_clingo_at_once_and_a_hard_kill_leaves_no_worker( 
     os.kill(process.pid, signal.SIGKILL)
     process.communicate(timeout=30)
     _no_process_left(process.pid)
-    rows = evaluation.read_results(out / "results.jsonl")
-    assert [(r["variant"]) for r in rows] == ["full"]
+    rows = store.read_results(out / "results.jsonl")
+    assert [r.variant for r in rows] == [FULL]
     first = next(iter(reference))[0]
-    assert evaluation.without_timing(rows[0]) == reference[(first, "full")]
+    assert store.without_timing(rows[0]) == reference[(first, "full")]
 
 
 def test_the_time_left_comes_from_this_sessions_pairs_only() -> None:

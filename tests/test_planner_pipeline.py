@@ -38,8 +38,6 @@ def test_goal_condition_and_ground_truth_skeleton_of_the_home() -> None:
     assert {"on(4,3)", "state(7,off)", "state(5,closed)"} <= condition.negative
     assert condition.achieved(instance.final_graph)
     assert not condition.achieved(instance.init_graph)
-    assert condition.recall(instance.init_graph) == 0.0
-    assert condition.recall(instance.final_graph) == 1.0
     # walks and the grab are preparatory; the open stays (the fridge ends open)
     skeleton = ground_truth_skeleton(instance)
     assert [a.term() for a in skeleton.actions()] == ["open(5)", "putin(4,5)", "switchon(7)"]

@@ -5,13 +5,16 @@ from __future__ import annotations
 import os
 import sys
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
 
 import click
 
 from reduction_lab.cli import main_group
 from reduction_lab.cli.options import processes_option
 from reduction_lab.errors import ReductionLabError
+
+if TYPE_CHECKING:
+    from reduction_lab.evaluation.rows import EvalRow
 
 
 def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -> str | None:
@@ -32,6 +35,10 @@ def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -
     help="Instances file (reduction-lab vh instances).",
 )
 @click.option("--limit", type=click.IntRange(min=1), help="Evaluate the first N instances.")
+@click.option(
+    "--data-dir",
+    help="VirtualHome data (default: $REDUCTION_LAB_DATA_DIR, else ../shared/virtualhome).",
+)
 @click.option(
     "--skeletons",
     default="synthetic:low",
@@ -89,6 +96,7 @@ def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -
 def eval_command(
     instances_path: Path,
     limit: int | None,
+    data_dir: str | None,
     skeletons: str,
     variants: str,
     embeddings: str,
@@ -112,11 +120,17 @@ def eval_command(
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
     from reduction_lab.evaluation import run as evaluation
+    from reduction_lab.evaluation.config import EvalConfig
+    from reduction_lab.planning.variants import parse_variants
+    from reduction_lab.virtualhome import environment
 
-    chosen = evaluation.parse_variants(variants)
+    try:
+        chosen = parse_variants(variants)
+    except ReductionLabError as error:
+        raise ReductionLabError(f"--variants: {error}") from None
     if not instances_path.is_file():
         raise ReductionLabError(f"--instances: {instances_path} does not exist")
-    config = evaluation.EvalConfig(
+    config = EvalConfig(
         skeletons=skeletons,
         embeddings=embeddings,
         seed=seed,
@@ -127,6 +141,7 @@ def eval_command(
         llm_model=llm_model,
         llm_cache=str(llm_cache or out / "llm-cache"),
         instances=str(instances_path),
+        environment=environment.detect(data_dir),
     )
     console = Console(stderr=True)
     counts = {"total": 0, "done": 0}
@@ -149,7 +164,7 @@ def eval_command(
             "eval", total=total, completed=done_before, resumed=resumed, before=done_before
         )
 
-        def advance(_row: dict[str, Any]) -> None:
+        def advance(_row: EvalRow) -> None:
             counts["done"] += 1
             bar.advance(task)
 
@@ -187,8 +202,9 @@ def _interrupted(out: Path, done: int, total: int) -> NoReturn:
     not return before its budget) would hold the interpreter's exit back: the process
     then ends at once (results.jsonl is closed, no other output is open)."""
     from reduction_lab.evaluation import run as evaluation
+    from reduction_lab.evaluation.store import RESULTS
 
-    where = out / evaluation.RESULTS
+    where = out / RESULTS
     message = (
         f"reduction-lab: interrupted: {done} of {total} (instance, variant) pairs in {where}; "
         "the same command resumes"

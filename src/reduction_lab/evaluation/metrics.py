@@ -110,11 +110,6 @@ def gcr(
     return 1.0 - len(wanted - reached) / len(wanted)
 
 
-def mean_gcr(values: Iterable[float]) -> MeanStd:
-    """``mean GCR``, averaged across all instances (with its standard deviation)."""
-    return mean_std(values)
-
-
 SOLVED = "solved"
 
 

@@ -79,19 +79,6 @@ class GoalCondition:
     def achieved(self, graph: Mapping[str, Any]) -> bool:
         return holds(self.formula(), state_terms(graph))
 
-    def recall(self, graph: Mapping[str, Any]) -> float:
-        """The paper's GCR of a final graph: the share of the goal items achieved."""
-        terms = state_terms(graph)
-        total = self.size()
-        if total == 0:
-            return 1.0
-        hits = sum(f in terms for f in self.positive) + sum(f not in terms for f in self.negative)
-        hits += sum(
-            f"holds({self.character},rh,{o})" in terms or f"holds({self.character},lh,{o})" in terms
-            for o in self.held
-        )
-        return hits / total
-
 
 def character_id(graph: Mapping[str, Any]) -> int:
     for node in graph["nodes"]:

@@ -1,0 +1,64 @@
+"""The settings of an evaluation run, and the skeleton source they name."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.skeletons import llm
+from reduction_lab.skeletons import sources as ss
+from reduction_lab.virtualhome.environment import Environment
+from reduction_lab.virtualhome.instances import Instance
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    """Everything a worker needs to evaluate a job (picklable; the run's identity)."""
+
+    skeletons: str = "synthetic:low"
+    embeddings: str = "lexical"
+    seed: int = 0
+    timeout: float = 60.0
+    tmax: int = 40
+    certify: bool = False
+    llm_base_url: str | None = None
+    llm_model: str | None = None
+    llm_cache: str | None = None
+    instances: str = ""
+    environment: Environment = field(kw_only=True)  # the data directory and the simulator
+
+    def identity(self) -> dict[str, Any]:
+        """What must match for a run to resume another (not the key, not the cache): the
+        settings, then what of the machine the rows depend on (:meth:`Environment.record`)."""
+        fields = asdict(self)
+        fields.pop("llm_cache")
+        fields.pop("instances")
+        fields.pop("environment")
+        return fields | self.environment.record()
+
+
+def skeleton_source(config: EvalConfig, pool: Sequence[Instance] = ()) -> ss.SkeletonSource:
+    """The source ``--skeletons`` names: ``synthetic[:LEVEL or SPEC]``, ``replay:FILE``,
+    ``llm``."""
+    spec = config.skeletons
+    if spec == "synthetic" or spec.startswith("synthetic:"):
+        level = spec.partition(":")[2] or "low"
+        located = config.environment.data_dir
+        vocabulary = (
+            ss.NoiseVocabulary.from_resources(located.resources_dir)
+            if located is not None
+            else ss.NoiseVocabulary.builtin()
+        )
+        return ss.SyntheticSource(
+            ss.noise_model(level), seed=config.seed, vocabulary=vocabulary, level=level
+        )
+    if spec.startswith("replay:"):
+        return ss.ReplaySource(Path(spec.partition(":")[2]))
+    if spec == "llm":
+        settings = llm.endpoint_settings(config.llm_base_url, config.llm_model)
+        cache = llm.ResponseCache(Path(config.llm_cache)) if config.llm_cache else None
+        return ss.LLMSource(llm.ChatClient(settings, cache=cache), pool)
+    raise ReductionLabError(f"--skeletons {spec!r}: use synthetic[:LEVEL], replay:FILE or llm")
