@@ -17,7 +17,14 @@ from reduction_lab.evaluation.rows import EvalRow
 from reduction_lab.evaluation.tables import summarize, tables_markdown
 from reduction_lab.planning import examples as home
 from reduction_lab.planning.status import Status
-from reduction_lab.planning.variants import FULL, NO_ASP, NO_SGR, NO_SGR_NO_ASP, VARIANTS
+from reduction_lab.planning.variants import (
+    FULL,
+    NEITHER,
+    NO_ASP,
+    NO_SGR,
+    NO_SGR_NO_ASP,
+    VARIANTS,
+)
 from reduction_lab.skeletons import llm
 from reduction_lab.virtualhome import environment
 from reduction_lab.virtualhome.instances import write_jsonl
@@ -232,6 +239,59 @@ def test_cli_run(run_cli, tmp_path: Path, instances_file: Path) -> None:
     assert "evaluated 1 instances" in result.stdout
     rows = [json.loads(line) for line in (out / "results.jsonl").read_text().splitlines()]
     assert {r["variant"] for r in rows} == {"full", "-ASP"}
+
+
+def test_cli_data_dir_is_checked(run_cli, tmp_path: Path, instances_file: Path) -> None:
+    result = run_cli(
+        "eval",
+        "--instances",
+        str(instances_file),
+        "--out",
+        str(tmp_path / "o"),
+        "--data-dir",
+        str(tmp_path / "nowhere"),
+    )
+    assert result.exit_code == 2 and len(result.stderr.strip().splitlines()) == 1, result
+    assert not (tmp_path / "o").exists()
+
+
+def test_rows_round_trip_and_ablation_records_are_read() -> None:
+    error = EvalRow.error("i", FULL, "no plan for i")
+    line = {
+        "instance": "i",
+        "variant": "full",
+        "status": "error",
+        "plan": [],
+        "t_asp": None,
+        "executable": None,
+        "executed_fraction": None,
+        "gcr": None,
+        "length": 0,
+        "reason": "no plan for i",
+    }
+    assert error.to_json() == line and list(error.to_json()) == list(line)
+    assert EvalRow.from_json(line) == error
+    # The planner ablation's record (bench/planner_ablation.py), stamped.
+    record = {
+        "instance": "i",
+        "variant": "-S-R",
+        "status": "timeout",
+        "plan": [],
+        "length": 0,
+        "t_asp": {"ground": 4.5, "solve": 0.5, "total": 5.0},
+        "domain_size": {"reduced": None, "full": 491},
+        "ground_rules": None,
+        "certified": {"full_program": None, "simulator": None},
+        "reason": "killed",
+        "commit": "abc",
+        "timeout": 5.0,
+    }
+    row = EvalRow.from_json(record)
+    assert (row.variant, row.status, row.t_asp, row.t_ground) == (NEITHER, Status.TIMEOUT, 5.0, 4.5)
+    assert (row.domain, row.domain_full, row.commit, row.budget) == (None, 491, "abc", 5.0)
+    for broken in ([1, 2], {"instance": "i", "variant": "-X", "status": "solved"}):
+        with pytest.raises(ReductionLabError, match="not a result row"):
+            EvalRow.from_json(broken)  # type: ignore[arg-type]
 
 
 def test_a_truncated_last_line_is_dropped_with_a_notice(

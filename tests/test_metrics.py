@@ -64,12 +64,14 @@ def test_gcr_is_the_formula(initial: frozenset, achieved: frozenset, goal: froze
     value = metrics.gcr(initial, achieved, goal)
     assert 0.0 <= value <= 1.0
     wanted = goal - initial
-    if wanted:
-        expected = 1 - len(wanted - (achieved - initial)) / len(wanted)
-        assert value == pytest.approx(expected)
-        # Reaching more of the goal never lowers GCR.
-        assert metrics.gcr(initial, achieved | goal, goal) == 1.0
-        assert metrics.gcr(initial, achieved | {min(wanted)}, goal) >= value
+    if not wanted:  # 0/0: a goal that changes nothing is met
+        assert value == 1.0
+        return
+    expected = 1 - len(wanted - (achieved - initial)) / len(wanted)
+    assert value == pytest.approx(expected)
+    # Reaching more of the goal never lowers GCR.
+    assert metrics.gcr(initial, achieved | goal, goal) == 1.0
+    assert metrics.gcr(initial, achieved | {min(wanted)}, goal) >= value
 
 
 @given(st.lists(st.floats(0, 1), min_size=1, max_size=30))
@@ -150,10 +152,10 @@ def test_an_exact_bounded_statistic_does_not_move_when_the_cut_runs_take_longer(
     truth = [v + extra if c else v for v, c, extra in rows]  # what the runs would have taken
     result = metrics.bounded_statistic(values, cut, statistic)
     assert result.value <= statistic(truth) + 1e-9 * (1 + abs(statistic(truth)))
-    if not result.lower_bound:
+    if result.lower_bound:  # only a cut run can make the statistic a bound
+        assert any(cut)
+    else:
         assert statistic(truth) == pytest.approx(result.value)
-    if not any(cut):
-        assert not result.lower_bound
 
 
 def test_relative_change_is_the_papers_delta() -> None:

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.planning.status import Status
 from reduction_lab.virtualhome.world_model import WorldState
 
 Condition = Hashable
@@ -110,15 +111,12 @@ def gcr(
     return 1.0 - len(wanted - reached) / len(wanted)
 
 
-SOLVED = "solved"
-
-
 def solvability_rate(statuses: Iterable[str]) -> float:
     """``R_sol``: the share of instances whose status is ``solved``."""
     data = list(statuses)
     if not data:
         return math.nan
-    return sum(1 for s in data if s == SOLVED) / len(data)
+    return sum(1 for s in data if s == Status.SOLVED) / len(data)
 
 
 def executed_fraction(plan_length: int, failed_line: int | None, executable: bool) -> float:
@@ -224,7 +222,7 @@ def time_summary(
     for index, time in enumerate(times):
         if time < 0 or math.isnan(time):
             raise ReductionLabError(f"T_ASP {time} is not a time")
-        if statuses is not None and statuses[index] == "timeout":
+        if statuses is not None and statuses[index] == Status.TIMEOUT:
             timeouts += 1
             time = max(time, budget) if budget is not None else time
         values.append(float(time))

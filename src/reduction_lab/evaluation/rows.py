@@ -134,7 +134,8 @@ class EvalRow:
         domain_full = None
         if isinstance(r.get("domain_size"), Mapping):
             domain, domain_full = r["domain_size"].get("reduced"), r["domain_size"].get("full")
-        certified = r.get("certified") if isinstance(r.get("certified"), Mapping) else {}
+        found = r.get("certified")
+        certified: Mapping[str, Any] = found if isinstance(found, Mapping) else {}
         return cls(
             instance=r["instance"],
             variant=variant(r["variant"]),

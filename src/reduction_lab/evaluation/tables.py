@@ -10,7 +10,17 @@ from dataclasses import dataclass
 from reduction_lab.evaluation import metrics
 from reduction_lab.evaluation.rows import EvalRow
 from reduction_lab.planning.status import Status
-from reduction_lab.planning.variants import VARIANTS, Variant
+from reduction_lab.planning.variants import (
+    FULL,
+    NEITHER,
+    NO_ASP,
+    NO_REDUCTION,
+    NO_SGR,
+    NO_SGR_NO_ASP,
+    NO_SKELETON,
+    VARIANTS,
+    Variant,
+)
 
 
 @dataclass(frozen=True)
@@ -62,7 +72,7 @@ def _pct(value: float) -> str:
 
 def tables_markdown(summaries: Mapping[Variant, VariantSummary], title: str) -> str:
     """The paper's three tables, laid out as in the paper, for this run."""
-    s = {v.name: summary for v, summary in summaries.items()}
+    s = summaries
     out = [f"# {title}", ""]
     out += [
         "## Table 1: CLMASP (Full)",
@@ -70,10 +80,10 @@ def tables_markdown(summaries: Mapping[Variant, VariantSummary], title: str) -> 
         "| Method | skeletons | mean GCR | R_exec |",
         "| --- | --- | --- | --- |",
     ]
-    if "full" in s:
+    if FULL in s:
         out.append(
-            f"| CLMASP-Clingo (ours) | this run | {s['full'].gcr.percent()} | "
-            f"{s['full'].r_exec.percent()} |"
+            f"| CLMASP-Clingo (ours) | this run | {s[FULL].gcr.percent()} | "
+            f"{s[FULL].r_exec.percent()} |"
         )
     out += [
         "",
@@ -83,21 +93,23 @@ def tables_markdown(summaries: Mapping[Variant, VariantSummary], title: str) -> 
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
     cells = []
-    for v in ("-S-R", "-R", "-S", "full"):
+    for v in (NEITHER, NO_REDUCTION, NO_SKELETON, FULL):
         cells.append(s[v].t_asp.format() if v in s else "–")
     delta_t = (
-        f"{100 * metrics.relative_change(s['full'].t_asp.mean, s['-S'].t_asp.mean):+.1f}%"
-        if "full" in s and "-S" in s
+        f"{100 * metrics.relative_change(s[FULL].t_asp.mean, s[NO_SKELETON].t_asp.mean):+.1f}%"
+        if FULL in s and NO_SKELETON in s
         else "–"
     )
     cells.append(delta_t)
-    for v in ("-S-R", "-R", "-S", "full"):
+    for v in (NEITHER, NO_REDUCTION, NO_SKELETON, FULL):
         cells.append(_pct(s[v].r_sol) if v in s else "–")
     delta_r = (
-        f"{100 * (s['full'].r_sol - s['-S'].r_sol):+.1f}%" if "full" in s and "-S" in s else "–"
+        f"{100 * (s[FULL].r_sol - s[NO_SKELETON].r_sol):+.1f}%"
+        if FULL in s and NO_SKELETON in s
+        else "–"
     )
     cells.append(delta_r)
-    for v in ("-S", "full"):
+    for v in (NO_SKELETON, FULL):
         cells.append(s[v].lengths.format() if v in s else "–")
     out.append("| " + " | ".join(cells) + " |")
     out += [
@@ -107,7 +119,7 @@ def tables_markdown(summaries: Mapping[Variant, VariantSummary], title: str) -> 
         "| | -SGR-ASP | -ASP | -SGR | Full |",
         "| --- | --- | --- | --- | --- |",
     ]
-    order = ("-SGR-ASP", "-ASP", "-SGR", "full")
+    order = (NO_SGR_NO_ASP, NO_ASP, NO_SGR, FULL)
     out.append(
         "| mean GCR | " + " | ".join(s[v].gcr.percent() if v in s else "–" for v in order) + " |"
     )
@@ -122,10 +134,10 @@ def tables_markdown(summaries: Mapping[Variant, VariantSummary], title: str) -> 
         "mean GCR | R_exec | R_exec (whole plan) |",
         "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
     ]
-    for v, summary in s.items():  # the names, in the order of VARIANTS
+    for v, summary in s.items():
         t = summary.t_asp
         out.append(
-            f"| {v} | {summary.n} | {_pct(summary.r_sol)} | {t.format()} | "
+            f"| {v.name} | {summary.n} | {_pct(summary.r_sol)} | {t.format()} | "
             f"{'n/a' if t.n == 0 else f'{t.median:.2f}s'} | {t.timeouts} | "
             f"{summary.lengths.format()} | {summary.gcr.percent()} | "
             f"{summary.r_exec.percent()} | {_pct(summary.r_exec_strict)} |"
