@@ -69,8 +69,8 @@ def _child(
         result = pipeline.plan_instance(
             instance,
             None,
-            # merge: variant=variant, environment=located
-            variant=variant.name,
+            variant=variant,
+            environment=located,
             timeout=timeout,
         )
         connection.send(result.to_json())

@@ -92,8 +92,8 @@ def evaluate(
         result = pipeline.plan_instance(
             instance,
             grounded.lines if grounded is not None else None,
-            # merge: variant=chosen.planner_variant, environment=config.environment
-            variant=chosen.planner_variant.name,
+            variant=chosen.planner_variant,
+            environment=config.environment,
             tmax=config.tmax,
             timeout=config.timeout,
             certify=config.certify,
