@@ -9,24 +9,32 @@ from typing import TYPE_CHECKING, Any, NoReturn
 
 import click
 
-from reduction_lab.cli import main_group
-from reduction_lab.cli.options import processes_option
+from reduction_lab.cli.group import main_group
+from reduction_lab.cli.options import (
+    DASK_ADDRESS,
+    POSITIVE,
+    VARIANTS,
+    data_dir_option,
+    examples,
+    timeout_option,
+    workers_option,
+)
 from reduction_lab.errors import ReductionLabError
 
 if TYPE_CHECKING:
     from reduction_lab.evaluation.rows import EvalRow
+    from reduction_lab.planning.variants import Variant
 
 
-def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -> str | None:
-    if value is None:
-        return None
-    host, _, port = value.removeprefix("dask://").rpartition(":")
-    if not value.startswith("dask://") or not host or not port.isdigit():
-        raise click.BadParameter("expected dask://HOST:PORT")
-    return value
-
-
-@main_group.command("eval")
+@main_group.command(
+    "eval",
+    epilog=examples(
+        "eval --instances inst.jsonl.gz --limit 20 --out results-low",
+        "eval --instances inst.jsonl.gz --skeletons synthetic:high "
+        "--variants full,-S,-SGR --workers 2 --out results-high",
+        "eval --instances inst.jsonl.gz --executor dask://127.0.0.1:8786 --out results",
+    ),
+)
 @click.option(
     "--instances",
     "instances_path",
@@ -34,11 +42,8 @@ def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -
     type=click.Path(path_type=Path),
     help="Instances file (reduction-lab vh instances).",
 )
-@click.option("--limit", type=click.IntRange(min=1), help="Evaluate the first N instances.")
-@click.option(
-    "--data-dir",
-    help="VirtualHome data (default: $REDUCTION_LAB_DATA_DIR, else ../shared/virtualhome).",
-)
+@click.option("--limit", type=POSITIVE, help="Evaluate the first N instances of the file.")
+@data_dir_option("for the simulator's resource files and the noise vocabulary")
 @click.option(
     "--skeletons",
     default="synthetic:low",
@@ -47,9 +52,10 @@ def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -
 )
 @click.option(
     "--variants",
+    type=VARIANTS,
     default="full,-S,-R,-S-R,-SGR,-ASP,-SGR-ASP",
     show_default=True,
-    help="Comma-separated variants.",
+    help="Comma-separated variants (docs/commands.md, eval).",
 )
 @click.option(
     "--embeddings",
@@ -58,11 +64,10 @@ def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -
     show_default=True,
     help="SGR's embedding backend.",
 )
-@processes_option("--workers")
+@workers_option()
 @click.option(
     "--executor",
-    callback=_executor,
-    metavar="dask://HOST:PORT",
+    type=DASK_ADDRESS,
     help="Run the jobs on an existing Dask distributed cluster.",
 )
 @click.option(
@@ -71,14 +76,12 @@ def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -
     type=click.Path(path_type=Path),
     help="Output directory (results.jsonl, tables.md, plots/); resumes.",
 )
-@click.option(
-    "--timeout",
-    type=click.FloatRange(min=0.1, max=86400),
-    default=60.0,
-    show_default=True,
-    help="Planner budget per instance and variant (s).",
+@timeout_option(
+    "Seconds for the planner on each (instance, variant) pair, a hard deadline", default=60.0
 )
-@click.option("--tmax", type=click.IntRange(min=1), default=40, show_default=True)
+@click.option(
+    "--tmax", type=POSITIVE, default=40, show_default=True, help="Longest plan to look for."
+)
 @click.option("--seed", type=int, default=0, show_default=True, help="Noise model seed.")
 @click.option(
     "--certify/--no-certify",
@@ -98,7 +101,7 @@ def eval_command(
     limit: int | None,
     data_dir: str | None,
     skeletons: str,
-    variants: str,
+    variants: tuple[Variant, ...],
     embeddings: str,
     workers: int,
     executor: str | None,
@@ -121,13 +124,8 @@ def eval_command(
 
     from reduction_lab.evaluation import run as evaluation
     from reduction_lab.evaluation.config import EvalConfig
-    from reduction_lab.planning.variants import parse_variants
     from reduction_lab.virtualhome import environment
 
-    try:
-        chosen = parse_variants(variants)
-    except ReductionLabError as error:
-        raise ReductionLabError(f"--variants: {error}") from None
     if not instances_path.is_file():
         raise ReductionLabError(f"--instances: {instances_path} does not exist")
     config = EvalConfig(
@@ -177,7 +175,7 @@ def eval_command(
 
     try:
         report = evaluation.run(
-            instances_path, out, config, chosen, limit, workers, executor, progress, notice
+            instances_path, out, config, variants, limit, workers, executor, progress, notice
         )
     except KeyboardInterrupt:
         _stop(bar)

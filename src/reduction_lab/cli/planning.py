@@ -9,8 +9,16 @@ from typing import TYPE_CHECKING
 
 import click
 
-from reduction_lab.cli import main_group
-from reduction_lab.cli.options import data_dir_option, format_option
+from reduction_lab.cli.group import main_group
+from reduction_lab.cli.options import (
+    SKELETON,
+    SkeletonSource,
+    count,
+    data_dir_option,
+    examples,
+    format_option,
+    timeout_option,
+)
 from reduction_lab.errors import ReductionLabError
 
 if TYPE_CHECKING:
@@ -20,8 +28,10 @@ if TYPE_CHECKING:
     from reduction_lab.virtualhome.instances import Instance
 
 
-def _read_skeleton(value: str, instance: Instance, environment: Environment) -> Skeleton:
-    """``--skeleton`` as a file or as text.
+def _read_skeleton(
+    source: SkeletonSource, instance: Instance, environment: Environment
+) -> Skeleton:
+    """``--skeleton`` (read by :data:`SKELETON`: a file, or text) resolved against the instance.
 
     Items are separated by ``;`` or by lines, in any mixture of the forms (action terms
     ``find(2)``, script lines ``[FIND] <cup> (5)``, fluents, subtasks, or JSON). The
@@ -34,14 +44,7 @@ def _read_skeleton(value: str, instance: Instance, environment: Environment) -> 
     from reduction_lab.planning import planner as pipeline
     from reduction_lab.skeletons import language as skeleton
 
-    path = Path(value)
-    if path.is_file():
-        text, filename = path.read_text(encoding="utf-8"), str(path)
-    else:
-        text, filename = value.replace("\\n", "\n"), "--skeleton"
-    if not text.strip():
-        raise ReductionLabError(f"{filename}: the skeleton is empty")
-    parsed = skeleton.parse_skeleton(text, filename)
+    parsed = skeleton.parse_skeleton(source.text, source.filename)
     aliases = partial(pipeline.script_aliases, environment=environment)
     return skeleton.resolve_for_instance(parsed, instance, aliases)
 
@@ -71,7 +74,15 @@ def _text(result: PlanResult) -> str:
     return "\n".join(lines)
 
 
-@main_group.command("plan")
+@main_group.command(
+    "plan",
+    epilog=examples(
+        "plan --demo",
+        "plan --instances inst.jsonl.gz --instance 'ID@scene1'",
+        "plan --instances inst.jsonl.gz --instance 'ID@scene1' "
+        "--skeleton 'find(2); wash(2)' --format json",
+    ),
+)
 @click.option("--instance", "instance_id", default=None, help="Instance id.")
 @click.option(
     "--instances",
@@ -83,6 +94,7 @@ def _text(result: PlanResult) -> str:
 @click.option(
     "--skeleton",
     "skeleton_value",
+    type=SKELETON,
     default=None,
     help="Skeleton plan: a file or text, items joined by ';' or newlines "
     "(`find(2); wash(2)`, `[WALK] <kitchen> (11); [FIND] <cup> (5)`, JSON); "
@@ -98,17 +110,14 @@ def _text(result: PlanResult) -> str:
 )
 @click.option(
     "--tmax",
-    type=click.IntRange(min=0),
+    type=count(0),
     default=None,
     help="Longest plan to look for (default 40).",
 )
-@click.option(
-    "--timeout",
-    type=click.FloatRange(min=0, min_open=True),
+@timeout_option(
+    "Seconds for the whole run (search, widening, certificates); stopped at the "
+    "deadline, it returns within about 1 s of it with status timeout",
     default=60.0,
-    show_default=True,
-    help="Seconds allowed for the run (search, widening, certificates); it is stopped "
-    "at the deadline and returns within about 1 s of it with status timeout.",
 )
 @click.option("--no-certify", is_flag=True, help="Skip the certificates.")
 @format_option("text", "json")
@@ -121,7 +130,7 @@ def _text(result: PlanResult) -> str:
 def plan_command(
     instance_id: str | None,
     instances_file: Path | None,
-    skeleton_value: str | None,
+    skeleton_value: SkeletonSource | None,
     no_skeleton: bool,
     no_reduction: bool,
     all_actions: bool,
