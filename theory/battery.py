@@ -1,4 +1,5 @@
-"""Running claims on many seeded samples, serially, in processes or on a Dask cluster.
+"""Running claims on many seeded samples, serially, in processes or on a Dask cluster
+(:mod:`reduction_lab.jobs`).
 
 Sample ``i`` of claim ``c`` in a run with master seed ``s`` is drawn from
 :func:`~reduction_lab.theory.base.sample_seed` ``(s, c, i)``, and the run keeps,
@@ -14,10 +15,10 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Iterable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 from typing import Literal
 
+from reduction_lab.jobs import Executor, Pool
 from reduction_lab.theory.base import DEFAULT_MAX_RULES, Claim, Counterexample, rank, sample_seed
 from reduction_lab.theory.claims import CLAIMS, get_claim
 
@@ -187,7 +188,13 @@ def groups(claims: Sequence[Claim]) -> list[tuple[Claim, ...]]:
     return [tuple(group) for group in by_stream.values()]
 
 
-Submit = Callable[[tuple[str, ...], int, int], Iterable[tuple[ChunkResult, ...]]]
+Task = tuple[tuple[str, ...], int, int, int, int]
+"""A unit of parallel work: ``run_chunk``'s arguments."""
+
+
+def run_task(task: Task) -> tuple[ChunkResult, ...]:
+    """:func:`run_chunk` on one task (the function the workers run)."""
+    return run_chunk(*task)
 
 
 def run_battery(
@@ -196,46 +203,19 @@ def run_battery(
     seed: int = 0,
     max_rules: int = DEFAULT_MAX_RULES,
     workers: int = 1,
-    executor: str | None = None,
+    executor: Executor | str | None = None,
     progress: Progress | None = None,
 ) -> list[ClaimResult]:
-    """Run the claims; ``executor`` is ``None`` (local processes) or ``dask://HOST:PORT``.
+    """Run the claims on ``executor``: an :class:`~reduction_lab.jobs.Executor`, or
+    ``None`` (``workers`` local processes) or ``dask://HOST:PORT``.
 
     Claims of one family run together on the same samples; a claim's seconds are the
     group's wall-clock time, shared out in proportion to the time its checks took.
     """
     claims = [get_claim(n) for n in (names or list(CLAIMS))]
-    if executor is not None:
-        from distributed import Client, as_completed
-
-        address = executor.removeprefix("dask://")
-        with Client(f"tcp://{address}", timeout=30) as client:
-
-            def submit_dask(group: tuple[str, ...], count: int, tasks_per: int):
-                futures = [
-                    client.submit(run_chunk, group, seed, max_rules, low, high, pure=False)
-                    for low, high in chunks(count, workers=tasks_per)
-                ]
-                return (future.result() for future in as_completed(futures))
-
-            results = _run_groups(claims, samples, submit_dask, 16, progress)
-    elif workers <= 1:
-
-        def submit_serial(group: tuple[str, ...], count: int, _tasks_per: int):
-            return (run_chunk(group, seed, max_rules, low, high) for low, high in chunks(count))
-
-        results = _run_groups(claims, samples, submit_serial, 1, progress)
-    else:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-
-            def submit_pool(group: tuple[str, ...], count: int, tasks_per: int):
-                futures = [
-                    pool.submit(run_chunk, group, seed, max_rules, low, high)
-                    for low, high in chunks(count, workers=tasks_per)
-                ]
-                return (future.result() for future in futures)
-
-            results = _run_groups(claims, samples, submit_pool, workers, progress)
+    where = executor if isinstance(executor, Executor) else Executor.parse(executor, workers)
+    with Pool[Task, tuple[ChunkResult, ...]](where) as pool:
+        results = _run_groups(claims, samples, seed, max_rules, pool, progress)
     order = {claim.name: k for k, claim in enumerate(claims)}
     return sorted(results, key=lambda r: order[r.name])
 
@@ -243,8 +223,9 @@ def run_battery(
 def _run_groups(
     claims: list[Claim],
     samples: int,
-    submit: Submit,
-    parallelism: int,
+    seed: int,
+    max_rules: int,
+    pool: Pool[Task, tuple[ChunkResult, ...]],
     progress: Progress | None,
 ) -> list[ClaimResult]:
     results = []
@@ -253,7 +234,11 @@ def _run_groups(
         count = max(plan(claim, samples) for claim in group)
         start = time.perf_counter()
         parts: dict[str, list[ChunkResult]] = {name: [] for name in names}
-        for task in submit(names, count, parallelism):
+        tasks = [
+            (names, seed, max_rules, low, high)
+            for low, high in chunks(count, workers=pool.executor.parallelism)
+        ]
+        for task in pool.map(run_task, tasks, ordered=False):
             for part in task:
                 parts[part.claim].append(part)
             if progress:

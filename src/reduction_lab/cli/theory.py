@@ -14,18 +14,17 @@ import click
 
 from reduction_lab.cli import main_group
 from reduction_lab.cli.options import format_option, processes_option
+from reduction_lab.jobs import Executor, progress_bar
 from reduction_lab.theory.base import DEFAULT_MAX_RULES
 from reduction_lab.theory.battery import ClaimResult, plan, run_battery
 from reduction_lab.theory.claims import CLAIMS
 
 
 def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -> str | None:
-    if value is None:
-        return None
-    address = value.removeprefix("dask://")
-    host, _, port = address.rpartition(":")
-    if not value.startswith("dask://") or not host or not port.isdigit():
-        raise click.BadParameter("expected dask://HOST:PORT")
+    try:
+        Executor.parse(value)
+    except ValueError as error:
+        raise click.BadParameter(str(error)) from None
     return value
 
 
@@ -73,22 +72,18 @@ def verify_command(
     """Run the theory battery: every claim of the paper on seeded random samples."""
     names = list(claims) or list(CLAIMS)
     total = sum(plan(CLAIMS[n], samples) for n in names)
-    if sys.stderr.isatty() and output_format == "text":
-        from rich.progress import Progress
-
-        with Progress(transient=True) as bar:
-            task = bar.add_task("verifying", total=total)
-            results = run_battery(
-                names,
-                samples,
-                seed,
-                max_rules,
-                workers,
-                executor,
-                progress=lambda name, done: bar.update(task, advance=done, description=name),
-            )
-    else:
-        results = run_battery(names, samples, seed, max_rules, workers, executor)
+    where = Executor.parse(executor, workers)
+    with progress_bar(
+        "verifying", total, show=sys.stderr.isatty() and output_format == "text"
+    ) as bar:
+        results = run_battery(
+            names,
+            samples,
+            seed,
+            max_rules,
+            executor=where,
+            progress=lambda name, done: bar.advance(done, description=name),
+        )
     if output_format == "json":
         click.echo(json.dumps({"claims": [r.to_json() for r in results]}, indent=2))
     else:

@@ -1,0 +1,427 @@
+"""Running one function over many work items: in this process, on local worker
+processes or on a Dask cluster, with one progress bar and a clean Ctrl-C.
+
+:class:`Executor` says where the jobs run (parsed once, at the command line, from
+``--workers`` and ``--executor dask://HOST:PORT``); :class:`Pool` runs them there,
+yielding results as they finish or in the order of the items. The items are read
+lazily and only a few per worker are in flight at any time, so memory does not grow
+with their number. The function and the items must be picklable (module-level
+functions, frozen dataclasses, tuples). A job that needs a seed derives it from its
+item (e.g. ``instances.instance_seed``), so results do not depend on the executor.
+
+Ctrl-C (a SIGINT to the process group, as a terminal sends it) and SIGTERM end the
+run at once: the workers are stopped, they print nothing, and the caller gets a
+``KeyboardInterrupt``; the results yielded before stay valid.
+
+>>> from operator import neg
+>>> with Pool(Executor(workers=2)) as pool:
+...     list(pool.map(neg, range(5)))
+[0, -1, -2, -3, -4]
+>>> sorted(run(abs, [-2, 1, -3], Executor(), ordered=False))
+[1, 2, 3]
+"""
+
+from __future__ import annotations
+
+import concurrent.futures
+import contextlib
+import itertools
+import multiprocessing
+import signal
+import sys
+import threading
+import uuid
+from collections import deque
+from collections.abc import Callable, Iterable, Iterator, Sequence
+from concurrent.futures.process import BrokenProcessPool
+from dataclasses import dataclass
+from types import FrameType, TracebackType
+from typing import Any, Generic, TypeVar
+
+from reduction_lab.errors import ReductionLabError
+
+T = TypeVar("T")
+R = TypeVar("R")
+
+IN_FLIGHT_PER_WORKER = 2
+"""Jobs submitted ahead per worker: enough to keep it busy, few enough to bound memory."""
+DASK_PARALLELISM = 16
+"""The parallelism assumed of a Dask cluster before connecting (to split work by)."""
+DASK_EXTRA = "reduction-lab[dask]"
+
+
+@dataclass(frozen=True)
+class Executor:
+    """Where jobs run: ``workers`` local processes (1: in this process), or the Dask
+    scheduler at ``scheduler`` (``HOST:PORT``), when given.
+
+    >>> Executor.parse("dask://localhost:8786")
+    Executor(workers=1, scheduler='localhost:8786')
+    >>> Executor(workers=4).parallelism, Executor().in_process
+    (4, True)
+    """
+
+    workers: int = 1
+    scheduler: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.workers < 1:
+            raise ValueError(f"workers: must be at least 1, got {self.workers}")
+
+    @staticmethod
+    def parse(url: str | None, workers: int = 1) -> Executor:
+        """``url`` is ``None`` (local processes) or ``dask://HOST:PORT``; a ValueError
+        saying what is expected otherwise."""
+        if url is None:
+            return Executor(workers)
+        host, _, port = url.removeprefix("dask://").rpartition(":")
+        if not url.startswith("dask://") or not host or not port.isdigit():
+            raise ValueError("expected dask://HOST:PORT")
+        return Executor(workers, f"{host}:{port}")
+
+    @property
+    def url(self) -> str | None:
+        """The ``dask://HOST:PORT`` this was parsed from, or ``None``."""
+        return None if self.scheduler is None else f"dask://{self.scheduler}"
+
+    @property
+    def in_process(self) -> bool:
+        """Whether the jobs run in this process, one after the other."""
+        return self.scheduler is None and self.workers == 1
+
+    @property
+    def parallelism(self) -> int:
+        """How many jobs may run at once (for a Dask cluster: :data:`DASK_PARALLELISM`)."""
+        return DASK_PARALLELISM if self.scheduler is not None else self.workers
+
+
+class WorkerDied(ReductionLabError):
+    """A worker process ended without a result (killed, or out of memory)."""
+
+
+class Pool(Generic[T, R]):
+    """Workers of an :class:`Executor`, started on entering, stopped on leaving.
+
+    ``initializer(*initargs)`` runs once in every worker before its first job (in this
+    process when the executor is in-process; on a Dask worker before its first job of
+    this pool): loading shared read-only data, configuring a simulator. Local workers
+    are spawned (not forked: this process may run threads, e.g. the progress bar's),
+    ignore SIGINT (Ctrl-C is this process's to handle) and, on Linux, die with it.
+    """
+
+    def __init__(
+        self,
+        executor: Executor,
+        *,
+        initializer: Callable[..., object] | None = None,
+        initargs: tuple[Any, ...] = (),
+        in_flight: int = IN_FLIGHT_PER_WORKER,
+    ) -> None:
+        self.executor = executor
+        self._initializer = initializer
+        self._initargs = initargs
+        self._in_flight = max(1, in_flight)
+        self._processes: concurrent.futures.ProcessPoolExecutor | None = None
+        self._client: Any = None
+        self._window = 1
+        self._previous_sigterm: Any = None
+
+    def __enter__(self) -> Pool[T, R]:
+        self._previous_sigterm = _raise_on_sigterm()
+        try:
+            if self.executor.scheduler is not None:
+                self._client = _connect(self.executor.scheduler)
+                threads = sum(self._client.nthreads().values()) or 1
+                self._window = self._in_flight * threads
+            elif self.executor.workers > 1:
+                self._processes = concurrent.futures.ProcessPoolExecutor(
+                    self.executor.workers,
+                    mp_context=multiprocessing.get_context("spawn"),
+                    initializer=_start_worker,
+                    initargs=(self._initializer, self._initargs),
+                )
+                self._window = self._in_flight * self.executor.workers
+            elif self._initializer is not None:
+                self._initializer(*self._initargs)
+        except BaseException:
+            self._restore_sigterm()
+            raise
+        return self
+
+    def _restore_sigterm(self) -> None:
+        _restore_sigterm_handler(self._previous_sigterm)
+        self._previous_sigterm = None
+
+    def __exit__(
+        self,
+        kind: type[BaseException] | None,
+        error: BaseException | None,
+        traceback: TracebackType | None,
+    ) -> None:
+        try:
+            if self._processes is not None:
+                if kind is None:
+                    self._processes.shutdown()
+                else:
+                    _stop(self._processes)
+            if self._client is not None:
+                self._client.close()
+        finally:
+            self._processes = self._client = None
+            self._restore_sigterm()
+
+    def map(
+        self, function: Callable[[T], R], items: Iterable[T], *, ordered: bool = True
+    ) -> Iterator[R]:
+        """``function(item)`` for each item: in the items' order when ``ordered``, else
+        as the jobs finish. An exception of a job is raised here (the other jobs are
+        then cancelled); so is a :class:`WorkerDied`."""
+        if self._client is not None:
+            return self._dask(function, items, ordered)
+        if self._processes is not None:
+            return self._local(self._processes, function, items, ordered)
+        return map(function, items)
+
+    def _local(
+        self,
+        processes: concurrent.futures.ProcessPoolExecutor,
+        function: Callable[[T], R],
+        items: Iterable[T],
+        ordered: bool,
+    ) -> Iterator[R]:
+        source = iter(items)
+        pending: deque[concurrent.futures.Future[R]] = deque()
+
+        def submit(count: int) -> None:
+            for item in itertools.islice(source, count):
+                with _sigint_blocked():  # a worker spawned here starts with SIGINT blocked
+                    pending.append(processes.submit(function, item))
+
+        try:
+            submit(self._window)
+            while pending:
+                if ordered:
+                    future = pending[0]
+                    future.result()  # waits
+                else:
+                    done, _ = concurrent.futures.wait(
+                        pending, return_when=concurrent.futures.FIRST_COMPLETED
+                    )
+                    future = next(f for f in pending if f in done)  # the first submitted
+                pending.remove(future)
+                submit(1)
+                yield future.result()
+        except BrokenProcessPool:
+            _stop(processes)
+            raise WorkerDied(
+                "a worker process died (killed, or out of memory); its job has no result"
+            ) from None
+        except BaseException:  # Ctrl-C, a job's exception, or the consumer stopped
+            _stop(processes)
+            raise
+
+    def _dask(self, function: Callable[[T], R], items: Iterable[T], ordered: bool) -> Iterator[R]:
+        from distributed import as_completed
+
+        client = self._client
+        if self._initializer is not None:
+            function = _Initialized(uuid.uuid4().hex, self._initializer, self._initargs, function)
+        source = iter(items)
+        pending: deque[Any] = deque()
+        finishing = as_completed()
+
+        def submit(count: int) -> None:
+            for item in itertools.islice(source, count):
+                future = client.submit(function, item, pure=False)
+                pending.append(future)
+                finishing.add(future)
+
+        try:
+            submit(self._window)
+            while pending:
+                future = pending[0] if ordered else next(finishing)
+                result = future.result()
+                pending.remove(future)
+                submit(1)
+                yield result
+        except BaseException:
+            client.cancel(list(pending))
+            raise
+
+
+def run(
+    function: Callable[[T], R],
+    items: Iterable[T],
+    executor: Executor,
+    *,
+    ordered: bool = True,
+    initializer: Callable[..., object] | None = None,
+    initargs: tuple[Any, ...] = (),
+) -> Iterator[R]:
+    """:meth:`Pool.map` on a pool of its own, stopped when the results are consumed
+    (or the generator is closed)."""
+    with Pool[T, R](executor, initializer=initializer, initargs=initargs) as pool:
+        yield from pool.map(function, items, ordered=ordered)
+
+
+class Bar:
+    """One progress bar on stderr (rich); a bar that is not shown does nothing."""
+
+    def __init__(self, progress: Any = None, task: Any = None) -> None:
+        self._progress = progress
+        self._task = task
+
+    def advance(self, steps: float = 1, description: str | None = None) -> None:
+        if self._progress is None:
+            return
+        if description is None:
+            self._progress.update(self._task, advance=steps)
+        else:
+            self._progress.update(self._task, advance=steps, description=description)
+
+
+@contextlib.contextmanager
+def progress_bar(
+    description: str,
+    total: float | None,
+    *,
+    show: bool | None = None,
+    transient: bool = True,
+    completed: float = 0,
+    columns: Sequence[Any] = (),
+    **fields: Any,
+) -> Iterator[Bar]:
+    """A :class:`Bar` of ``total`` steps, shown when ``show`` (default: when stderr is a
+    terminal) and, when ``transient``, erased at the end. ``columns`` replace rich's
+    default columns; ``fields`` are the task's fields those columns may show.
+
+    >>> with progress_bar("working", 3, show=False) as bar:
+    ...     bar.advance()
+    """
+    if show is None:
+        show = sys.stderr.isatty()
+    if not show:
+        yield Bar()
+        return
+    from rich.console import Console
+    from rich.progress import Progress
+
+    with Progress(*columns, console=Console(stderr=True), transient=transient) as progress:
+        task = progress.add_task(description, total=total, completed=completed, **fields)
+        yield Bar(progress, task)
+
+
+@contextlib.contextmanager
+def interrupts_deferred() -> Iterator[None]:
+    """Hold Ctrl-C back for the block (writing a result whole, stopping workers); the
+    interrupt is raised right after it."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    received: list[int] = []
+    previous = signal.signal(signal.SIGINT, lambda number, _frame: received.append(number))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        if received and previous is not signal.SIG_IGN:
+            if callable(previous):
+                previous(signal.SIGINT, None)
+            else:
+                raise KeyboardInterrupt
+
+
+def _connect(scheduler: str) -> Any:
+    try:
+        from distributed import Client
+    except ImportError:
+        raise ReductionLabError(
+            f"--executor dask://{scheduler}: Dask is not installed (pip install '{DASK_EXTRA}')"
+        ) from None
+    return Client(f"tcp://{scheduler}", timeout=30)
+
+
+_initialized: set[str] = set()
+"""The pools whose initializer ran in this (Dask worker) process."""
+_initialized_lock = threading.Lock()
+
+
+class _Initialized(Generic[T, R]):
+    """``function`` preceded, once per Dask worker process and pool, by the initializer."""
+
+    def __init__(
+        self,
+        token: str,
+        initializer: Callable[..., object],
+        initargs: tuple[Any, ...],
+        function: Callable[[T], R],
+    ) -> None:
+        self.token, self.initializer, self.initargs = token, initializer, initargs
+        self.function = function
+
+    def __call__(self, item: T) -> R:
+        with _initialized_lock:
+            if self.token not in _initialized:
+                self.initializer(*self.initargs)
+                _initialized.add(self.token)
+        return self.function(item)
+
+
+def _start_worker(initializer: Callable[..., object] | None, initargs: tuple[Any, ...]) -> None:
+    """Start of a local worker: Ctrl-C is the parent's to handle (it stops the workers),
+    and on Linux the worker dies with the parent, so a hard kill leaves no orphan."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT})  # blocked when spawned
+    if sys.platform.startswith("linux"):
+        with contextlib.suppress(OSError, AttributeError):
+            import ctypes
+
+            ctypes.CDLL(None).prctl(1, int(signal.SIGKILL))  # PR_SET_PDEATHSIG
+    if initializer is not None:
+        initializer(*initargs)
+
+
+@contextlib.contextmanager
+def _sigint_blocked() -> Iterator[None]:
+    """SIGINT blocked in this thread: a process started meanwhile inherits the mask, so
+    a Ctrl-C during its start-up (before it ignores SIGINT) prints no traceback there;
+    here it is delivered when the block ends."""
+    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+    try:
+        yield
+    finally:
+        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
+
+
+def _stop(processes: concurrent.futures.ProcessPoolExecutor) -> None:
+    """Cancel what has not started and end the workers now (terminate, then kill); a
+    second Ctrl-C meanwhile is held back until they are gone."""
+    with interrupts_deferred():
+        children = list((getattr(processes, "_processes", None) or {}).values())
+        processes.shutdown(wait=False, cancel_futures=True)
+        for child in children:
+            if child.is_alive():
+                child.terminate()
+        for child in children:
+            child.join(5)
+            if child.is_alive():
+                child.kill()
+                child.join(5)
+
+
+def _on_sigterm(_number: int, _frame: FrameType | None) -> None:
+    raise KeyboardInterrupt
+
+
+def _raise_on_sigterm() -> Any:
+    """Make SIGTERM a KeyboardInterrupt (if nothing else handles it); the old handler."""
+    if threading.current_thread() is not threading.main_thread():
+        return None
+    if signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL:
+        return None
+    return signal.signal(signal.SIGTERM, _on_sigterm)
+
+
+def _restore_sigterm_handler(previous: Any) -> None:
+    if previous is not None and threading.current_thread() is threading.main_thread():
+        signal.signal(signal.SIGTERM, previous)
