@@ -32,7 +32,7 @@ import sys
 import threading
 import uuid
 from collections import deque
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Generator, Iterable, Iterator, Sequence
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from types import FrameType, TracebackType
@@ -172,7 +172,7 @@ class Pool(Generic[T, R]):
 
     def map(
         self, function: Callable[[T], R], items: Iterable[T], *, ordered: bool = True
-    ) -> Iterator[R]:
+    ) -> Generator[R, None, None]:
         """``function(item)`` for each item: in the items' order when ``ordered``, else
         as the jobs finish. An exception of a job is raised here (the other jobs are
         then cancelled); so is a :class:`WorkerDied`."""
@@ -180,7 +180,7 @@ class Pool(Generic[T, R]):
             return self._dask(function, items, ordered)
         if self._processes is not None:
             return self._local(self._processes, function, items, ordered)
-        return map(function, items)
+        return (function(item) for item in items)
 
     def _local(
         self,
@@ -188,7 +188,7 @@ class Pool(Generic[T, R]):
         function: Callable[[T], R],
         items: Iterable[T],
         ordered: bool,
-    ) -> Iterator[R]:
+    ) -> Generator[R, None, None]:
         source = iter(items)
         pending: deque[concurrent.futures.Future[R]] = deque()
 
@@ -220,7 +220,9 @@ class Pool(Generic[T, R]):
             _stop(processes)
             raise
 
-    def _dask(self, function: Callable[[T], R], items: Iterable[T], ordered: bool) -> Iterator[R]:
+    def _dask(
+        self, function: Callable[[T], R], items: Iterable[T], ordered: bool
+    ) -> Generator[R, None, None]:
         from distributed import as_completed
 
         client = self._client
@@ -228,13 +230,13 @@ class Pool(Generic[T, R]):
             function = _Initialized(uuid.uuid4().hex, self._initializer, self._initargs, function)
         source = iter(items)
         pending: deque[Any] = deque()
-        finishing = as_completed()
+        finishing = as_completed()  # type: ignore[no-untyped-call]
 
         def submit(count: int) -> None:
             for item in itertools.islice(source, count):
                 future = client.submit(function, item, pure=False)
                 pending.append(future)
-                finishing.add(future)
+                finishing.add(future)  # type: ignore[no-untyped-call]
 
         try:
             submit(self._window)
@@ -257,7 +259,7 @@ def run(
     ordered: bool = True,
     initializer: Callable[..., object] | None = None,
     initargs: tuple[Any, ...] = (),
-) -> Iterator[R]:
+) -> Generator[R, None, None]:
     """:meth:`Pool.map` on a pool of its own, stopped when the results are consumed
     (or the generator is closed)."""
     with Pool[T, R](executor, initializer=initializer, initargs=initargs) as pool:
@@ -287,7 +289,7 @@ def progress_bar(
     *,
     show: bool | None = None,
     transient: bool = True,
-    completed: float = 0,
+    completed: int = 0,
     columns: Sequence[Any] = (),
     **fields: Any,
 ) -> Iterator[Bar]:
@@ -338,7 +340,7 @@ def _connect(scheduler: str) -> Any:
         raise ReductionLabError(
             f"--executor dask://{scheduler}: Dask is not installed (pip install '{DASK_EXTRA}')"
         ) from None
-    return Client(f"tcp://{scheduler}", timeout=30)
+    return Client(f"tcp://{scheduler}", timeout=30)  # type: ignore[no-untyped-call]
 
 
 _initialized: set[str] = set()

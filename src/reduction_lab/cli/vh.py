@@ -13,23 +13,12 @@ import click
 from reduction_lab.cli import main_group
 from reduction_lab.cli.options import data_dir_option, format_option, processes_option
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.jobs import progress_bar
 
 
 @main_group.group("vh")
 def vh() -> None:
     """VirtualHome world model (CLMASP, Section "Evaluation")."""
-
-
-def _progress(total: int, description: str):  # type: ignore[no-untyped-def]
-    from tqdm import tqdm
-
-    return tqdm(
-        total=total,
-        desc=description,
-        file=sys.stderr,
-        leave=False,
-        disable=not sys.stderr.isatty() and total < 50,
-    )
 
 
 @vh.command("instances")
@@ -70,12 +59,12 @@ def instances_command(
 
     def executable() -> Iterator[instances.Instance]:
         # Stream: an instance is ~0.7 MB of graphs; keep only the outcomes' reasons.
-        with _progress(len(programs) * len(chosen), "preparing") as bar:
+        with progress_bar("preparing", len(programs) * len(chosen)) as bar:
             for outcome in instances.generate(located, chosen, limit, seed, processes=jobs):
                 outcomes.append(
                     instances.Outcome(outcome.program_id, outcome.scene, None, outcome.reason)
                 )
-                bar.update(1)
+                bar.advance()
                 if outcome.instance is not None:
                     yield outcome.instance
 
@@ -119,12 +108,12 @@ def agree_command(
 
     total = instances.count_jsonl(instances_file)
     agreement.configure_simulator(data_dir)
-    with _progress(total, "agreement") as bar:
+    with progress_bar("agreement", total) as bar:
         report = agreement.run(
             instances.iter_jsonl(instances_file),
             perturb,
             seed,
-            progress=lambda: bar.update(1),
+            progress=bar.advance,
             processes=jobs,
             data_dir=data_dir,
         )

@@ -10,7 +10,6 @@ executable must execute").
 
 from __future__ import annotations
 
-import itertools
 import random
 from collections import Counter
 from collections.abc import Callable, Iterable, Iterator, Set
@@ -18,6 +17,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from reduction_lab import jobs
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.virtualhome import data, simulator, world_model
 from reduction_lab.virtualhome.instances import Instance
@@ -322,19 +322,15 @@ def _results(
     processes: int,
     data_dir: str | None,
 ) -> Iterator[InstanceResult]:
-    jobs = ((instance, perturb_count, seed) for instance in instances)
-    if processes <= 1:
-        yield from map(_check_job, jobs)
-        return
-    import multiprocessing
-
-    context = multiprocessing.get_context("spawn")
-    with context.Pool(processes, _init_worker, (data_dir,)) as pool:
-        # Pool.imap would drain ``jobs`` at once, reading every instance (~0.7 MB each)
-        # into memory; feeding it in bounded batches keeps a full-data run in a few GB.
-        batch_size = 16 * processes
-        while batch := list(itertools.islice(jobs, batch_size)):
-            yield from pool.imap(_check_job, batch, chunksize=2)
+    work = ((instance, perturb_count, seed) for instance in instances)  # read lazily
+    # In this process, the caller has configured the simulator; a worker configures its own.
+    return jobs.run(
+        _check_job,
+        work,
+        jobs.Executor(processes),
+        initializer=_init_worker if processes > 1 else None,
+        initargs=(data_dir,),
+    )
 
 
 @dataclass(frozen=True)

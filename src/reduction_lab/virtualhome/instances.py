@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import IO, Any
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
+from reduction_lab.jobs import Executor, run
 from reduction_lab.virtualhome import data, simulator
 from reduction_lab.virtualhome.data import DataDir, Program
 
@@ -180,16 +181,14 @@ def generate(
             raise ReductionLabError(f"--scene {scene}: the scenes are 1 to 6")
         data.load_scene(located, scene)  # fail early on a missing scene file
     programs = select_programs(data.load_programs(located), limit, seed)
-    jobs = [(program, scene, seed) for scene in scenes for program in programs]
-    if processes <= 1:
-        _init_worker(str(located.root), scenes)
-        yield from map(_prepare_one, jobs)
-        return
-    import multiprocessing
-
-    context = multiprocessing.get_context("spawn")
-    with context.Pool(processes, _init_worker, (str(located.root), scenes)) as pool:
-        yield from pool.imap(_prepare_one, jobs, chunksize=4)
+    jobs = ((program, scene, seed) for scene in scenes for program in programs)
+    yield from run(
+        _prepare_one,
+        jobs,
+        Executor(processes),
+        initializer=_init_worker,
+        initargs=(str(located.root), scenes),
+    )
 
 
 def _open(path: Path, mode: str) -> IO[str]:
