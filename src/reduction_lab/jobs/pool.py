@@ -1,25 +1,5 @@
-"""Running one function over many work items: in this process, on local worker
-processes or on a Dask cluster, with one progress bar and a clean Ctrl-C.
-
-:class:`Executor` says where the jobs run (parsed once, at the command line, from
-``--workers`` and ``--executor dask://HOST:PORT``); :class:`Pool` runs them there,
-yielding results as they finish or in the order of the items. The items are read
-lazily and only a few per worker are in flight at any time, so memory does not grow
-with their number. The function and the items must be picklable (module-level
-functions, frozen dataclasses, tuples). A job that needs a seed derives it from its
-item (e.g. ``instances.instance_seed``), so results do not depend on the executor.
-
-Ctrl-C (a SIGINT to the process group, as a terminal sends it) and SIGTERM end the
-run at once: the workers are stopped, they print nothing, and the caller gets a
-``KeyboardInterrupt``; the results yielded before stay valid.
-
->>> from operator import neg
->>> with Pool(Executor(workers=2)) as pool:
-...     list(pool.map(neg, range(5)))
-[0, -1, -2, -3, -4]
->>> sorted(run(abs, [-2, 1, -3], Executor(), ordered=False))
-[1, 2, 3]
-"""
+"""Pools of workers: in this process (optionally a daemon thread per job), on local
+worker processes, or on a Dask cluster (see :mod:`reduction_lab.jobs`)."""
 
 from __future__ import annotations
 
@@ -32,13 +12,20 @@ import sys
 import threading
 import uuid
 from collections import deque
-from collections.abc import Callable, Generator, Iterable, Iterator, Sequence
+from collections.abc import Callable, Generator, Iterable
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
-from types import FrameType, TracebackType
+from types import TracebackType
 from typing import Any, Generic, TypeVar
 
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.jobs.signals import (
+    interrupts_deferred,
+    raise_on_sigterm,
+    restore_sigterm_handler,
+    sigint_blocked,
+)
+from reduction_lab.jobs.threads import in_thread
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -107,6 +94,11 @@ class Pool(Generic[T, R]):
     this pool): loading shared read-only data, configuring a simulator. Local workers
     are spawned (not forked: this process may run threads, e.g. the progress bar's),
     ignore SIGINT (Ctrl-C is this process's to handle) and, on Linux, die with it.
+
+    ``threaded``: when the executor is in-process, each job runs in a daemon thread
+    waited for by polling (:func:`reduction_lab.jobs.threads.in_thread`), so that Ctrl-C
+    interrupts a job stuck in C code (clingo) at once; the interrupted job is abandoned
+    (:func:`reduction_lab.jobs.threads.abandoned` counts such jobs).
     """
 
     def __init__(
@@ -116,8 +108,10 @@ class Pool(Generic[T, R]):
         initializer: Callable[..., object] | None = None,
         initargs: tuple[Any, ...] = (),
         in_flight: int = IN_FLIGHT_PER_WORKER,
+        threaded: bool = False,
     ) -> None:
         self.executor = executor
+        self._threaded = threaded
         self._initializer = initializer
         self._initargs = initargs
         self._in_flight = max(1, in_flight)
@@ -127,7 +121,7 @@ class Pool(Generic[T, R]):
         self._previous_sigterm: Any = None
 
     def __enter__(self) -> Pool[T, R]:
-        self._previous_sigterm = _raise_on_sigterm()
+        self._previous_sigterm = raise_on_sigterm()
         try:
             if self.executor.scheduler is not None:
                 self._client = _connect(self.executor.scheduler)
@@ -149,7 +143,7 @@ class Pool(Generic[T, R]):
         return self
 
     def _restore_sigterm(self) -> None:
-        _restore_sigterm_handler(self._previous_sigterm)
+        restore_sigterm_handler(self._previous_sigterm)
         self._previous_sigterm = None
 
     def __exit__(
@@ -180,6 +174,8 @@ class Pool(Generic[T, R]):
             return self._dask(function, items, ordered)
         if self._processes is not None:
             return self._local(self._processes, function, items, ordered)
+        if self._threaded:
+            return (in_thread(function, item) for item in items)
         return (function(item) for item in items)
 
     def _local(
@@ -194,7 +190,7 @@ class Pool(Generic[T, R]):
 
         def submit(count: int) -> None:
             for item in itertools.islice(source, count):
-                with _sigint_blocked():  # a worker spawned here starts with SIGINT blocked
+                with sigint_blocked():  # a worker spawned here starts with SIGINT blocked
                     pending.append(processes.submit(function, item))
 
         try:
@@ -259,78 +255,14 @@ def run(
     ordered: bool = True,
     initializer: Callable[..., object] | None = None,
     initargs: tuple[Any, ...] = (),
+    threaded: bool = False,
 ) -> Generator[R, None, None]:
     """:meth:`Pool.map` on a pool of its own, stopped when the results are consumed
     (or the generator is closed)."""
-    with Pool[T, R](executor, initializer=initializer, initargs=initargs) as pool:
+    with Pool[T, R](
+        executor, initializer=initializer, initargs=initargs, threaded=threaded
+    ) as pool:
         yield from pool.map(function, items, ordered=ordered)
-
-
-class Bar:
-    """One progress bar on stderr (rich); a bar that is not shown does nothing."""
-
-    def __init__(self, progress: Any = None, task: Any = None) -> None:
-        self._progress = progress
-        self._task = task
-
-    def advance(self, steps: float = 1, description: str | None = None) -> None:
-        if self._progress is None:
-            return
-        if description is None:
-            self._progress.update(self._task, advance=steps)
-        else:
-            self._progress.update(self._task, advance=steps, description=description)
-
-
-@contextlib.contextmanager
-def progress_bar(
-    description: str,
-    total: float | None,
-    *,
-    show: bool | None = None,
-    transient: bool = True,
-    completed: int = 0,
-    columns: Sequence[Any] = (),
-    **fields: Any,
-) -> Iterator[Bar]:
-    """A :class:`Bar` of ``total`` steps, shown when ``show`` (default: when stderr is a
-    terminal) and, when ``transient``, erased at the end. ``columns`` replace rich's
-    default columns; ``fields`` are the task's fields those columns may show.
-
-    >>> with progress_bar("working", 3, show=False) as bar:
-    ...     bar.advance()
-    """
-    if show is None:
-        show = sys.stderr.isatty()
-    if not show:
-        yield Bar()
-        return
-    from rich.console import Console
-    from rich.progress import Progress
-
-    with Progress(*columns, console=Console(stderr=True), transient=transient) as progress:
-        task = progress.add_task(description, total=total, completed=completed, **fields)
-        yield Bar(progress, task)
-
-
-@contextlib.contextmanager
-def interrupts_deferred() -> Iterator[None]:
-    """Hold Ctrl-C back for the block (writing a result whole, stopping workers); the
-    interrupt is raised right after it."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    received: list[int] = []
-    previous = signal.signal(signal.SIGINT, lambda number, _frame: received.append(number))
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
-        if received and previous is not signal.SIG_IGN:
-            if callable(previous):
-                previous(signal.SIGINT, None)
-            else:
-                raise KeyboardInterrupt
 
 
 def _connect(scheduler: str) -> Any:
@@ -383,18 +315,6 @@ def _start_worker(initializer: Callable[..., object] | None, initargs: tuple[Any
         initializer(*initargs)
 
 
-@contextlib.contextmanager
-def _sigint_blocked() -> Iterator[None]:
-    """SIGINT blocked in this thread: a process started meanwhile inherits the mask, so
-    a Ctrl-C during its start-up (before it ignores SIGINT) prints no traceback there;
-    here it is delivered when the block ends."""
-    blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
-    try:
-        yield
-    finally:
-        signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
-
-
 def _stop(processes: concurrent.futures.ProcessPoolExecutor) -> None:
     """Cancel what has not started and end the workers now (terminate, then kill); a
     second Ctrl-C meanwhile is held back until they are gone."""
@@ -409,21 +329,3 @@ def _stop(processes: concurrent.futures.ProcessPoolExecutor) -> None:
             if child.is_alive():
                 child.kill()
                 child.join(5)
-
-
-def _on_sigterm(_number: int, _frame: FrameType | None) -> None:
-    raise KeyboardInterrupt
-
-
-def _raise_on_sigterm() -> Any:
-    """Make SIGTERM a KeyboardInterrupt (if nothing else handles it); the old handler."""
-    if threading.current_thread() is not threading.main_thread():
-        return None
-    if signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL:
-        return None
-    return signal.signal(signal.SIGTERM, _on_sigterm)
-
-
-def _restore_sigterm_handler(previous: Any) -> None:
-    if previous is not None and threading.current_thread() is threading.main_thread():
-        signal.signal(signal.SIGTERM, previous)
