@@ -25,6 +25,7 @@ from pathlib import Path
 import pytest
 from conftest import virtualhome_simulator_or_skip
 
+from reduction_lab import jobs
 from reduction_lab.evaluation import run as evaluation
 from reduction_lab.evaluation import store
 from reduction_lab.evaluation.config import EvalConfig
@@ -244,6 +245,6 @@ def test_ctrl_c_stops_a_job_in_clingo_at_once_and_a_hard_kill_leaves_no_worker( 
 
 
 def test_the_time_left_comes_from_this_sessions_pairs_only() -> None:
-    assert evaluation.time_left(elapsed=10.0, finished=2, remaining=3) == 15.0
-    assert evaluation.time_left(elapsed=3.0, finished=0, remaining=3) is None
-    assert evaluation.time_left(elapsed=3.0, finished=4, remaining=0) == 0.0
+    assert jobs.time_left(elapsed=10.0, finished=2, remaining=3) == 15.0
+    assert jobs.time_left(elapsed=3.0, finished=0, remaining=3) is None
+    assert jobs.time_left(elapsed=3.0, finished=4, remaining=0) == 0.0

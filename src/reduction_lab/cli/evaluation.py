@@ -119,9 +119,11 @@ def eval_command(
     Resumes: the pairs already in OUT/results.jsonl are skipped. Ctrl-C stops at once
     (exit 130), leaving whole rows only; rerunning the same command continues.
     """
-    from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+    import contextlib
 
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn
+
+    from reduction_lab import jobs
     from reduction_lab.evaluation import run as evaluation
     from reduction_lab.evaluation.config import EvalConfig
     from reduction_lab.virtualhome import environment
@@ -141,47 +143,48 @@ def eval_command(
         instances=str(instances_path),
         environment=environment.detect(data_dir),
     )
-    console = Console(stderr=True)
     counts = {"total": 0, "done": 0}
-    # Started once the work is known (after the checks), so that an error is one line.
-    bar = Progress(
-        TextColumn("eval"),
-        BarColumn(),
-        MofNCompleteColumn(),
-        TextColumn("{task.fields[resumed]}"),
-        _time_left_column(),
-        console=console,
-        transient=False,
-    )
+    # The bar starts once the work is known (after the checks), so that an error is one
+    # line; it stays at the end (on a stderr that is no terminal: its last state, once).
+    bar = contextlib.ExitStack()
 
     def progress(total: int, done_before: int) -> Any:
         counts.update(total=total, done=done_before)
-        bar.start()
-        resumed = f"({done_before} resumed)" if done_before else ""
-        task = bar.add_task(
-            "eval", total=total, completed=done_before, resumed=resumed, before=done_before
+        shown = bar.enter_context(
+            jobs.progress_bar(
+                "eval",
+                total,
+                show=True,
+                transient=False,
+                completed=done_before,
+                columns=(
+                    TextColumn("eval"),
+                    BarColumn(),
+                    MofNCompleteColumn(),
+                    TextColumn("{task.fields[resumed]}"),
+                    jobs.time_left_column(),
+                ),
+                resumed=f"({done_before} resumed)" if done_before else "",
+            )
         )
 
         def advance(_row: EvalRow) -> None:
             counts["done"] += 1
-            bar.advance(task)
+            shown.advance()
 
         return advance
 
     def notice(text: str) -> None:
-        console.print(
-            f"reduction-lab: notice: {text}", markup=False, highlight=False, soft_wrap=True
-        )
+        click.echo(f"reduction-lab: notice: {text}", err=True)
 
-    try:
-        report = evaluation.run(
-            instances_path, out, config, variants, limit, workers, executor, progress, notice
-        )
-    except KeyboardInterrupt:
-        _stop(bar)
-        _interrupted(out, counts["done"], counts["total"])
-    finally:
-        _stop(bar)
+    with bar:
+        try:
+            report = evaluation.run(
+                instances_path, out, config, variants, limit, workers, executor, progress, notice
+            )
+        except KeyboardInterrupt:
+            bar.close()
+            _interrupted(out, counts["done"], counts["total"])
     click.echo(
         f"evaluated {report.evaluated} instances ({report.reserved} reserved for prompting), "
         f"{report.new_rows} new rows, {report.resumed_rows} from before; "
@@ -189,17 +192,11 @@ def eval_command(
     )
 
 
-def _stop(bar: Any) -> None:
-    """Stop the bar if it was started (stopping prints a line even when it was not)."""
-    if bar.live.is_started:
-        bar.stop()
-
-
 def _interrupted(out: Path, done: int, total: int) -> NoReturn:
     """Ctrl-C: one line, exit 130. A job abandoned in its thread (clingo's C code does
     not return before its budget) would hold the interpreter's exit back: the process
     then ends at once (results.jsonl is closed, no other output is open)."""
-    from reduction_lab.evaluation import run as evaluation
+    from reduction_lab import jobs
     from reduction_lab.evaluation.store import RESULTS
 
     where = out / RESULTS
@@ -210,34 +207,8 @@ def _interrupted(out: Path, done: int, total: int) -> NoReturn:
         else "reduction-lab: interrupted"
     )
     click.echo(message, err=True)
-    if evaluation.abandoned_jobs():
+    if jobs.abandoned():
         sys.stdout.flush()
         sys.stderr.flush()
         os._exit(130)
     raise click.exceptions.Exit(130)
-
-
-def _time_left_column() -> Any:
-    """A progress column ``left H:MM:SS`` estimated from the pairs finished in this
-    session only (resumed pairs took no time now), by
-    :func:`reduction_lab.evaluation.run.time_left`; rich's own column estimates from
-    the last 30 s, which says nothing while every pair takes longer than that."""
-    from rich.progress import ProgressColumn, Task
-    from rich.text import Text
-
-    from reduction_lab.evaluation import run as evaluation
-
-    class TimeLeftColumn(ProgressColumn):
-        def render(self, task: Task) -> Text:
-            before = int(task.fields.get("before", 0))
-            total = int(task.total or 0)
-            seconds = evaluation.time_left(
-                task.elapsed or 0.0, int(task.completed) - before, total - int(task.completed)
-            )
-            if seconds is None:
-                return Text("left -:--:--", style="progress.remaining")
-            minutes, secs = divmod(round(seconds), 60)
-            hours, minutes = divmod(minutes, 60)
-            return Text(f"left {hours}:{minutes:02d}:{secs:02d}", style="progress.remaining")
-
-    return TimeLeftColumn()

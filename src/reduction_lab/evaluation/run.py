@@ -8,16 +8,11 @@ and the plots.
 from __future__ import annotations
 
 import os
-import signal
-import sys
-import threading
-import time
 from collections.abc import Callable, Iterator, Sequence
-from contextlib import contextmanager
 from dataclasses import dataclass, replace
 from pathlib import Path
-from typing import Any
 
+from reduction_lab import jobs
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.evaluation import store
 from reduction_lab.evaluation.config import EvalConfig, skeleton_source
@@ -30,164 +25,43 @@ from reduction_lab.planning.variants import Variant
 from reduction_lab.skeletons import llm
 from reduction_lab.virtualhome.instances import Instance
 
-JOB_THREAD = "reduction-lab-eval-job"
 
+@dataclass(frozen=True)
+class _Job:
+    """One (instance, variant) pair evaluated, in whichever process runs it; a library
+    error becomes the pair's error row."""
 
-def _job(
-    instance: Instance, variant: Variant, config: EvalConfig, pool: Sequence[Instance]
-) -> EvalRow:
-    try:
-        row = evaluate(instance, variant, config, pool)
-    except ReductionLabError as error:
-        row = EvalRow.error(instance.id, variant, str(error))
-    return row
+    config: EvalConfig
+    pool: Sequence[Instance]
 
-
-def _init_worker() -> None:
-    """Start of a worker process: Ctrl-C is the parent's to handle (it stops the workers;
-    a terminal sends SIGINT to the whole process group), and on Linux a worker dies with
-    its parent, so that a hard kill of the run leaves no orphan computing."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)
-    if sys.platform.startswith("linux"):
+    def __call__(self, pair: tuple[Instance, Variant]) -> EvalRow:
+        instance, variant = pair
         try:
-            import ctypes
-
-            ctypes.CDLL(None).prctl(1, int(signal.SIGKILL))  # PR_SET_PDEATHSIG
-        except (OSError, AttributeError):
-            pass
-
-
-def _in_thread(function: Callable[..., EvalRow], *args: Any) -> EvalRow:
-    """``function(*args)`` in a daemon thread, waited for so that Ctrl-C interrupts the
-    wait at once: clingo grounds and solves in C code, during which the main thread
-    would not see a KeyboardInterrupt before the planner's budget ran out. An
-    interrupted job is abandoned (:func:`abandoned_jobs`)."""
-    outcome: list[tuple[bool, Any]] = []
-    finished = threading.Event()
-
-    def target() -> None:
-        try:
-            outcome.append((True, function(*args)))
-        except BaseException as error:  # handed to the caller
-            outcome.append((False, error))
-        finally:
-            finished.set()
-
-    threading.Thread(target=target, name=JOB_THREAD, daemon=True).start()
-    while not finished.is_set():  # no lock held while Ctrl-C may land (budget.run_cancellable)
-        time.sleep(0.05)
-    ok, value = outcome[0]
-    if not ok:
-        raise value
-    return value  # type: ignore[no-any-return]
-
-
-def abandoned_jobs() -> int:
-    """Jobs of this process that an interrupt left running in their threads (the CLI
-    then ends the process at once rather than wait for them)."""
-    return sum(1 for t in threading.enumerate() if t.name == JOB_THREAD and t.is_alive())
-
-
-def _stop_processes(processes: Any) -> None:
-    """Cancel what has not started and end the workers now (terminate, then kill); a
-    second Ctrl-C meanwhile is held back until they are gone."""
-    with _interrupts_deferred():
-        children = list((getattr(processes, "_processes", None) or {}).values())
-        processes.shutdown(wait=False, cancel_futures=True)
-        for child in children:
-            if child.is_alive():
-                child.terminate()
-        for child in children:
-            child.join(5)
-            if child.is_alive():
-                child.kill()
-                child.join(5)
+            return evaluate(instance, variant, self.config, self.pool)
+        except ReductionLabError as error:
+            return EvalRow.error(instance.id, variant, str(error))
 
 
 def _results(
-    jobs: list[tuple[Instance, Variant]],
-    config: EvalConfig,
-    pool: Sequence[Instance],
-    workers: int,
-    executor: str | None,
+    pairs: list[tuple[Instance, Variant]], job: _Job, executor: jobs.Executor
 ) -> Iterator[EvalRow]:
-    if executor is not None:
-        from distributed import Client, as_completed
-
-        address = executor.removeprefix("dask://")
-        with Client(f"tcp://{address}", timeout=30) as client:
-            futures = [client.submit(_job, i, v, config, pool, pure=False) for i, v in jobs]
-            try:
-                for future in as_completed(futures):
-                    yield future.result()
-            except BaseException:
-                client.cancel(futures)
-                raise
-        return
-    if workers <= 1:
-        for instance, variant in jobs:
-            yield _in_thread(_job, instance, variant, config, pool)
-        return
-    import concurrent.futures
-    import multiprocessing
-
-    context = multiprocessing.get_context("spawn")
-    processes = concurrent.futures.ProcessPoolExecutor(
-        workers, mp_context=context, initializer=_init_worker
-    )
+    """The rows of the pairs as they finish. In this process each pair runs in a daemon
+    thread, so that Ctrl-C interrupts clingo's C code at once (:func:`jobs.abandoned`)."""
     try:
-        futures = [processes.submit(_job, i, v, config, pool) for i, v in jobs]
-        for future in concurrent.futures.as_completed(futures):
-            yield future.result()
-    except concurrent.futures.process.BrokenProcessPool:
-        _stop_processes(processes)
+        yield from jobs.run(job, pairs, executor, ordered=False, threaded=True)
+    except jobs.WorkerDied:
         raise ReductionLabError(
             "--workers: a worker process died (killed, or out of memory); "
             "the rows written so far stay, the same command resumes"
         ) from None
-    except BaseException:
-        # Ctrl-C (or the consumer gave up): stop at once; rows written so far stay.
-        _stop_processes(processes)
-        raise
-    processes.shutdown()
-
-
-@contextmanager
-def _interrupts_deferred() -> Iterator[None]:
-    """Hold Ctrl-C back while a row is written, so that the row is written whole; the
-    interrupt is raised right after."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    received: list[int] = []
-    previous = signal.signal(signal.SIGINT, lambda number, _frame: received.append(number))
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGINT, previous)
-        if received and previous is not signal.SIG_IGN:
-            if callable(previous):
-                previous(signal.SIGINT, None)
-            else:
-                raise KeyboardInterrupt
 
 
 def _append(descriptor: int, data: bytes) -> None:
-    with _interrupts_deferred():
+    """Write ``data`` whole: a Ctrl-C meanwhile is raised after it."""
+    with jobs.interrupts_deferred():
         view = memoryview(data)
         while view:
             view = view[os.write(descriptor, view) :]
-
-
-def time_left(elapsed: float, finished: int, remaining: int) -> float | None:
-    """Seconds left, from the pairs finished in this session only (pairs resumed from an
-    earlier run took no time now): ``elapsed / finished * remaining``; ``None`` before
-    the first pair finishes."""
-    if remaining <= 0:
-        return 0.0
-    if finished <= 0 or elapsed <= 0:
-        return None
-    return elapsed / finished * remaining
 
 
 @dataclass(frozen=True)
@@ -252,17 +126,17 @@ def run(
         # A row with status "error" (an unreachable endpoint, say) is not a result: a
         # resumed run tries its pair again, and the new row replaces it below.
         done = {(r.instance, r.variant) for r in existing if r.status is not Status.ERROR}
-        jobs = [(i, v) for i in chosen for v in variants if (i.id, v) not in done]
-        resumed = len(chosen) * len(variants) - len(jobs)
+        pairs = [(i, v) for i in chosen for v in variants if (i.id, v) not in done]
+        resumed = len(chosen) * len(variants) - len(pairs)
         advance = progress(len(chosen) * len(variants), resumed) if progress else None
         new = 0
-        job_pool = pool if config.skeletons == "llm" else []
+        job = _Job(config, pool if config.skeletons == "llm" else [])
         try:
             descriptor = os.open(results, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
         except OSError as error:
             raise ReductionLabError(f"{results}: {error.strerror}") from None
         try:
-            for row in _results(jobs, config, job_pool, workers, executor):
+            for row in _results(pairs, job, jobs.Executor.parse(executor, workers)):
                 row = replace(row, instance_digest=fingerprint(by_id[row.instance]))
                 line = store.row_line(row)
                 try:
