@@ -1,16 +1,18 @@
 """CLMASP planner ablation: Full, -S, -R and -S-R on the same instances, in one run.
 
     python bench/planner_ablation.py --instances FILE.jsonl [--per-scene K] [--limit N]
-        [--timeout 60] [--jobs 2] [--reduced-off-sample K] [--out results.jsonl]
+        [--timeout 60] [--workers 2] [--reduced-off-sample K] [--out results.jsonl]
         [--plot FIG.png]
 
 The CLMASP paper's Table "Ablation study on the skeleton plan and loop-admissible
 reduction": T_ASP (grounding + solving), solvability R_sol, plan length L (mean /
 median / max), here with |D*|, the ground program size and the certified rate. The
 skeleton is each instance's ground-truth skeleton (its script with the preparatory
-steps removed). Every (instance, variant) runs in its own process, killed at the
-timeout (+2 s grace, for clingo's uninterruptible grounding), which then counts as
-a timeout. The variants without reduction (-R, -S-R) run on the first K instances
+steps removed). The pairs run on ``--workers`` processes (``reduction_lab.jobs``); the
+planner runs each (instance, variant) in a process of its own, forked for it and killed
+at the timeout (``plan_instance(timeout=...)``, ``reduction_lab.planning.bounded``: a
+hard deadline, as clingo's grounding cannot be interrupted), which then counts as a
+timeout. The variants without reduction (-R, -S-R) run on the first K instances
 only (``--reduced-off-sample``; default all): each takes the full timeout.
 Prints the markdown rows of docs/benchmarks.md ("CLMASP planner").
 
@@ -24,8 +26,8 @@ instances takes about 7 CPU-hours: 2 x 216 x 60 s, so it may span several sittin
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
-import multiprocessing
 import random
 import statistics
 import subprocess
@@ -38,6 +40,7 @@ from typing import Any
 sys.path.insert(0, str(Path(__file__).parent))
 from common import markdown_table
 
+from reduction_lab import jobs
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.evaluation import store
 from reduction_lab.evaluation.metrics import bounded_statistic
@@ -53,53 +56,40 @@ from reduction_lab.planning.variants import (
     Variant,
     parse_variants,
 )
-from reduction_lab.virtualhome import environment, instances
+from reduction_lab.virtualhome import environment, instances, simulator
 from reduction_lab.virtualhome.instances import Instance
 
 
-def _child(
-    instance: Instance,
-    variant: Variant,
-    timeout: float,
-    located: environment.Environment,
-    connection: Any,
-) -> None:
-    # The record crosses the pipe as the planner's JSON, the shape the file holds.
-    try:
-        result = pipeline.plan_instance(
-            instance,
-            None,
-            variant=variant,
-            environment=located,
-            timeout=timeout,
-        )
-        connection.send(result.to_json())
-    except Exception as error:  # reported, not hidden: counts as a failure in the table
-        connection.send(
-            {
+@dataclasses.dataclass(frozen=True)
+class _Pair:
+    """One (instance, variant) planned, on a worker: the planner's record as JSON (the
+    shape the file holds); a failure is reported as an error record, not hidden (it
+    counts as a failure in the table)."""
+
+    timeout: float
+    located: environment.Environment
+
+    def __call__(self, task: tuple[Instance, Variant]) -> dict[str, Any]:
+        instance, variant = task
+        try:
+            result = pipeline.plan_instance(
+                instance, None, variant=variant, environment=self.located, timeout=self.timeout
+            )
+            return result.to_json()
+        except Exception as error:
+            return {
                 "instance": instance.id,
                 "variant": variant.name,
                 "status": Status.ERROR.value,
                 "reason": f"{type(error).__name__}: {error}",
             }
-        )
-    connection.close()
 
 
-def _killed(instance: Instance, variant: Variant, seconds: float) -> dict[str, Any]:
-    """The planner's record of a run killed at the timeout (the file's shape)."""
-    return {
-        "instance": instance.id,
-        "variant": variant.name,
-        "status": Status.TIMEOUT.value,
-        "plan": [],
-        "length": 0,
-        "t_asp": {"ground": seconds, "solve": 0.0, "total": seconds},
-        "domain_size": {"reduced": None, "full": len(instance.init_graph["nodes"])},
-        "ground_rules": None,
-        "certified": {"full_program": None, "simulator": None},
-        "reason": f"killed after {seconds:.0f} s (grounding is not interruptible)",
-    }
+def _configure(located: environment.Environment) -> None:
+    """Start of a worker: the simulator configured on the data's resource files, as
+    ``environment.detect`` configured it here."""
+    if located.simulator:
+        simulator.configure(located.require_data().resources_dir)
 
 
 def current_commit() -> str:
@@ -132,59 +122,42 @@ def read_results(path: Path) -> list[EvalRow]:
 def run(
     tasks: Sequence[tuple[Instance, Variant]],
     timeout: float,
-    jobs: int,
+    workers: int,
     out: Path,
     stamp: dict[str, Any],
     located: environment.Environment,
     done: Sequence[EvalRow] = (),
 ) -> list[EvalRow]:
-    """Run the tasks, ``jobs`` processes at a time; append each new result to ``out``,
+    """Run the tasks on ``workers`` processes; append each new result to ``out``,
     stamped with ``stamp``, after the records ``done`` (which :func:`read_results` read
     from ``out``, its truncated last line dropped); without ``done``, ``out`` starts empty."""
-    context = multiprocessing.get_context("fork")
-    pending = list(tasks)
-    running: list[tuple[Any, Any, Instance, Variant, float]] = []
     results: list[EvalRow] = list(done)
     if not done:
         store.write_atomic(out, "")
+    records = jobs.run(
+        _Pair(timeout, located),
+        tasks,
+        jobs.Executor(workers),
+        ordered=False,
+        initializer=_configure,
+        initargs=(located,),
+    )
     with out.open("a", encoding="utf-8") as handle:
-        while pending or running:
-            while pending and len(running) < jobs:
-                instance, variant = pending.pop(0)
-                receiver, sender = context.Pipe(duplex=False)
-                process = context.Process(
-                    target=_child, args=(instance, variant, timeout, located, sender)
-                )
-                process.start()
-                sender.close()
-                running.append((process, receiver, instance, variant, time.perf_counter()))
-            time.sleep(0.02)
-            for entry in list(running):
-                process, receiver, instance, variant, began = entry
-                elapsed = time.perf_counter() - began
-                record = None
-                if receiver.poll():
-                    record = receiver.recv()
-                    process.join()
-                elif elapsed > timeout + 2.0 or not process.is_alive():
-                    process.kill()
-                    process.join()
-                    record = _killed(instance, variant, elapsed)
-                if record is not None:
-                    record = {**record, **stamp}
-                    row = EvalRow.from_json(record)
-                    running.remove(entry)
-                    results.append(row)
-                    handle.write(json.dumps(record) + "\n")
-                    handle.flush()
-                    print(
-                        f"{len(results):4d}/{len(tasks) + len(done)} {variant.name:5s}"
-                        f" {row.status:10s}"
-                        f" {row.t_asp or 0:7.2f} s "
-                        f"{instance.id}",
-                        file=sys.stderr,
-                        flush=True,
-                    )
+        for record in records:
+            record = {**record, **stamp}
+            row = EvalRow.from_json(record)
+            results.append(row)
+            with jobs.interrupts_deferred():  # a record is written whole
+                handle.write(json.dumps(record) + "\n")
+                handle.flush()
+            print(
+                f"{len(results):4d}/{len(tasks) + len(done)} {row.variant.name:5s}"
+                f" {row.status:10s}"
+                f" {row.t_asp or 0:7.2f} s "
+                f"{row.instance}",
+                file=sys.stderr,
+                flush=True,
+            )
     return results
 
 
@@ -321,7 +294,9 @@ def main() -> None:
         help="The first K instances of each scene (file order), shuffled with random.Random(0).",
     )
     parser.add_argument("--timeout", type=float, default=60.0)
-    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument(
+        "--workers", "--jobs", dest="workers", type=int, default=2, help="Worker processes."
+    )
     parser.add_argument("--variants", default=",".join(v.name for v in PLANNER_VARIANTS))
     parser.add_argument("--reduced-off-sample", type=int, default=None)
     parser.add_argument("--out", type=Path, default=Path("planner_ablation.jsonl"))
@@ -352,7 +327,7 @@ def main() -> None:
                         f"({recorded[mismatch[0]]!r}, now {stamp[mismatch[0]]!r})"
                     )
         finished = {(record.instance, record.variant) for record in done}
-        located = environment.detect()  # configures the simulator; forked workers inherit it
+        located = environment.detect()  # configures the simulator here; _configure, on workers
         chosen = instances.read_jsonl(args.instances)
         if args.per_scene is not None:
             by_scene: dict[int, list[Instance]] = {}
@@ -374,9 +349,9 @@ def main() -> None:
                 if (instance.id, variant) not in finished:
                     tasks.append((instance, variant))
         began = time.perf_counter()
-        results = run(tasks, args.timeout, args.jobs, args.out, stamp, located, done)
+        results = run(tasks, args.timeout, args.workers, args.out, stamp, located, done)
         print(
-            f"{len(tasks)} runs in {time.perf_counter() - began:.0f} s ({args.jobs} processes)",
+            f"{len(tasks)} runs in {time.perf_counter() - began:.0f} s ({args.workers} processes)",
             file=sys.stderr,
         )
     print(summarize(results, args.timeout))
@@ -385,4 +360,8 @@ def main() -> None:
 
 
 if __name__ == "__main__":
-    main()
+    try:
+        main()
+    except KeyboardInterrupt:  # the records written so far are whole; --resume continues
+        print("interrupted; the same command with --resume continues", file=sys.stderr)
+        raise SystemExit(130) from None

@@ -1,6 +1,6 @@
 """VirtualHome world model benchmark: instance preparation, replay and perturbation agreement.
 
-    python bench/vh_agreement.py [--limit K] [--seed S] [--perturb P] [--jobs J]
+    python bench/vh_agreement.py [--limit K] [--seed S] [--perturb P] [--workers J]
                                  [--instances FILE.jsonl.gz] [--out REPORT.json]
 
 Without ``--limit`` every program (2,390) is mapped onto all six scenes, which takes
@@ -45,7 +45,9 @@ def main() -> None:
     parser.add_argument("--limit", type=int, default=None)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--perturb", type=int, default=3)
-    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument(
+        "--workers", "--jobs", dest="workers", type=int, default=2, help="Worker processes."
+    )
     parser.add_argument("--data-dir", default=None)
     parser.add_argument("--instances", type=Path, default=None)
     parser.add_argument("--out", type=Path, default=Path("vh_agreement_report.json"))
@@ -66,7 +68,7 @@ def main() -> None:
 
         def executable() -> Iterator[instances.Instance]:
             for outcome in instances.generate(
-                located, data.SCENES, args.limit, args.seed, processes=args.jobs
+                located, data.SCENES, args.limit, args.seed, processes=args.workers
             ):
                 reasons.append(dataclasses.replace(outcome, instance=None))
                 prepared()
@@ -84,7 +86,7 @@ def main() -> None:
         instances.iter_jsonl(path),
         args.perturb,
         args.seed,
-        processes=args.jobs,
+        processes=args.workers,
         data_dir=str(located.root),
         progress=_progress_printer("agreement"),
     )
@@ -110,7 +112,7 @@ def main() -> None:
                 ["scene", "programs", "executable", "unparsable", "not executable / error"], rows
             )
         )
-        print(f"\npreparation: {prepare_seconds:.0f} s with {args.jobs} processes")
+        print(f"\npreparation: {prepare_seconds:.0f} s with {args.workers} processes")
     rows = [
         (
             scene,
@@ -132,7 +134,7 @@ def main() -> None:
     confusion = result["perturbation"]
     print("\n" + markdown_table(list(confusion), [list(confusion.values())]))
     print(
-        f"\nagreement: {agree_seconds:.0f} s with {args.jobs} processes "
+        f"\nagreement: {agree_seconds:.0f} s with {args.workers} processes "
         f"({args.perturb} perturbations per instance); report in {args.out}"
     )
 
