@@ -69,6 +69,31 @@ def test_the_initializer_runs_in_every_worker_and_in_process() -> None:
         assert got == list(range(100, 106))
 
 
+def test_a_threaded_pool_runs_each_job_in_a_thread_and_an_interrupt_abandons_it() -> None:
+    import threading
+
+    names = list(
+        jobs.run(lambda _: threading.current_thread().name, range(3), Executor(), threaded=True)
+    )
+    assert len(names) == 3 and threading.main_thread().name not in names
+    with pytest.raises(ValueError, match="three"):
+        list(jobs.run(_fails_on_three, range(5), Executor(), threaded=True))
+    assert jobs.abandoned() == 0  # every finished job's thread is gone
+    # Ctrl-C lands in the main thread, which waits for a job stuck (as in clingo's C code).
+    release = threading.Event()
+    threading.Timer(0.3, signal.raise_signal, (signal.SIGINT,)).start()
+    started = time.monotonic()
+    with pytest.raises(KeyboardInterrupt):
+        list(jobs.run(lambda _: release.wait(10), [0], Executor(), threaded=True))
+    assert time.monotonic() - started < 2
+    assert jobs.abandoned() == 1
+    release.set()
+    deadline = time.monotonic() + 5
+    while jobs.abandoned() and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert jobs.abandoned() == 0
+
+
 @pytest.mark.parametrize("executor", [Executor(), TWO], ids=["in-process", "two-workers"])
 def test_an_exception_in_a_job_reaches_the_caller(executor: Executor) -> None:
     seen = []

@@ -226,13 +226,13 @@ class Pool(Generic[T, R]):
             function = _Initialized(uuid.uuid4().hex, self._initializer, self._initargs, function)
         source = iter(items)
         pending: deque[Any] = deque()
-        finishing = as_completed()  # type: ignore[no-untyped-call]
+        finishing = as_completed()  # type: ignore[no-untyped-call, unused-ignore]
 
         def submit(count: int) -> None:
             for item in itertools.islice(source, count):
                 future = client.submit(function, item, pure=False)
                 pending.append(future)
-                finishing.add(future)  # type: ignore[no-untyped-call]
+                finishing.add(future)  # type: ignore[no-untyped-call, unused-ignore]
 
         try:
             submit(self._window)
@@ -272,7 +272,7 @@ def _connect(scheduler: str) -> Any:
         raise ReductionLabError(
             f"--executor dask://{scheduler}: Dask is not installed (pip install '{DASK_EXTRA}')"
         ) from None
-    return Client(f"tcp://{scheduler}", timeout=30)  # type: ignore[no-untyped-call]
+    return Client(f"tcp://{scheduler}", timeout=30)  # type: ignore[no-untyped-call, unused-ignore]
 
 
 _initialized: set[str] = set()

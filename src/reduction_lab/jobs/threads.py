@@ -13,7 +13,7 @@ from __future__ import annotations
 import threading
 import time
 from collections.abc import Callable
-from typing import Any, TypeVar
+from typing import TypeVar
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -29,24 +29,24 @@ def in_thread(function: Callable[[T], R], item: T) -> R:
     >>> in_thread(abs, -3)
     3
     """
-    outcome: list[tuple[bool, Any]] = []
+    results: list[R] = []
+    errors: list[BaseException] = []
     finished = threading.Event()
 
     def target() -> None:
         try:
-            outcome.append((True, function(item)))
+            results.append(function(item))
         except BaseException as error:  # handed to the caller
-            outcome.append((False, error))
+            errors.append(error)
         finally:
             finished.set()
 
     threading.Thread(target=target, name=JOB_THREAD, daemon=True).start()
     while not finished.is_set():
         time.sleep(POLL_SECONDS)
-    ok, value = outcome[0]
-    if not ok:
-        raise value
-    return value  # type: ignore[no-any-return]
+    if errors:
+        raise errors[0]
+    return results[0]
 
 
 def abandoned() -> int:
