@@ -15,7 +15,7 @@ from reduction_lab.errors import ReductionLabError
 from reduction_lab.planning import bounded, incremental
 from reduction_lab.planning import examples as home
 from reduction_lab.planning import planner as pipeline
-from reduction_lab.skeletons.language import parse_skeleton
+from reduction_lab.skeletons.parsing import parse_skeleton
 
 needs_fork = pytest.mark.skipif(
     not bounded.isolation_available(), reason="no fork start method here"

@@ -14,7 +14,8 @@ from reduction_lab.planning import examples as home
 from reduction_lab.planning import planner as pipeline
 from reduction_lab.planning.goal import ground_truth_skeleton
 from reduction_lab.skeletons.encoding import encode
-from reduction_lab.skeletons.language import Act, parse_skeleton
+from reduction_lab.skeletons.language import Act
+from reduction_lab.skeletons.parsing import parse_skeleton
 from reduction_lab.virtualhome.instances import Instance
 from reduction_lab.virtualhome.scripts import parse_script
 

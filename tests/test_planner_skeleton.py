@@ -26,11 +26,11 @@ from reduction_lab.skeletons.language import (
     Skeleton,
     Spec,
     Subtask,
-    parse_skeleton,
-    resolve_script_objects,
     satisfies,
     skeleton_from_script,
 )
+from reduction_lab.skeletons.parsing import parse_skeleton
+from reduction_lab.skeletons.resolution import resolve_script_objects
 from reduction_lab.virtualhome.scripts import parse_script
 
 FIND2, WASH2 = Act("FIND", (2,)), Act("WASH", (2,))

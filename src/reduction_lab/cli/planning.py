@@ -36,7 +36,8 @@ def _read_skeleton(value: str, instance: Instance) -> Skeleton:
     file, or ``--skeleton`` for text, with line and column.
     """
     from reduction_lab.planning import planner as pipeline
-    from reduction_lab.skeletons import language as skeleton
+    from reduction_lab.skeletons.parsing import parse_skeleton
+    from reduction_lab.skeletons.resolution import resolve_for_instance
 
     path = Path(value)
     if path.is_file():
@@ -45,8 +46,8 @@ def _read_skeleton(value: str, instance: Instance) -> Skeleton:
         text, filename = value.replace("\\n", "\n"), "--skeleton"
     if not text.strip():
         raise ReductionLabError(f"{filename}: the skeleton is empty")
-    parsed = skeleton.parse_skeleton(text, filename)
-    return skeleton.resolve_for_instance(parsed, instance, pipeline.script_aliases)
+    parsed = parse_skeleton(text, filename)
+    return resolve_for_instance(parsed, instance, pipeline.script_aliases)
 
 
 def _text(result: PlanResult) -> str:

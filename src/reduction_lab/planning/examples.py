@@ -21,7 +21,8 @@ import clingo
 
 from reduction_lab.planning import encodings, incremental
 from reduction_lab.skeletons.encoding import encode
-from reduction_lab.skeletons.language import Skeleton, parse_skeleton
+from reduction_lab.skeletons.language import Skeleton
+from reduction_lab.skeletons.parsing import parse_skeleton
 from reduction_lab.virtualhome import world_model
 from reduction_lab.virtualhome.instances import Instance
 

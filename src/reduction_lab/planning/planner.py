@@ -29,11 +29,8 @@ from reduction_lab.planning import bounded, encodings, incremental, precheck, re
 from reduction_lab.planning import certify as certificates
 from reduction_lab.planning.goal import goal_condition, ground_truth_skeleton
 from reduction_lab.skeletons.encoding import SkeletonEncoding, encode
-from reduction_lab.skeletons.language import (
-    Skeleton,
-    as_skeleton,
-    resolve_for_instance,
-)
+from reduction_lab.skeletons.language import Skeleton
+from reduction_lab.skeletons.resolution import as_skeleton, resolve_for_instance
 from reduction_lab.virtualhome import world_model
 from reduction_lab.virtualhome.instances import Instance
 from reduction_lab.virtualhome.scripts import ScriptLine, ScriptObject
