@@ -31,7 +31,7 @@ from typing import Any
 
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.skeletons.embeddings import EmbeddingBackend, closest, term_text
-from reduction_lab.skeletons.sources import (
+from reduction_lab.skeletons.sources.rough import (
     InitialPlan,
     RoughObject,
     RoughStep,

@@ -1,23 +1,6 @@
-"""Where initial plans τ_s^0 come from: an LLM, a replay file, or a seeded noise model.
-
-CLMASP (Section "Couple LLMs with Answer Set Planning") starts from an LLM's initial
-plan over object categories, which SGR then grounds (:mod:`reduction_lab.skeletons.sgr`).
-Three sources give such a plan for an :class:`~reduction_lab.virtualhome.instances.Instance`:
-
-- :class:`LLMSource`: the paper's prompt (:func:`reduction_lab.skeletons.llm.build_prompt`)
-  sent to an OpenAI-compatible endpoint, with three examples from instances reserved
-  for prompting.
-- :class:`ReplaySource`: a JSONL file of recorded LLM outputs, one object a line,
-  ``{"instance": ID, "output": TEXT}`` (the model's raw answer) or
-  ``{"instance": ID, "plan": [LINE, ...]}``; an optional ``"model"`` is reported.
-- :class:`SyntheticSource`: a seeded noise model over the instance's ground-truth
-  plan that makes the errors the paper describes of LLM plans (:class:`NoiseModel`,
-  named levels in :data:`NOISE_LEVELS`). CI and the offline benchmarks use it.
-
-An initial plan is a tuple of :class:`RoughStep`: an action and object terms as the
-LLM wrote them, which may not be VirtualHome's (``[TURN_ON] <tv>``,
-``<kitchencounter>``) and name categories, with an optional instance number, never
-node ids.
+"""A seeded noise model over an instance's ground-truth plan that makes the errors the
+paper describes of LLM plans (:class:`NoiseModel`, named levels in :data:`NOISE_LEVELS`).
+CI and the offline benchmarks use it.
 """
 
 from __future__ import annotations
@@ -25,153 +8,23 @@ from __future__ import annotations
 import hashlib
 import json
 import random
-import re
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import Any, Protocol
+from typing import Any
 
-from reduction_lab.errors import ReductionLabError, SourceLocation
-from reduction_lab.skeletons import llm
-from reduction_lab.skeletons.embeddings import cosine, lexical_vector
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.skeletons.sources.rough import (
+    Corruption,
+    InitialPlan,
+    RoughObject,
+    RoughStep,
+    category_form,
+    ground_truth,
+    scene_classes,
+)
 from reduction_lab.virtualhome.instances import Instance
-from reduction_lab.virtualhome.scripts import ACTION_ARITY, ScriptLine, parse_script
-
-# --------------------------------------------------------------------------- initial plans
-
-
-@dataclass(frozen=True)
-class RoughObject:
-    """An object term of an initial plan: a category name and its instance number."""
-
-    name: str
-    number: int | None = None
-
-    def format(self) -> str:
-        return f"<{self.name}>" + (f" ({self.number})" if self.number is not None else "")
-
-
-@dataclass(frozen=True)
-class RoughStep:
-    """One step of an initial plan, as written: ``[ACTION] <name> (n) ...``."""
-
-    action: str
-    objects: tuple[RoughObject, ...]
-
-    def format(self) -> str:
-        return " ".join([f"[{self.action}]", *(o.format() for o in self.objects)])
-
-
-_STEP = re.compile(r"\[(?P<action>[A-Za-z][A-Za-z_ \-]*)\](?P<rest>.*)$")
-_OBJECT = re.compile(r"<(?P<name>[^<>]+)>\s*(?:\(\s*(?P<number>\d+)(?:\.\d+)?\s*\))?")
-
-
-def parse_step(text: str) -> RoughStep | None:
-    """A step from one line of an answer, or ``None`` when the line holds no step.
-
-    Numbering (``1.``, ``- ``, ``Step 2:``) before the ``[ACTION]`` is ignored.
-    """
-    match = _STEP.search(text)
-    if match is None:
-        return None
-    action = match.group("action").strip().upper().replace(" ", "_").replace("-", "_")
-    objects = tuple(
-        RoughObject(
-            " ".join(m.group("name").strip().lower().split()).replace(" ", "_"),
-            int(m.group("number")) if m.group("number") else None,
-        )
-        for m in _OBJECT.finditer(match.group("rest"))
-    )
-    return RoughStep(action, objects)
-
-
-def parse_initial_plan(text: str) -> tuple[RoughStep, ...]:
-    """The steps of an LLM's answer (code fences and prose lines are skipped).
-
-    Raises ``ValueError`` when no line holds a step, so that
-    :meth:`reduction_lab.skeletons.llm.ChatClient.complete` asks again.
-    """
-    steps = tuple(s for s in map(parse_step, text.splitlines()) if s is not None)
-    if not steps:
-        raise ValueError("the answer holds no '[ACTION] <object> (n)' line")
-    return steps
-
-
-def category_form(lines: Iterable[ScriptLine]) -> tuple[RoughStep, ...]:
-    """A node-id script over categories: each node becomes ``<class> (k)``, ``k``
-    numbering the nodes of a class in their order of first appearance."""
-    numbers: dict[int, int] = {}
-    per_class: dict[str, int] = {}
-    steps = []
-    for line in lines:
-        objects = []
-        for obj, node in zip(line.objects, line.node_ids(), strict=True):
-            if node not in numbers:
-                per_class[obj.name] = per_class.get(obj.name, 0) + 1
-                numbers[node] = per_class[obj.name]
-            objects.append(RoughObject(obj.name, numbers[node]))
-        steps.append(RoughStep(line.action, tuple(objects)))
-    return tuple(steps)
-
-
-def ground_truth(instance: Instance) -> tuple[ScriptLine, ...]:
-    """The instance's reference plan in node-id form."""
-    return parse_script("\n".join(instance.script), f"<{instance.id}>")
-
-
-def scene_classes(graph: Mapping[str, Any]) -> frozenset[str]:
-    """The object categories of an environment graph (its nodes' class names)."""
-    return frozenset(str(n["class_name"]) for n in graph["nodes"])
-
-
-@dataclass(frozen=True)
-class Corruption:
-    """One error the noise model made: its kind, the output step, what it changed."""
-
-    kind: str
-    step: int
-    original: str
-    corrupted: str
-
-
-@dataclass(frozen=True)
-class InitialPlan:
-    """τ_s^0 for one instance, with where it came from.
-
-    ``origin[i]`` is the ground-truth line that step ``i`` was made from (synthetic
-    plans only; ``None`` for a hallucinated step), ``corruptions`` what was changed.
-    """
-
-    instance: str
-    source: str
-    steps: tuple[RoughStep, ...]
-    text: str
-    origin: tuple[int | None, ...] = ()
-    corruptions: tuple[Corruption, ...] = ()
-    meta: tuple[tuple[str, str], ...] = ()
-
-    def to_json(self) -> dict[str, Any]:
-        return {
-            "instance": self.instance,
-            "source": self.source,
-            "plan": [s.format() for s in self.steps],
-            "corruptions": [asdict(c) for c in self.corruptions],
-            "meta": dict(self.meta),
-        }
-
-
-class SkeletonSource(Protocol):
-    """What the evaluation needs of a source: a name, its parameters, and plans."""
-
-    @property
-    def name(self) -> str: ...
-
-    def describe(self) -> dict[str, Any]: ...
-
-    def initial_plan(self, instance: Instance) -> InitialPlan: ...
-
-
-# --------------------------------------------------------------------------- synthetic
+from reduction_lab.virtualhome.scripts import ScriptLine
 
 # Preparatory actions an LLM plan tends to leave out (the paper: "an LLM-generated plan
 # might skip essential actions like plugin washing_machine before switch_on").
@@ -490,157 +343,4 @@ class SyntheticSource:
             "".join(s.format() + "\n" for s in steps),
             origin,
             corruptions,
-        )
-
-
-# --------------------------------------------------------------------------- replay
-
-
-class ReplaySource:
-    """Recorded LLM outputs: a JSONL file, one ``{"instance", "output"|"plan"}`` a line."""
-
-    def __init__(self, path: Path) -> None:
-        self.path = Path(path)
-        if not self.path.is_file():
-            raise ReductionLabError(f"replay file {self.path} does not exist")
-        self._records: dict[str, tuple[str, str | None]] = {}
-        with self.path.open(encoding="utf-8") as handle:
-            for number, line in enumerate(handle, start=1):
-                if line.strip():
-                    self._read(line, number)
-
-    def _read(self, line: str, number: int) -> None:
-        where = SourceLocation(str(self.path), number, 1)
-        try:
-            record = json.loads(line)
-        except json.JSONDecodeError as error:
-            raise ReductionLabError(f"not JSON ({error.msg})", where) from error
-        if not isinstance(record, dict) or not isinstance(record.get("instance"), str):
-            raise ReductionLabError("a replay record needs a string 'instance'", where)
-        if isinstance(record.get("output"), str):
-            text = record["output"]
-        elif isinstance(record.get("plan"), list) and all(
-            isinstance(x, str) for x in record["plan"]
-        ):
-            text = "\n".join(record["plan"])
-        else:
-            raise ReductionLabError(
-                "a replay record needs 'output' (text) or 'plan' (list of lines)", where
-            )
-        try:
-            parse_initial_plan(text)
-        except ValueError as error:
-            raise ReductionLabError(f"instance {record['instance']}: {error}", where) from error
-        if record["instance"] in self._records:
-            raise ReductionLabError(f"instance {record['instance']} is recorded twice", where)
-        model = record.get("model")
-        self._records[record["instance"]] = (text, str(model) if model is not None else None)
-
-    @property
-    def name(self) -> str:
-        return f"replay:{self.path.name}"
-
-    def describe(self) -> dict[str, Any]:
-        models = sorted({m for _, m in self._records.values() if m})
-        return {
-            "source": "replay",
-            "file": str(self.path),
-            "records": len(self._records),
-            "models": models,
-        }
-
-    def __contains__(self, instance_id: object) -> bool:
-        return instance_id in self._records
-
-    def initial_plan(self, instance: Instance) -> InitialPlan:
-        if instance.id not in self._records:
-            raise ReductionLabError(f"replay file {self.path} has no plan for {instance.id}")
-        text, model = self._records[instance.id]
-        meta = (("model", model),) if model else ()
-        return InitialPlan(instance.id, self.name, parse_initial_plan(text), text, meta=meta)
-
-
-# --------------------------------------------------------------------------- LLM
-
-
-def prompt_example(instance: Instance) -> llm.PromptExample:
-    """A reserved instance as a planning example: its reference plan over categories."""
-    steps = category_form(ground_truth(instance))
-    return llm.PromptExample(instance.title, instance.description, tuple(s.format() for s in steps))
-
-
-def choose_examples(
-    instance: Instance, pool: Sequence[Instance], count: int = 3
-) -> tuple[Instance, ...]:
-    """The ``count`` reserved instances whose task reads most like this one's
-    (lexical cosine of title and description; ties by id), one per program."""
-    target = lexical_vector(f"{instance.title} {instance.description}")
-    seen: set[str] = {llm.program_id(instance.id)}
-    scored = sorted(
-        pool, key=lambda e: (-cosine(target, lexical_vector(f"{e.title} {e.description}")), e.id)
-    )
-    chosen = []
-    for example in scored:
-        program = llm.program_id(example.id)
-        if program not in seen:
-            seen.add(program)
-            chosen.append(example)
-        if len(chosen) == count:
-            break
-    return tuple(chosen)
-
-
-class LLMSource:
-    """Initial plans from an LLM given the paper's prompt (three reserved examples)."""
-
-    def __init__(
-        self,
-        client: llm.ChatClient,
-        pool: Sequence[Instance],
-        examples: int = 3,
-        temperature: float = 0.0,
-    ) -> None:
-        if examples and len(pool) < examples:
-            raise ReductionLabError(
-                f"the LLM prompt needs {examples} reserved example instances, got {len(pool)}"
-            )
-        self.client = client
-        self.pool = tuple(pool)
-        self.examples = examples
-        self.temperature = temperature
-
-    @property
-    def name(self) -> str:
-        return f"llm:{self.client.model}"
-
-    def describe(self) -> dict[str, Any]:
-        return {
-            "source": "llm",
-            "model": self.client.model,
-            "base_url": self.client.settings.base_url,
-            "examples": self.examples,
-            "temperature": self.temperature,
-            "pool": len(self.pool),
-        }
-
-    def messages(self, instance: Instance) -> tuple[tuple[str, str], ...]:
-        examples = [prompt_example(e) for e in choose_examples(instance, self.pool, self.examples)]
-        return llm.build_prompt(
-            instance.title,
-            instance.description,
-            ACTION_ARITY,
-            sorted(scene_classes(instance.init_graph)),
-            examples,
-        )
-
-    def initial_plan(self, instance: Instance) -> InitialPlan:
-        request = self.client.request(self.messages(instance), self.temperature)
-        completion = self.client.complete(request, validate=parse_initial_plan)
-        meta = (
-            ("model", completion.model),
-            ("cached", str(completion.cached)),
-            ("attempts", str(completion.attempts)),
-        )
-        return InitialPlan(
-            instance.id, self.name, parse_initial_plan(completion.text), completion.text, meta=meta
         )
