@@ -13,8 +13,9 @@ import clingo
 import pytest
 from conftest import virtualhome_simulator_or_skip
 
-from reduction_lab.planning.examples import graph_edges, graph_node
+from reduction_lab.planning import encodings as planning_encodings
 from reduction_lab.virtualhome import simulator, world_model
+from reduction_lab.virtualhome.scene import graph_edges, graph_node
 from reduction_lab.virtualhome.scripts import parse_script
 
 GRAPH: dict[str, Any] = {
@@ -120,8 +121,8 @@ def _solve_with_constraints(script: str) -> bool:
     facts = world_model.graph_facts(GRAPH)
     ctl = world_model.control(
         facts.text,
-        world_model.occurs_facts(lines),
-        encodings=("domain", "step", "replay", "enforce"),
+        world_model.occurs_facts(lines) + planning_encodings.load("enforce"),
+        encodings=("domain", "step", "replay"),
     )
     ctl.ground([("base", []), *(("step", [clingo.Number(t)]) for t in range(1, len(lines) + 1))])
     return bool(ctl.solve().satisfiable)
@@ -137,7 +138,8 @@ def _plan(goal: str, horizon: int) -> list[str]:
     """Incremental planning with the world model: base, then step(t) and check(t)."""
     ctl = world_model.control(
         world_model.graph_facts(GRAPH).text,
-        encodings=("domain", "step", "candidates", "generate", "enforce"),
+        "".join(planning_encodings.load(name) for name in ("candidates", "generate", "enforce")),
+        encodings=("domain", "step"),
     )
     ctl.add("check", ["t"], f"#external query(t). :- query(t), not {goal}.")
     ctl.ground([("base", [])])

@@ -38,6 +38,7 @@ from reduction_lab.skeletons.sources.rough import (
     parse_initial_plan,
     scene_classes,
 )
+from reduction_lab.virtualhome.scene import SceneGraph, as_scene
 from reduction_lab.virtualhome.scripts import ACTION_ARITY, ScriptLine, ScriptObject
 
 # The text embedded for each VirtualHome action (its readable name).
@@ -229,17 +230,16 @@ class SceneIndex:
     rooms: frozenset[int]
 
     @staticmethod
-    def of(graph: Mapping[str, Any]) -> SceneIndex:
+    def of(graph: SceneGraph | Mapping[str, Any]) -> SceneIndex:
+        scene = as_scene(graph)
         by_class: dict[str, list[int]] = {}
-        rooms = set()
-        for node in graph["nodes"]:
-            by_class.setdefault(str(node["class_name"]), []).append(int(node["id"]))
-            if node.get("category") == "Rooms":
-                rooms.add(int(node["id"]))
-        room_of = {}
-        for edge in graph["edges"]:
-            if edge["relation_type"] == "INSIDE" and int(edge["to_id"]) in rooms:
-                room_of.setdefault(int(edge["from_id"]), int(edge["to_id"]))
+        for node in scene.nodes:
+            by_class.setdefault(node.class_name, []).append(node.id)
+        rooms = set(scene.rooms())
+        room_of: dict[int, int] = {}
+        for edge in scene.edges:
+            if edge.relation == "INSIDE" and edge.to_id in rooms:
+                room_of.setdefault(edge.from_id, edge.to_id)
         for room in rooms:
             room_of[room] = room
         return SceneIndex(
@@ -249,7 +249,7 @@ class SceneIndex:
 
 def resolve(
     steps: Sequence[RoughStep],
-    graph: Mapping[str, Any] | SceneIndex,
+    graph: SceneGraph | Mapping[str, Any] | SceneIndex,
 ) -> tuple[ScriptLine, ...]:
     """Categories to node ids (the module's resolution rule); every class must be in
     the scene (run :func:`refine` first)."""
@@ -279,17 +279,19 @@ def resolve(
 
 def ground(
     plan: InitialPlan | Sequence[RoughStep | ScriptLine | str] | str,
-    graph: Mapping[str, Any],
+    graph: SceneGraph | Mapping[str, Any],
     backend: EmbeddingBackend,
 ) -> SGRResult:
     """SGR on an initial plan in the scene ``graph``: τ_s in node-id form."""
     steps = as_steps(plan)
-    refined, origin, corrections = refine(steps, scene_classes(graph), backend)
-    return SGRResult(resolve(refined, graph), refined, corrections, backend.name, origin)
+    scene = as_scene(graph)
+    refined, origin, corrections = refine(steps, scene_classes(scene), backend)
+    return SGRResult(resolve(refined, scene), refined, corrections, backend.name, origin)
 
 
 def ground_unrefined(
-    plan: InitialPlan | Sequence[RoughStep | ScriptLine | str] | str, graph: Mapping[str, Any]
+    plan: InitialPlan | Sequence[RoughStep | ScriptLine | str] | str,
+    graph: SceneGraph | Mapping[str, Any],
 ) -> SGRResult:
     """The paper's ablation -SGR: the initial plan with no term replaced.
 
@@ -299,7 +301,8 @@ def ground_unrefined(
     :func:`resolve`; ``backend`` is ``none``.
     """
     steps = as_steps(plan)
-    classes = scene_classes(graph)
+    scene = as_scene(graph)
+    classes = scene_classes(scene)
     kept: list[RoughStep] = []
     origin: list[int] = []
     corrections: list[Correction] = []
@@ -314,4 +317,4 @@ def ground_unrefined(
             continue
         kept.append(RoughStep(action, step.objects))
         origin.append(index)
-    return SGRResult(resolve(kept, graph), tuple(kept), tuple(corrections), "none", tuple(origin))
+    return SGRResult(resolve(kept, scene), tuple(kept), tuple(corrections), "none", tuple(origin))

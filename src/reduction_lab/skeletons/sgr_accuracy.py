@@ -25,6 +25,7 @@ from reduction_lab.skeletons import embeddings as em
 from reduction_lab.skeletons import sgr
 from reduction_lab.skeletons import sources as ss
 from reduction_lab.virtualhome import data, instances
+from reduction_lab.virtualhome.scene import SceneGraph
 from reduction_lab.virtualhome.scripts import parse_script
 
 TERM_KINDS = ("misname:compound", "misname:plural", "misname:synonym", "action_synonym")
@@ -44,8 +45,8 @@ def scene_program_instances(
     for scene in scenes:
         graph = data.load_scene(located, scene)
         nodes: dict[str, list[int]] = {}
-        for node in graph["nodes"]:
-            nodes.setdefault(str(node["class_name"]), []).append(int(node["id"]))
+        for node in SceneGraph.from_json(graph).nodes:
+            nodes.setdefault(node.class_name, []).append(node.id)
         taken = 0
         for program in programs:
             if per_scene is not None and taken >= per_scene:
@@ -99,7 +100,7 @@ def accuracy(
         count += 1
         plan = source.initial_plan(instance)
         truth = ss.ground_truth(instance)
-        result = sgr.ground(plan, instance.init_graph, backend)
+        result = sgr.ground(plan, instance.initial, backend)
         replaced = {(c.step, c.original): c.replacement for c in result.corrections}
         for corruption in plan.corruptions:
             if corruption.kind in terms:

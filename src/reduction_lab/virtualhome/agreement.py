@@ -65,7 +65,7 @@ class Report:
     perturbations: tuple[PerturbationResult, ...] = field(default=())
 
     def confusion(self) -> dict[str, int]:
-        counts = Counter()
+        counts: Counter[str] = Counter()
         for p in self.perturbations:
             if p.model_accepts and p.simulator_accepts:
                 counts["both_accept"] += 1
@@ -168,8 +168,8 @@ def compare(replay: world_model.Replay, expected: world_model.WorldState) -> str
             return _difference(f"{kind} differs", ours, theirs)
 
     for kind, uncertain in (("CLOSE", replay.uncertain_close), ("FACING", replay.uncertain_facing)):
-        ours = {r for r in model.restricted([kind]) if (r[0], r[2]) not in uncertain}
-        theirs = {r for r in expected.restricted([kind]) if (r[0], r[2]) not in uncertain}
+        ours = frozenset(r for r in model.restricted([kind]) if (r[0], r[2]) not in uncertain)
+        theirs = frozenset(r for r in expected.restricted([kind]) if (r[0], r[2]) not in uncertain)
         if ours != theirs:
             return _difference(f"{kind} differs", ours, theirs)
     return None
@@ -184,7 +184,7 @@ def replay_instance(instance: Instance, facts: world_model.GraphFacts) -> Replay
         first = replay.violations[0]
         why = f"model rejects line {first.line + 1} {instance.script[first.line]}: {first.reason}"
         return ReplayResult(instance.id, instance.scene, actions, False, why)
-    difference = compare(replay, world_model.WorldState.from_graph(instance.final_graph))
+    difference = compare(replay, world_model.WorldState.from_graph(instance.final))
     if difference is not None:
         return ReplayResult(instance.id, instance.scene, actions, False, difference)
     return ReplayResult(instance.id, instance.scene, actions, True, "")
@@ -261,7 +261,7 @@ def perturbations(
 
 def check_instance(instance: Instance, perturb_count: int, seed: int) -> InstanceResult:
     """Replay one instance and judge its perturbations with both the model and VirtualHome."""
-    facts = world_model.graph_facts(instance.init_graph)
+    facts = world_model.graph_facts(instance.initial)
     replay = replay_instance(instance, facts)
     rng = random.Random(f"{seed}:{instance.id}")
     results = []

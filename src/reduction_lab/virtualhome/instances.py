@@ -17,12 +17,16 @@ import re
 from collections import Counter
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from functools import cached_property
 from pathlib import Path
-from typing import IO, Any
+from typing import IO, Any, cast
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
 from reduction_lab.virtualhome import data, simulator
 from reduction_lab.virtualhome.data import DataDir, Program
+from reduction_lab.virtualhome.scene import SceneGraph
+
+_VIEWS = ("initial", "final")
 
 
 @dataclass(frozen=True)
@@ -42,19 +46,36 @@ class Instance:
     script: tuple[str, ...]
     id_mapping: tuple[tuple[str, int, int], ...] = ()
 
+    @cached_property
+    def initial(self) -> SceneGraph:
+        """The view of the initial graph (``init_graph`` stays the JSON that is written)."""
+        return SceneGraph.from_json(self.init_graph)
+
+    @cached_property
+    def final(self) -> SceneGraph:
+        """The view of VirtualHome's final graph."""
+        return SceneGraph.from_json(self.final_graph)
+
+    def __getstate__(self) -> dict[str, Any]:
+        # The views are rebuilt on demand: a pickled instance carries the JSON only.
+        return {k: v for k, v in self.__dict__.items() if k not in _VIEWS}
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        self.__dict__.update(state)
+
     def node_classes(self) -> dict[int, str]:
         """The class name of each node of the initial graph."""
-        return {int(n["id"]): str(n.get("class_name", "")) for n in self.init_graph["nodes"]}
+        return self.initial.classes()
 
     def object_ids(self) -> dict[tuple[str, int], int]:
         """``id_mapping`` as a mapping from ``(class, instance number)`` to node id."""
         return {(c, i): n for c, i, n in self.id_mapping}
 
     def counts(self) -> dict[str, Any]:
-        relation_types = Counter(str(e["relation_type"]) for e in self.init_graph["edges"])
+        relation_types = Counter(e.relation for e in self.initial.edges)
         return {
-            "objects": len(self.init_graph["nodes"]),
-            "relations": len(self.init_graph["edges"]),
+            "objects": len(self.initial.nodes),
+            "relations": len(self.initial.edges),
             "relation_types": dict(sorted(relation_types.items())),
             "script_lines": len(self.script),
         }
@@ -195,7 +216,7 @@ def generate(
 def _open(path: Path, mode: str) -> IO[str]:
     # Two graphs of ~6,500 relations make an instance ~0.7 MB; `.gz` files are gzipped.
     if path.suffix == ".gz":
-        return gzip.open(path, mode + "t", encoding="utf-8")
+        return cast(IO[str], gzip.open(path, mode + "t", encoding="utf-8"))
     return path.open(mode, encoding="utf-8")
 
 

@@ -21,6 +21,7 @@ from typing import Any
 import clingo
 
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.virtualhome.scene import SceneGraph, as_scene
 from reduction_lab.virtualhome.scripts import ScriptLine
 
 ENCODINGS = ("domain", "step", "replay")
@@ -53,15 +54,14 @@ class WorldState:
     relations: frozenset[tuple[int, str, int]]
 
     @staticmethod
-    def from_graph(graph: Mapping[str, Any]) -> WorldState:
+    def from_graph(graph: SceneGraph | Mapping[str, Any]) -> WorldState:
         """The states and relations of a VirtualHome graph (BETWEEN is static, left out)."""
-        states = frozenset(
-            (int(n["id"]), str(s).upper()) for n in graph["nodes"] for s in n.get("states", [])
-        )
+        scene = as_scene(graph)
+        states = frozenset((n.id, s.upper()) for n in scene.nodes for s in n.states)
         relations = frozenset(
-            (int(e["from_id"]), str(e["relation_type"]).upper(), int(e["to_id"]))
-            for e in graph["edges"]
-            if str(e["relation_type"]).upper() != "BETWEEN"
+            (e.from_id, e.relation.upper(), e.to_id)
+            for e in scene.edges
+            if e.relation.upper() != "BETWEEN"
         )
         return WorldState(states, relations)
 
@@ -128,7 +128,9 @@ class GraphFacts:
     relations: frozenset[tuple[int, str, int]]
 
 
-def graph_facts(graph: Mapping[str, Any], objects: Iterable[int] | None = None) -> GraphFacts:
+def graph_facts(
+    graph: SceneGraph | Mapping[str, Any], objects: Iterable[int] | None = None
+) -> GraphFacts:
     """The environment graph as ASP facts, optionally restricted to the node ids ``objects``.
 
     The character is always kept; edges are kept when both ends are kept. Facts are
@@ -139,29 +141,29 @@ def graph_facts(graph: Mapping[str, Any], objects: Iterable[int] | None = None) 
     facts: list[str] = []
     kept: set[int] = set()
     states: set[tuple[int, str]] = set()
-    for node in graph["nodes"]:
-        node_id = int(node["id"])
-        class_name = str(node.get("class_name", ""))
-        is_robot = class_name == "character"
+    scene = as_scene(graph)
+    for node in scene.nodes:
+        node_id, class_name = node.id, node.class_name
+        is_robot = node.is_character
         if keep is not None and node_id not in keep and not is_robot:
             continue
         kept.add(node_id)
         facts.append(f"is({node_id},{_constant(class_name)}).")
         facts.append(f"robot({node_id})." if is_robot else f"object({node_id}).")
-        if node.get("category") == "Rooms":
+        if node.is_room:
             facts.append(f"room({node_id}).")
         if "knife" in class_name:
             facts.append(f"knifelike({node_id}).")
-        facts.extend(f"prop({node_id},{_constant(p)})." for p in node.get("properties", []))
-        for state in node.get("states", []):
+        facts.extend(f"prop({node_id},{_constant(p)})." for p in node.properties)
+        for state in node.states:
             facts.append(f"state({node_id},{_constant(state)}).")
-            states.add((node_id, str(state).upper()))
+            states.add((node_id, state.upper()))
     relations: set[tuple[int, str, int]] = set()
-    for edge in graph["edges"]:
-        source, target = int(edge["from_id"]), int(edge["to_id"])
+    for edge in scene.edges:
+        source, target = edge.from_id, edge.to_id
         if source not in kept or target not in kept:
             continue
-        kind = str(edge["relation_type"]).upper()
+        kind = edge.relation.upper()
         relation = RELATION_NAMES.get(kind)
         if relation is None:
             continue
@@ -217,7 +219,7 @@ _RELATION_KIND = {
 
 
 def replay(
-    graph: Mapping[str, Any] | GraphFacts,
+    graph: SceneGraph | Mapping[str, Any] | GraphFacts,
     lines: tuple[ScriptLine, ...],
     objects: Iterable[int] | None = None,
 ) -> Replay:

@@ -87,7 +87,7 @@ class LLMSource:
             instance.title,
             instance.description,
             ACTION_ARITY,
-            sorted(scene_classes(instance.init_graph)),
+            sorted(scene_classes(instance.initial)),
             examples,
         )
 

@@ -14,6 +14,7 @@ from dataclasses import asdict, dataclass
 from typing import Any, Protocol
 
 from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scene import SceneGraph, as_scene
 from reduction_lab.virtualhome.scripts import ScriptLine, parse_script
 
 
@@ -96,9 +97,9 @@ def ground_truth(instance: Instance) -> tuple[ScriptLine, ...]:
     return parse_script("\n".join(instance.script), f"<{instance.id}>")
 
 
-def scene_classes(graph: Mapping[str, Any]) -> frozenset[str]:
+def scene_classes(graph: SceneGraph | Mapping[str, Any]) -> frozenset[str]:
     """The object categories of an environment graph (its nodes' class names)."""
-    return frozenset(str(n["class_name"]) for n in graph["nodes"])
+    return as_scene(graph).class_names()
 
 
 @dataclass(frozen=True)

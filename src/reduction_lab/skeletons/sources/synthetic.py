@@ -331,7 +331,7 @@ class SyntheticSource:
     def initial_plan(self, instance: Instance) -> InitialPlan:
         steps, origin, corruptions = corrupt(
             ground_truth(instance),
-            scene_classes(instance.init_graph),
+            scene_classes(instance.initial),
             self.model,
             self.vocabulary,
             stable_seed(self.seed, instance.id),

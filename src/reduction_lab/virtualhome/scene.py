@@ -1,0 +1,194 @@
+"""A typed, immutable view of a VirtualHome environment graph.
+
+VirtualHome writes a scene as JSON, ``{"nodes": [...], "edges": [...]}``: a node has an
+``id``, a ``class_name`` (its object category), a ``category`` (``Rooms``,
+``Characters``, ``Props``, ...), ``properties`` (``GRABBABLE``, ``CAN_OPEN``, ...) and
+``states`` (``CLOSED``, ``ON``, ...); an edge is ``(from_id, relation_type, to_id)``
+(``INSIDE``, ``ON``, ``CLOSE``, ``FACING``, ``BETWEEN``, ...). :class:`SceneGraph` reads
+that JSON once, :meth:`SceneGraph.to_json` gives it back, and the lookups below replace
+``graph["nodes"]`` walks. The simulator adapter still hands the JSON to VirtualHome.
+
+>>> graph = SceneGraph.from_json({
+...     "nodes": [graph_node(1, "character", "Characters", [], []),
+...               graph_node(2, "kitchen", "Rooms", [], []),
+...               graph_node(3, "cup", "Props", ["GRABBABLE"], ["CLEAN"])],
+...     "edges": graph_edges((1, "INSIDE", 2), (3, "INSIDE", 2)),
+... })
+>>> graph.character(), sorted(graph.rooms()), graph.node(3).class_name
+(1, [2], 'cup')
+>>> [edge.from_id for edge in graph.edges_to(2)]
+[1, 3]
+>>> graph.to_json() == SceneGraph.from_json(graph.to_json()).to_json()
+True
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any
+
+CHARACTER_CLASS = "character"
+ROOM_CATEGORY = "Rooms"
+
+
+@dataclass(frozen=True)
+class Node:
+    """An object of the scene: its id, class, category, properties and states.
+
+    ``raw`` is the node as VirtualHome wrote it, as ``(key, value)`` pairs in its order, so
+    that :meth:`to_json` gives back every field, also those (``prefab_name``,
+    ``bounding_box``) not typed here.
+    """
+
+    id: int
+    class_name: str
+    category: str
+    properties: tuple[str, ...]
+    states: tuple[str, ...]
+    raw: tuple[tuple[str, Any], ...] = field(default=(), compare=False, repr=False)
+
+    @property
+    def is_character(self) -> bool:
+        return self.class_name == CHARACTER_CLASS
+
+    @property
+    def is_room(self) -> bool:
+        return self.category == ROOM_CATEGORY
+
+    @staticmethod
+    def from_json(record: Mapping[str, Any]) -> Node:
+        return Node(
+            id=int(record["id"]),
+            class_name=str(record.get("class_name", "")),
+            category=str(record.get("category", "")),
+            properties=tuple(str(p) for p in record.get("properties", [])),
+            states=tuple(str(s) for s in record.get("states", [])),
+            raw=tuple(record.items()),
+        )
+
+    def to_json(self) -> dict[str, Any]:
+        if self.raw:
+            return dict(self.raw)
+        return graph_node(
+            self.id, self.class_name, self.category, list(self.properties), list(self.states)
+        )
+
+
+@dataclass(frozen=True)
+class Edge:
+    """A relation ``from_id --relation--> to_id`` (the relation as VirtualHome spells it)."""
+
+    from_id: int
+    relation: str
+    to_id: int
+
+    @staticmethod
+    def from_json(record: Mapping[str, Any]) -> Edge:
+        return Edge(int(record["from_id"]), str(record["relation_type"]), int(record["to_id"]))
+
+    def to_json(self) -> dict[str, Any]:
+        return {"from_id": self.from_id, "relation_type": self.relation, "to_id": self.to_id}
+
+
+@dataclass(frozen=True)
+class SceneGraph:
+    """A scene: its nodes (in VirtualHome's order) and edges, with lookups by id and class."""
+
+    nodes: tuple[Node, ...]
+    edges: tuple[Edge, ...]
+
+    @staticmethod
+    def from_json(graph: Mapping[str, Any]) -> SceneGraph:
+        """The view of VirtualHome's ``{"nodes": [...], "edges": [...]}``."""
+        return SceneGraph(
+            tuple(Node.from_json(n) for n in graph["nodes"]),
+            tuple(Edge.from_json(e) for e in graph["edges"]),
+        )
+
+    def to_json(self) -> dict[str, Any]:
+        """VirtualHome's form again (equal to the JSON it was read from)."""
+        return {
+            "nodes": [n.to_json() for n in self.nodes],
+            "edges": [e.to_json() for e in self.edges],
+        }
+
+    # The indexes are built on first use; they are plain dicts so that a view pickles.
+    @cached_property
+    def _by_id(self) -> dict[int, Node]:
+        return {n.id: n for n in self.nodes}
+
+    def node(self, node_id: int) -> Node:
+        """The node with this id (``KeyError`` when there is none)."""
+        return self._by_id[node_id]
+
+    def __contains__(self, node_id: object) -> bool:
+        return node_id in self._by_id
+
+    def ids(self) -> frozenset[int]:
+        return frozenset(self._by_id)
+
+    def classes(self) -> dict[int, str]:
+        """The class name of each node."""
+        return {n.id: n.class_name for n in self.nodes}
+
+    def class_names(self) -> frozenset[str]:
+        """The object categories present (the nodes' class names)."""
+        return frozenset(n.class_name for n in self.nodes)
+
+    def nodes_of_class(self, class_name: str) -> tuple[Node, ...]:
+        return tuple(n for n in self.nodes if n.class_name == class_name)
+
+    def character(self) -> int | None:
+        """The id of the first character node, or ``None`` when the scene has none."""
+        return next((n.id for n in self.nodes if n.is_character), None)
+
+    def rooms(self) -> frozenset[int]:
+        return frozenset(n.id for n in self.nodes if n.is_room)
+
+    @cached_property
+    def _edges_from(self) -> dict[int, tuple[Edge, ...]]:
+        return _group(self.edges, lambda e: e.from_id)
+
+    @cached_property
+    def _edges_to(self) -> dict[int, tuple[Edge, ...]]:
+        return _group(self.edges, lambda e: e.to_id)
+
+    def edges_from(self, node_id: int) -> tuple[Edge, ...]:
+        return self._edges_from.get(node_id, ())
+
+    def edges_to(self, node_id: int) -> tuple[Edge, ...]:
+        return self._edges_to.get(node_id, ())
+
+
+def _group(edges: tuple[Edge, ...], key: Callable[[Edge], int]) -> dict[int, tuple[Edge, ...]]:
+    grouped: dict[int, list[Edge]] = {}
+    for edge in edges:
+        grouped.setdefault(key(edge), []).append(edge)
+    return {k: tuple(v) for k, v in grouped.items()}
+
+
+def as_scene(graph: SceneGraph | Mapping[str, Any]) -> SceneGraph:
+    """The view of a graph given either as a view or as VirtualHome's JSON."""
+    return graph if isinstance(graph, SceneGraph) else SceneGraph.from_json(graph)
+
+
+def graph_node(
+    node_id: int, class_name: str, category: str, properties: list[str], states: list[str]
+) -> dict[str, Any]:
+    """A node of a VirtualHome environment graph, in VirtualHome's own form."""
+    return {
+        "id": node_id,
+        "class_name": class_name,
+        "category": category,
+        "properties": properties,
+        "states": states,
+        "prefab_name": None,
+        "bounding_box": None,
+    }
+
+
+def graph_edges(*triples: tuple[int, str, int]) -> list[dict[str, Any]]:
+    """Edges of a VirtualHome environment graph from ``(from_id, relation, to_id)``."""
+    return [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in triples]
