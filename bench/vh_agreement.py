@@ -85,7 +85,7 @@ def main() -> None:
         args.perturb,
         args.seed,
         processes=args.jobs,
-        data_dir=str(located.root),
+        data_dir=located,
         progress=_progress_printer("agreement"),
     )
     agree_seconds = time.perf_counter() - start

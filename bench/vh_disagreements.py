@@ -26,7 +26,7 @@ from typing import Any
 
 import clingo
 
-from reduction_lab.virtualhome import agreement, instances, simulator, world_model
+from reduction_lab.virtualhome import agreement, data, instances, simulator, world_model
 
 _TRACE_SHOW = """
 #show maybe_near/2.
@@ -170,7 +170,7 @@ def main() -> None:
     for entry in false_accepts:
         print(f"- {json.dumps(entry)[:300]}")
     if args.trace is not None:
-        agreement.configure_simulator(args.data_dir)
+        agreement.configure_simulator(data.resolve_data_dir(args.data_dir))
         traced(report, args.trace)
 
 

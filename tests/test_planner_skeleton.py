@@ -83,9 +83,9 @@ def test_bad_skeletons_name_the_place(text: str, fragment: str, column: int) -> 
     with pytest.raises(ReductionLabError) as raised:
         parse_skeleton(text, "plan.txt")
     assert fragment in str(raised.value)
-    if raised.value.location is not None:
-        assert raised.value.location.filename == "plan.txt"
-        assert raised.value.location.column == column
+    assert raised.value.location is not None
+    assert raised.value.location.filename == "plan.txt"
+    assert raised.value.location.column == column
 
 
 def test_invalid_json_names_line_and_column() -> None:

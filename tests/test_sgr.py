@@ -232,7 +232,8 @@ def test_accuracy_script_writes_a_report(tmp_path: Path, sample) -> None:
 
     path = tmp_path / "i.jsonl"
     instances.write_jsonl(sample[:3], path)
-    text = sgr_accuracy.report_markdown(path, ["lexical"], ["low"], None)
+    located = virtualhome_data_or_skip()
+    text = sgr_accuracy.report_markdown(path, ["lexical"], ["low"], None, located=located)
     assert "| lexical | low |" in text
 
 

@@ -35,7 +35,7 @@ def sample(located: data.DataDir) -> list[instances.Instance]:
 
 @pytest.fixture(scope="module")
 def report(sample: list[instances.Instance], located: data.DataDir) -> agreement.Report:
-    return agreement.run(sample, 2, SAMPLE_SEED, processes=2, data_dir=str(located.root))
+    return agreement.run(sample, 2, SAMPLE_SEED, processes=2, data_dir=located)
 
 
 def test_the_sample_covers_all_six_scenes(sample: list[instances.Instance]) -> None:
@@ -72,7 +72,7 @@ UNCERTAIN_FIND_WHILE_CARRYING = [
 def test_a_find_that_may_be_a_walk_makes_carried_edges_uncertain(
     located: data.DataDir, program_id: str, scene: int, agrees: bool, why: str
 ) -> None:
-    agreement.configure_simulator(str(located.root))
+    agreement.configure_simulator(located)
     program = next(p for p in data.load_programs(located) if p.id == program_id)
     instance = instances.prepare(located, program, scene, seed=1).instance
     assert instance is not None

@@ -115,10 +115,11 @@ def agree_command(
     data_dir: str | None,
 ) -> None:
     """Replay and perturbation agreement of the world model with VirtualHome."""
-    from reduction_lab.virtualhome import agreement, instances
+    from reduction_lab.virtualhome import agreement, data, instances
 
     total = instances.count_jsonl(instances_file)
-    agreement.configure_simulator(data_dir)
+    located = data.resolve_data_dir(data_dir)
+    agreement.configure_simulator(located)
     with _progress(total, "agreement") as bar:
         report = agreement.run(
             instances.iter_jsonl(instances_file),
@@ -126,7 +127,7 @@ def agree_command(
             seed,
             progress=lambda: bar.update(1),
             processes=jobs,
-            data_dir=data_dir,
+            data_dir=located,
         )
     if output_format == "json":
         click.echo(json.dumps(report.to_json(), indent=2))
@@ -145,14 +146,14 @@ def execute_command(
     script_file: Path, instance_id: str, instances_file: Path, data_dir: str | None
 ) -> None:
     """Run a script in VirtualHome's simulator; print the first failing line and why."""
-    from reduction_lab.virtualhome import agreement, instances
+    from reduction_lab.virtualhome import agreement, data, instances
 
     if not script_file.is_file():
         raise ReductionLabError(f"SCRIPT: {script_file} does not exist")
     found = instances.find_instance(instances_file, instance_id)
     if found is None:
         raise ReductionLabError(f"--instance: no instance {instance_id!r} in {instances_file}")
-    agreement.configure_simulator(data_dir)
+    agreement.configure_simulator(data.resolve_data_dir(data_dir))
     result = agreement.execute_file(found, script_file)
     click.echo(result.text)
     if not result.executable:

@@ -323,8 +323,10 @@ def validated(skeleton: Skeleton, filename: str) -> Skeleton:
         raise ReductionLabError(
             f"skeleton: subtask {duplicates[0]!r} defined twice", SourceLocation(filename, 1, 1)
         )
-    skeleton.flat()  # undefined or circular subtasks
+    try:
+        skeleton.flat()  # undefined or circular subtasks
+    except ReductionLabError as error:
+        if error.location is not None:
+            raise
+        raise ReductionLabError(error.message, SourceLocation(filename, 1, 1)) from None
     return skeleton
-
-
-# --- skeletons from scripts -----------------------------------------------------------

@@ -24,7 +24,8 @@ from reduction_lab.errors import ReductionLabError
 from reduction_lab.skeletons import embeddings as em
 from reduction_lab.skeletons import sgr
 from reduction_lab.skeletons import sources as ss
-from reduction_lab.virtualhome import data, instances
+from reduction_lab.virtualhome import data, environment, instances
+from reduction_lab.virtualhome.data import DataDir
 from reduction_lab.virtualhome.scene import SceneGraph
 from reduction_lab.virtualhome.scripts import parse_script
 
@@ -143,11 +144,16 @@ def _cell(rate: dict[str, Any]) -> str:
 
 
 def report_markdown(
-    path: Path, backends: Sequence[str], levels: Sequence[str], limit: int | None, seed: int = 0
+    path: Path,
+    backends: Sequence[str],
+    levels: Sequence[str],
+    limit: int | None,
+    seed: int = 0,
+    located: DataDir | None = None,
 ) -> str:
-    """The accuracy table for the instances of ``path``."""
+    """The accuracy table for the instances of ``path``; the noise vocabulary is the one of
+    ``located``'s resource files, else the built-in one."""
     sample = list(instances.iter_jsonl(path))[:limit]
-    located = data.data_dir_available()
     vocabulary = (
         ss.NoiseVocabulary.from_resources(located.resources_dir)
         if located is not None
@@ -180,6 +186,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--level", action="append", choices=sorted(ss.NOISE_LEVELS))
     parser.add_argument("--limit", type=int)
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--data-dir", default=None)
     args = parser.parse_args(argv)
     try:
         text = report_markdown(
@@ -188,6 +195,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             args.level or ["low", "high"],
             args.limit,
             args.seed,
+            environment.detect(args.data_dir).data_dir,
         )
     except ReductionLabError as error:
         print(f"error: {error}", file=sys.stderr)

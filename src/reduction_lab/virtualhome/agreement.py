@@ -19,7 +19,8 @@ from pathlib import Path
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.virtualhome import data, simulator, world_model
+from reduction_lab.virtualhome import simulator, world_model
+from reduction_lab.virtualhome.data import DataDir
 from reduction_lab.virtualhome.instances import Instance
 from reduction_lab.virtualhome.scripts import ScriptLine, format_script, parse_script, to_node_ids
 
@@ -137,9 +138,9 @@ def _cell(p: PerturbationResult) -> str:
     return "model_only" if p.model_accepts else "simulator_only"
 
 
-def configure_simulator(data_dir: str | None) -> None:
+def configure_simulator(located: DataDir) -> None:
     """Point the simulator at the data directory's resource files."""
-    simulator.configure(data.resolve_data_dir(data_dir).resources_dir)
+    simulator.configure(located.resources_dir)
 
 
 def instance_lines(instance: Instance) -> tuple[ScriptLine, ...]:
@@ -288,8 +289,9 @@ def check_instance(instance: Instance, perturb_count: int, seed: int) -> Instanc
     return InstanceResult(replay, tuple(results))
 
 
-def _init_worker(data_dir: str | None) -> None:
-    configure_simulator(data_dir)
+def _init_worker(data_dir: DataDir | None) -> None:
+    if data_dir is not None:
+        configure_simulator(data_dir)
 
 
 def _check_job(job: tuple[Instance, int, int]) -> InstanceResult:
@@ -302,9 +304,13 @@ def run(
     seed: int,
     progress: Callable[[], None] | None = None,
     processes: int = 1,
-    data_dir: str | None = None,
+    data_dir: DataDir | None = None,
 ) -> Report:
-    """Both checks over ``instances`` (read lazily), in parallel when ``processes`` > 1."""
+    """Both checks over ``instances`` (read lazily), in parallel when ``processes`` > 1.
+
+    Worker processes point their simulator at ``data_dir``'s resource files; this
+    process must be configured already (:func:`configure_simulator`).
+    """
     replays: list[ReplayResult] = []
     perturbed: list[PerturbationResult] = []
     for result in _results(instances, perturb_count, seed, processes, data_dir):
@@ -320,7 +326,7 @@ def _results(
     perturb_count: int,
     seed: int,
     processes: int,
-    data_dir: str | None,
+    data_dir: DataDir | None,
 ) -> Iterator[InstanceResult]:
     jobs = ((instance, perturb_count, seed) for instance in instances)
     if processes <= 1:

@@ -143,8 +143,7 @@ def failure_kind(message: str) -> str:
 _worker_scenes: dict[int, dict[str, Any]] = {}
 
 
-def _init_worker(data_root: str, scenes: tuple[int, ...]) -> None:
-    located = data.resolve_data_dir(data_root)
+def _init_worker(located: DataDir, scenes: tuple[int, ...]) -> None:
     simulator.configure(located.resources_dir)
     for scene in scenes:
         _worker_scenes[scene] = data.load_scene(located, scene)
@@ -203,13 +202,13 @@ def generate(
     programs = select_programs(data.load_programs(located), limit, seed)
     jobs = [(program, scene, seed) for scene in scenes for program in programs]
     if processes <= 1:
-        _init_worker(str(located.root), scenes)
+        _init_worker(located, scenes)
         yield from map(_prepare_one, jobs)
         return
     import multiprocessing
 
     context = multiprocessing.get_context("spawn")
-    with context.Pool(processes, _init_worker, (str(located.root), scenes)) as pool:
+    with context.Pool(processes, _init_worker, (located, scenes)) as pool:
         yield from pool.imap(_prepare_one, jobs, chunksize=4)
 
 
