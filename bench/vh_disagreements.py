@@ -27,6 +27,7 @@ from typing import Any
 import clingo
 
 from reduction_lab.virtualhome import agreement, data, instances, simulator, world_model
+from reduction_lab.virtualhome.scene import SceneGraph
 
 _TRACE_SHOW = """
 #show maybe_near/2.
@@ -48,8 +49,9 @@ def kind(why: str) -> str:
 def simulator_close_to(graph: dict[str, Any], node: int) -> bool:
     """VirtualHome's ``_is_character_close_to`` on a graph: close to the node, or close to
     something that is close to it or that it is on."""
-    character = next(n["id"] for n in graph["nodes"] if n["class_name"] == "character")
-    edges = {(e["from_id"], e["relation_type"].upper(), e["to_id"]) for e in graph["edges"]}
+    scene = SceneGraph.from_json(graph)
+    character = scene.character()
+    edges = {(e.from_id, e.relation.upper(), e.to_id) for e in scene.edges}
     near = {y for (x, kind, y) in edges if x == character and kind == "CLOSE"}
     return node in near or any(
         (y, "CLOSE", node) in edges or (node, "ON", y) in edges for y in near
@@ -60,8 +62,8 @@ def trace(instance: instances.Instance) -> str:
     """The cause of the model's disagreement on one instance (with the model as it is
     now, which may differ from the report's), found by replaying the script step by step."""
     lines = agreement.instance_lines(instance)
-    names = {n["id"]: n["class_name"] for n in instance.init_graph["nodes"]}
-    facts = world_model.graph_facts(instance.init_graph)
+    names = instance.initial.classes()
+    facts = world_model.graph_facts(instance.initial)
     result = agreement.replay_instance(instance, facts)
     if result.agree:
         return "agrees now"

@@ -255,5 +255,7 @@ def test_the_encoding_has_exactly_the_satisfying_trajectories(items: list, n: in
 
 def test_the_encoding_on_horizon_three() -> None:
     skeleton = Skeleton((ACTIONS[0], Spec(Fluent("state(1,on)")), ACTIONS[0]))
-    assert encoded_trajectories(skeleton, 3) == brute_force(skeleton, 3)
+    satisfying = brute_force(skeleton, 3)
+    assert satisfying  # equal sets of nothing would show nothing
+    assert encoded_trajectories(skeleton, 3) == satisfying
     assert encode(skeleton).actions == 2

@@ -45,6 +45,7 @@ def test_the_sample_covers_all_six_scenes(sample: list[instances.Instance]) -> N
 
 def test_replay_agrees_on_at_least_98_percent(report: agreement.Report) -> None:
     summary = report.to_json()["replay"]
+    assert summary["instances"] >= 150  # an empty report would agree on 98% of nothing
     assert summary["agree"] >= 0.98 * summary["instances"], summary["disagreements"]
 
 
@@ -155,8 +156,8 @@ def test_cli_execute_reports_the_first_failing_line(
     assert code == 0 and out.startswith("executable")
 
     # Grabbing something far away, first thing: the simulator refuses line 1.
-    target = max(int(n["id"]) for n in instance.init_graph["nodes"])
-    name = next(n["class_name"] for n in instance.init_graph["nodes"] if n["id"] == target)
+    target = max(instance.initial.ids())
+    name = instance.initial.node(target).class_name
     bad = tmp_path / "bad.txt"
     bad.write_text(f"[Grab] <{name}> ({target})\n")
     code, out, _ = _run(
