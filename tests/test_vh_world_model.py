@@ -15,7 +15,7 @@ from conftest import virtualhome_simulator_or_skip
 
 from reduction_lab.planning import encodings as planning_encodings
 from reduction_lab.virtualhome import simulator, world_model
-from reduction_lab.virtualhome.scene import graph_edges, graph_node
+from reduction_lab.virtualhome.scene import SceneGraph, graph_edges, graph_node
 from reduction_lab.virtualhome.scripts import parse_script
 
 GRAPH: dict[str, Any] = {
@@ -161,7 +161,7 @@ def _plan(goal: str, horizon: int) -> list[str]:
 
 
 def _line(action: clingo.Symbol) -> str:
-    classes = {n["id"]: n["class_name"] for n in GRAPH["nodes"]}
+    classes = SceneGraph.from_json(GRAPH).classes()
     return " ".join(
         [
             f"[{action.name.upper()}]",
