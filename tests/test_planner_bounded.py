@@ -16,7 +16,7 @@ from reduction_lab.planning import bounded, incremental
 from reduction_lab.planning import examples as home
 from reduction_lab.planning import planner as pipeline
 from reduction_lab.planning.status import Ended, Status
-from reduction_lab.skeletons.language import parse_skeleton
+from reduction_lab.skeletons.parsing import parse_skeleton
 from reduction_lab.virtualhome import environment
 
 OFFLINE = environment.offline()

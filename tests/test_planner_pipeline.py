@@ -20,7 +20,8 @@ from reduction_lab.planning.result import PlanResult
 from reduction_lab.planning.status import Ended, Status
 from reduction_lab.planning.variants import NO_SGR, PLANNER_VARIANTS, Variant
 from reduction_lab.skeletons.encoding import encode
-from reduction_lab.skeletons.language import Act, holds, parse_skeleton
+from reduction_lab.skeletons.language import Act, holds
+from reduction_lab.skeletons.parsing import parse_skeleton
 from reduction_lab.virtualhome import environment, world_model
 from reduction_lab.virtualhome.instances import Instance
 from reduction_lab.virtualhome.scripts import parse_script

@@ -26,11 +26,11 @@ from reduction_lab.skeletons.language import (
     Skeleton,
     Spec,
     Subtask,
-    parse_skeleton,
-    resolve_script_objects,
     satisfies,
     skeleton_from_script,
 )
+from reduction_lab.skeletons.parsing import parse_skeleton
+from reduction_lab.skeletons.resolution import resolve_script_objects
 from reduction_lab.virtualhome.scripts import parse_script
 
 FIND2, WASH2 = Act("FIND", (2,)), Act("WASH", (2,))
@@ -83,9 +83,9 @@ def test_bad_skeletons_name_the_place(text: str, fragment: str, column: int) -> 
     with pytest.raises(ReductionLabError) as raised:
         parse_skeleton(text, "plan.txt")
     assert fragment in str(raised.value)
-    if raised.value.location is not None:
-        assert raised.value.location.filename == "plan.txt"
-        assert raised.value.location.column == column
+    assert raised.value.location is not None
+    assert raised.value.location.filename == "plan.txt"
+    assert raised.value.location.column == column
 
 
 def test_invalid_json_names_line_and_column() -> None:
@@ -255,5 +255,7 @@ def test_the_encoding_has_exactly_the_satisfying_trajectories(items: list, n: in
 
 def test_the_encoding_on_horizon_three() -> None:
     skeleton = Skeleton((ACTIONS[0], Spec(Fluent("state(1,on)")), ACTIONS[0]))
-    assert encoded_trajectories(skeleton, 3) == brute_force(skeleton, 3)
+    satisfying = brute_force(skeleton, 3)
+    assert satisfying  # equal sets of nothing would show nothing
+    assert encoded_trajectories(skeleton, 3) == satisfying
     assert encode(skeleton).actions == 2

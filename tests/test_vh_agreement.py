@@ -35,7 +35,7 @@ def sample(located: data.DataDir) -> list[instances.Instance]:
 
 @pytest.fixture(scope="module")
 def report(sample: list[instances.Instance], located: data.DataDir) -> agreement.Report:
-    return agreement.run(sample, 2, SAMPLE_SEED, processes=2, data_dir=str(located.root))
+    return agreement.run(sample, 2, SAMPLE_SEED, processes=2, data_dir=located)
 
 
 def test_the_sample_covers_all_six_scenes(sample: list[instances.Instance]) -> None:
@@ -45,6 +45,7 @@ def test_the_sample_covers_all_six_scenes(sample: list[instances.Instance]) -> N
 
 def test_replay_agrees_on_at_least_98_percent(report: agreement.Report) -> None:
     summary = report.to_json()["replay"]
+    assert summary["instances"] >= 150  # an empty report would agree on 98% of nothing
     assert summary["agree"] >= 0.98 * summary["instances"], summary["disagreements"]
 
 
@@ -72,7 +73,7 @@ UNCERTAIN_FIND_WHILE_CARRYING = [
 def test_a_find_that_may_be_a_walk_makes_carried_edges_uncertain(
     located: data.DataDir, program_id: str, scene: int, agrees: bool, why: str
 ) -> None:
-    agreement.configure_simulator(str(located.root))
+    agreement.configure_simulator(located)
     program = next(p for p in data.load_programs(located) if p.id == program_id)
     instance = instances.prepare(located, program, scene, seed=1).instance
     assert instance is not None
@@ -155,8 +156,8 @@ def test_cli_execute_reports_the_first_failing_line(
     assert code == 0 and out.startswith("executable")
 
     # Grabbing something far away, first thing: the simulator refuses line 1.
-    target = max(int(n["id"]) for n in instance.init_graph["nodes"])
-    name = next(n["class_name"] for n in instance.init_graph["nodes"] if n["id"] == target)
+    target = max(instance.initial.ids())
+    name = instance.initial.node(target).class_name
     bad = tmp_path / "bad.txt"
     bad.write_text(f"[Grab] <{name}> ({target})\n")
     code, out, _ = _run(

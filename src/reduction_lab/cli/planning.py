@@ -42,11 +42,12 @@ def _read_skeleton(
     from functools import partial
 
     from reduction_lab.planning import planner as pipeline
-    from reduction_lab.skeletons import language as skeleton
+    from reduction_lab.skeletons.parsing import parse_skeleton
+    from reduction_lab.skeletons.resolution import resolve_for_instance
 
-    parsed = skeleton.parse_skeleton(source.text, source.filename)
+    parsed = parse_skeleton(source.text, source.filename)
     aliases = partial(pipeline.script_aliases, environment=environment)
-    return skeleton.resolve_for_instance(parsed, instance, aliases)
+    return resolve_for_instance(parsed, instance, aliases)
 
 
 def _text(result: PlanResult) -> str:

@@ -26,7 +26,8 @@ from reduction_lab.planning import bounded, search
 from reduction_lab.planning.result import PlanResult, Progress
 from reduction_lab.planning.status import Ended, Status
 from reduction_lab.planning.variants import FULL, PLANNER_VARIANTS, Variant
-from reduction_lab.skeletons.language import Item, Skeleton, as_skeleton, resolve_for_instance
+from reduction_lab.skeletons.language import Item, Skeleton
+from reduction_lab.skeletons.resolution import as_skeleton, resolve_for_instance
 from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.instances import Instance
 from reduction_lab.virtualhome.scripts import ScriptLine

@@ -19,7 +19,8 @@ from typing import Any
 
 from reduction_lab import jobs
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.virtualhome import data, simulator, world_model
+from reduction_lab.virtualhome import simulator, world_model
+from reduction_lab.virtualhome.data import DataDir
 from reduction_lab.virtualhome.instances import Instance
 from reduction_lab.virtualhome.scripts import ScriptLine, format_script, parse_script, to_node_ids
 
@@ -65,7 +66,7 @@ class Report:
     perturbations: tuple[PerturbationResult, ...] = field(default=())
 
     def confusion(self) -> dict[str, int]:
-        counts = Counter()
+        counts: Counter[str] = Counter()
         for p in self.perturbations:
             if p.model_accepts and p.simulator_accepts:
                 counts["both_accept"] += 1
@@ -137,9 +138,9 @@ def _cell(p: PerturbationResult) -> str:
     return "model_only" if p.model_accepts else "simulator_only"
 
 
-def configure_simulator(data_dir: str | None) -> None:
+def configure_simulator(located: DataDir) -> None:
     """Point the simulator at the data directory's resource files."""
-    simulator.configure(data.resolve_data_dir(data_dir).resources_dir)
+    simulator.configure(located.resources_dir)
 
 
 def instance_lines(instance: Instance) -> tuple[ScriptLine, ...]:
@@ -168,8 +169,8 @@ def compare(replay: world_model.Replay, expected: world_model.WorldState) -> str
             return _difference(f"{kind} differs", ours, theirs)
 
     for kind, uncertain in (("CLOSE", replay.uncertain_close), ("FACING", replay.uncertain_facing)):
-        ours = {r for r in model.restricted([kind]) if (r[0], r[2]) not in uncertain}
-        theirs = {r for r in expected.restricted([kind]) if (r[0], r[2]) not in uncertain}
+        ours = frozenset(r for r in model.restricted([kind]) if (r[0], r[2]) not in uncertain)
+        theirs = frozenset(r for r in expected.restricted([kind]) if (r[0], r[2]) not in uncertain)
         if ours != theirs:
             return _difference(f"{kind} differs", ours, theirs)
     return None
@@ -184,7 +185,7 @@ def replay_instance(instance: Instance, facts: world_model.GraphFacts) -> Replay
         first = replay.violations[0]
         why = f"model rejects line {first.line + 1} {instance.script[first.line]}: {first.reason}"
         return ReplayResult(instance.id, instance.scene, actions, False, why)
-    difference = compare(replay, world_model.WorldState.from_graph(instance.final_graph))
+    difference = compare(replay, world_model.WorldState.from_graph(instance.final))
     if difference is not None:
         return ReplayResult(instance.id, instance.scene, actions, False, difference)
     return ReplayResult(instance.id, instance.scene, actions, True, "")
@@ -261,7 +262,7 @@ def perturbations(
 
 def check_instance(instance: Instance, perturb_count: int, seed: int) -> InstanceResult:
     """Replay one instance and judge its perturbations with both the model and VirtualHome."""
-    facts = world_model.graph_facts(instance.init_graph)
+    facts = world_model.graph_facts(instance.initial)
     replay = replay_instance(instance, facts)
     rng = random.Random(f"{seed}:{instance.id}")
     results = []
@@ -288,8 +289,9 @@ def check_instance(instance: Instance, perturb_count: int, seed: int) -> Instanc
     return InstanceResult(replay, tuple(results))
 
 
-def _init_worker(data_dir: str | None) -> None:
-    configure_simulator(data_dir)
+def _init_worker(data_dir: DataDir | None) -> None:
+    if data_dir is not None:
+        configure_simulator(data_dir)
 
 
 def _check_job(job: tuple[Instance, int, int]) -> InstanceResult:
@@ -302,9 +304,13 @@ def run(
     seed: int,
     progress: Callable[[], None] | None = None,
     processes: int = 1,
-    data_dir: str | None = None,
+    data_dir: DataDir | None = None,
 ) -> Report:
-    """Both checks over ``instances`` (read lazily), in parallel when ``processes`` > 1."""
+    """Both checks over ``instances`` (read lazily), in parallel when ``processes`` > 1.
+
+    Worker processes point their simulator at ``data_dir``'s resource files; this
+    process must be configured already (:func:`configure_simulator`).
+    """
     replays: list[ReplayResult] = []
     perturbed: list[PerturbationResult] = []
     for result in _results(instances, perturb_count, seed, processes, data_dir):
@@ -320,7 +326,7 @@ def _results(
     perturb_count: int,
     seed: int,
     processes: int,
-    data_dir: str | None,
+    data_dir: DataDir | None,
 ) -> Iterator[InstanceResult]:
     work = ((instance, perturb_count, seed) for instance in instances)  # read lazily
     # In this process, the caller has configured the simulator; a worker configures its own.
