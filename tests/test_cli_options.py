@@ -22,6 +22,7 @@ from reduction_lab.cli.options import (
     SECONDS,
     SKELETON,
     VARIANTS,
+    Seconds,
     SkeletonSource,
     error_text,
     timeout_option,
@@ -222,23 +223,115 @@ def _imports(path: Path) -> set[str]:
     return found
 
 
-@pytest.mark.parametrize("module", ["engine", "reductions", "options", "params", "group"])
+@pytest.mark.parametrize(
+    "module",
+    [
+        "engine",
+        "reductions",
+        "planning",
+        "evaluation",
+        "theory",
+        "vh",
+        "options",
+        "params",
+        "group",
+    ],
+)
 def test_command_modules_do_not_import_the_cli_package(module: str) -> None:
     imports = _imports(CLI / f"{module}.py")
     assert "reduction_lab.cli" not in imports
     assert not any(name.startswith("reduction_lab.cli.main_group") for name in imports)
 
 
-@pytest.mark.parametrize(
-    "command", ["ground", "graph", "loops", "models", "demo", "check", "reduce"]
-)
-def test_every_option_has_help_and_the_command_an_example(run_cli, command: str) -> None:
+def _commands() -> list[tuple[str, click.Command]]:
+    """Every command of the root group, subgroups and their commands included."""
     from reduction_lab.cli import _register_commands, main_group
 
     _register_commands()
-    cmd = main_group.commands[command]
-    assert cmd.epilog and "reduction-lab " in cmd.epilog
-    for param in cmd.params:
+    found: list[tuple[str, click.Command]] = []
+
+    def walk(path: str, command: click.Command) -> None:
+        found.append((path, command))
+        if isinstance(command, click.Group):
+            for name, sub in sorted(command.commands.items()):
+                walk(f"{path} {name}", sub)
+
+    walk("reduction-lab", main_group)
+    return found
+
+
+COMMANDS = _commands()
+
+
+def test_the_walk_finds_every_command() -> None:
+    paths = {path for path, _ in COMMANDS}
+    assert {"reduction-lab verify", "reduction-lab vh instances", "reduction-lab eval"} <= paths
+    assert len(paths) >= 15
+
+
+@pytest.mark.parametrize(("path", "command"), COMMANDS, ids=[path for path, _ in COMMANDS])
+def test_every_command_has_help_and_an_example(path: str, command: click.Command) -> None:
+    for param in command.params:
         if isinstance(param, click.Option):
-            assert param.help, f"{command} {param.opts}"
-    assert "Examples:" in run_cli(command, "--help").stdout
+            assert param.help, f"{path} {param.opts}: no help text"
+    assert command.epilog and "Examples:" in command.epilog, f"{path}: no example epilog"
+    examples = [line.strip() for line in command.epilog.splitlines()[2:] if line.strip()]
+    assert examples and all(line.startswith(path.split(" ")[0] + " ") for line in examples)
+    name = path.removeprefix("reduction-lab").strip()
+    if name:
+        assert any(line.startswith(f"{path} ") for line in examples), path
+
+
+@pytest.mark.parametrize(("path", "command"), COMMANDS, ids=[path for path, _ in COMMANDS])
+def test_no_jobs_in_help_and_every_timeout_in_seconds(path: str, command: click.Command) -> None:
+    with click.Context(command, info_name=path) as ctx:
+        shown = command.get_help(ctx)
+    assert "--jobs" not in shown, path
+    for param in command.params:
+        if isinstance(param, click.Option) and "--timeout" in param.opts:
+            assert isinstance(param.type, Seconds), path
+            assert param.help and param.help.startswith("Seconds "), path
+
+
+def test_limit_means_the_first_n_and_sample_a_random_draw() -> None:
+    for path, command in COMMANDS:
+        for param in command.params:
+            if isinstance(param, click.Option) and "--limit" in param.opts:
+                if "--sample" in param.opts:
+                    assert "at random" in (param.help or ""), path
+                else:
+                    assert (param.help or "").startswith("Only the first N "), path
+
+
+def test_format_offers_text_first_and_by_default() -> None:
+    for path, command in COMMANDS:
+        for param in command.params:
+            if isinstance(param, click.Option) and "--format" in param.opts:
+                assert isinstance(param.type, click.Choice), path
+                assert list(param.type.choices)[:2] == ["text", "json"], path
+                assert param.default == "text", path
+
+
+def test_vh_instances_accepts_limit_and_jobs_as_hidden_aliases() -> None:
+    from reduction_lab.cli import main_group
+
+    instances = main_group.commands["vh"].commands["instances"]  # type: ignore[attr-defined]
+    old = instances.make_context("instances", ["--limit", "4", "--jobs", "2", "--out", "x"])
+    new = instances.make_context("instances", ["--sample", "4", "--workers", "2", "--out", "x"])
+    assert old.params == new.params
+    assert old.params["sample"] == 4 and old.params["workers"] == 2
+
+
+def test_python_dash_m_runs_the_command_line() -> None:
+    import subprocess
+    import sys
+
+    done = subprocess.run(
+        [sys.executable, "-m", "reduction_lab", "--help"],
+        capture_output=True,
+        text=True,
+        check=False,
+        timeout=60,
+    )
+    assert done.returncode == 0, done.stderr
+    assert "Usage: " in done.stdout and "verify" in done.stdout and "Examples:" in done.stdout

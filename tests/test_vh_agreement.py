@@ -127,7 +127,10 @@ def small_file(sample: list[instances.Instance], tmp_path_factory: pytest.TempPa
 def test_cli_agree_prints_the_json_report(
     small_file: Path, capsys: pytest.CaptureFixture[str]
 ) -> None:
-    code, out, _ = _run(["vh", "agree", "--instances", str(small_file), "--perturb", "1"], capsys)
+    code, out, _ = _run(
+        ["vh", "agree", "--instances", str(small_file), "--perturb", "1", "--format", "json"],
+        capsys,
+    )
     assert code == 0
     result = json.loads(out)
     assert result["replay"]["instances"] == 4

@@ -10,12 +10,13 @@ from reduction_lab import demo as demo_module
 from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import (
     CLINGO_COUNT,
-    POSITIVE,
+    data_dir_option,
     domain_option,
     emit_json,
     examples,
     format_option,
     ground_from_options,
+    limit_option,
     max_rules_option,
     mode_option,
     program_arguments,
@@ -140,7 +141,7 @@ def _dot(graph: object, components: list[frozenset]) -> str:
 @domain_option
 @mode_option
 @max_rules_option
-@click.option("--limit", type=POSITIVE, default=None, metavar="N", help="Stop after N loops.")
+@limit_option("loops, in the order they are enumerated")
 @click.option("--formulas", is_flag=True, help="Print each loop's external supports and LF(L, Π).")
 @format_option("text", "json")
 def loops_command(
@@ -228,9 +229,10 @@ def models_command(
     click.echo(f"% {len(answers)} answer set{'s' if len(answers) != 1 else ''} ({oracle})")
 
 
-@main_group.command("demo", epilog=examples("demo"))
-def demo_command() -> None:
+@main_group.command("demo", epilog=examples("demo", "demo --data-dir ../shared/virtualhome"))
+@data_dir_option("optional: the simulator's resource files, to certify the planner's plans")
+def demo_command(data_dir: str | None) -> None:
     """Run the main job on the built-in examples (no data needed)."""
     from reduction_lab.virtualhome import environment
 
-    demo_module.run(click.echo, environment.detect())
+    demo_module.run(click.echo, environment.detect(data_dir))

@@ -16,6 +16,8 @@ from reduction_lab.cli.options import (
     VARIANTS,
     data_dir_option,
     examples,
+    limit_option,
+    seed_option,
     timeout_option,
     workers_option,
 )
@@ -42,7 +44,7 @@ if TYPE_CHECKING:
     type=click.Path(path_type=Path),
     help="Instances file (reduction-lab vh instances).",
 )
-@click.option("--limit", type=POSITIVE, help="Evaluate the first N instances of the file.")
+@limit_option("instances of the file, after those reserved for LLM prompting")
 @data_dir_option("for the simulator's resource files and the noise vocabulary")
 @click.option(
     "--skeletons",
@@ -82,7 +84,7 @@ if TYPE_CHECKING:
 @click.option(
     "--tmax", type=POSITIVE, default=40, show_default=True, help="Longest plan to look for."
 )
-@click.option("--seed", type=int, default=0, show_default=True, help="Noise model seed.")
+@seed_option("the noise model of synthetic skeletons")
 @click.option(
     "--certify/--no-certify",
     default=False,

@@ -142,6 +142,10 @@ def timeout_option(scope: str, default: float | None = None) -> Callable[[F], F]
 
 
 def format_option(*choices: str) -> Callable[[F], F]:
+    """``--format``: ``text`` first and the default, then ``json`` (then any other)."""
+    if choices[:2] != ("text", "json"):
+        raise ValueError(f"--format choices start with text, json; got {choices}")
+
     def decorate(function: F) -> F:
         return click.option(
             "--format",
@@ -170,7 +174,7 @@ def data_dir_option(purpose: str = "") -> Callable[[F], F]:
     return decorate
 
 
-class _AliasedOption(click.Option):
+class AliasedOption(click.Option):
     """An option whose extra names are accepted but not shown in ``--help``."""
 
     def __init__(self, *args: Any, hidden_aliases: tuple[str, ...] = (), **kwargs: Any) -> None:
@@ -193,23 +197,59 @@ def workers_option(*, jobs_alias: bool = False) -> Callable[[F], F]:
         return click.option(
             *names,
             "workers",
-            cls=_AliasedOption,
+            cls=AliasedOption,
             hidden_aliases=("--jobs",),
             type=POSITIVE,
             default=1,
+            metavar="N",
             show_default=True,
-            help="Worker processes.",
+            help="Worker processes on this machine.",
         )(function)
 
     return decorate
 
 
-def processes_option(flag: str) -> Callable[[F], F]:
-    """The number of worker processes under ``flag`` (superseded by :func:`workers_option`)."""
+def limit_option(what: str) -> Callable[[F], F]:
+    """``--limit N``: only the first N ``what`` (in the order the command produces them)."""
 
     def decorate(function: F) -> F:
         return click.option(
-            flag, type=POSITIVE, default=1, show_default=True, help="Worker processes."
+            "--limit",
+            type=POSITIVE,
+            default=None,
+            metavar="N",
+            help=f"Only the first N {what} (default: all).",
+        )(function)
+
+    return decorate
+
+
+def sample_option(what: str, *, limit_alias: bool = False) -> Callable[[F], F]:
+    """``--sample N``: N ``what`` drawn at random with ``--seed`` (``--limit`` a hidden
+    alias when asked, for the command lines written before the two were told apart)."""
+    names = ("--sample", "--limit") if limit_alias else ("--sample",)
+
+    def decorate(function: F) -> F:
+        return click.option(
+            *names,
+            "sample",
+            cls=AliasedOption,
+            hidden_aliases=("--limit",),
+            type=POSITIVE,
+            default=None,
+            metavar="N",
+            help=f"Only N {what}, drawn at random with --seed (default: all).",
+        )(function)
+
+    return decorate
+
+
+def seed_option(what: str) -> Callable[[F], F]:
+    """``--seed N``: the random seed of ``what``."""
+
+    def decorate(function: F) -> F:
+        return click.option(
+            "--seed", type=int, default=0, show_default=True, help=f"Random seed of {what}."
         )(function)
 
     return decorate
@@ -284,6 +324,7 @@ __all__ = [
     "SECONDS",
     "SKELETON",
     "VARIANTS",
+    "AliasedOption",
     "DaskAddress",
     "PropertyList",
     "RelationSignature",
@@ -299,13 +340,15 @@ __all__ = [
     "examples",
     "format_option",
     "ground_from_options",
+    "limit_option",
     "max_rules_option",
     "mode_option",
     "parse_properties",
-    "processes_option",
     "program_arguments",
     "read_program",
     "resolve_domain",
+    "sample_option",
+    "seed_option",
     "symbols",
     "timeout_option",
     "workers_option",

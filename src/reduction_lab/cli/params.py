@@ -16,6 +16,7 @@ from typing import Any
 import click
 
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.jobs import Executor
 from reduction_lab.planning.variants import Variant, parse_variants
 from reduction_lab.reductions.domain_closure import parse_relation
 from reduction_lab.reductions.verdicts import Property
@@ -210,7 +211,8 @@ SKELETON = SkeletonSpec()
 
 
 class DaskAddress(click.ParamType):
-    """``dask://HOST:PORT``: the scheduler of an existing Dask distributed cluster."""
+    """``dask://HOST:PORT``: the scheduler of an existing Dask distributed cluster, checked
+    by :meth:`reduction_lab.jobs.Executor.parse`."""
 
     name = "dask-address"
 
@@ -219,9 +221,10 @@ class DaskAddress(click.ParamType):
 
     def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> str:
         text = str(value)
-        host, _, port = text.removeprefix("dask://").rpartition(":")
-        if not text.startswith("dask://") or not host or not port.isdigit():
-            self.fail("expected dask://HOST:PORT", param, ctx)
+        try:
+            Executor.parse(text)  # the one rule, kept with the executor it configures
+        except ValueError as error:
+            self.fail(str(error), param, ctx)
         return text
 
 

@@ -12,23 +12,30 @@ import sys
 
 import click
 
-from reduction_lab.cli import main_group
-from reduction_lab.cli.options import format_option, processes_option
+from reduction_lab.cli.group import main_group
+from reduction_lab.cli.options import (
+    DASK_ADDRESS,
+    POSITIVE,
+    count,
+    examples,
+    format_option,
+    workers_option,
+)
 from reduction_lab.jobs import Executor, progress_bar
 from reduction_lab.theory.base import DEFAULT_MAX_RULES
 from reduction_lab.theory.battery import ClaimResult, plan, run_battery
 from reduction_lab.theory.claims import CLAIMS
 
 
-def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -> str | None:
-    try:
-        Executor.parse(value)
-    except ValueError as error:
-        raise click.BadParameter(str(error)) from None
-    return value
-
-
-@main_group.command("verify")
+@main_group.command(
+    "verify",
+    epilog=examples(
+        "verify",
+        "verify --samples 20 --seed 0 --workers 2",
+        "verify --claim lin-zhao --format json",
+        "verify --executor dask://127.0.0.1:8786",
+    ),
+)
 @click.option(
     "--claim",
     "claims",
@@ -38,25 +45,30 @@ def _executor(_ctx: click.Context, _param: click.Parameter, value: str | None) -
 )
 @click.option(
     "--samples",
-    type=click.IntRange(min=1),
+    type=POSITIVE,
     default=200,
     show_default=True,
     help="Samples per claim (a claim about one fixed input runs once).",
 )
-@click.option("--seed", type=int, default=0, show_default=True, help="Master seed.")
+@click.option(
+    "--seed",
+    type=int,
+    default=0,
+    show_default=True,
+    help="Master seed: each sample's seed is drawn from it, the claim and its index.",
+)
 @click.option(
     "--max-rules",
-    type=click.IntRange(min=0),
+    type=count(0),
     default=DEFAULT_MAX_RULES,
     show_default=True,
     help="Largest number of (non-fact) rules of a sampled program.",
 )
-@processes_option("--workers")
+@workers_option()
 @click.option(
     "--executor",
+    type=DASK_ADDRESS,
     default=None,
-    callback=_executor,
-    metavar="dask://HOST:PORT",
     help="Run on an existing Dask distributed scheduler instead of local processes.",
 )
 @format_option("text", "json")

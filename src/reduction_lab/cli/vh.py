@@ -7,52 +7,94 @@ import json
 import sys
 from collections.abc import Iterator
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import click
 
-from reduction_lab.cli import main_group
-from reduction_lab.cli.options import data_dir_option, format_option, processes_option
+from reduction_lab.cli.group import main_group
+from reduction_lab.cli.options import (
+    data_dir_option,
+    examples,
+    format_option,
+    sample_option,
+    seed_option,
+    workers_option,
+)
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.jobs import progress_bar
 
+if TYPE_CHECKING:
+    from reduction_lab.virtualhome.data import DataDir
 
-@main_group.group("vh")
+_INSTANCES_HELP = "Instances file (from `reduction-lab vh instances`; .gz read gzipped)."
+
+
+def _scenes(located: DataDir, scenes: tuple[int, ...]) -> tuple[int, ...]:
+    """The ``--scene`` values (default: all six), each one whose graph the data has."""
+    from reduction_lab.virtualhome import data
+
+    chosen = scenes or data.SCENES
+    for scene in chosen:
+        if not located.scene_path(scene).is_file():
+            present = [s for s in data.SCENES if located.scene_path(s).is_file()]
+            raise ReductionLabError(
+                f"--scene {scene}: {located.scene_path(scene)} does not exist "
+                f"(scenes in {located.scenes_dir}: {', '.join(map(str, present)) or 'none'})"
+            )
+    return chosen
+
+
+@main_group.group(
+    "vh",
+    epilog=examples(
+        "vh instances --scene 1 --sample 40 --workers 2 --out inst.jsonl.gz",
+        "vh agree --instances inst.jsonl.gz",
+    ),
+)
 def vh() -> None:
     """VirtualHome world model (CLMASP, Section "Evaluation")."""
 
 
-@vh.command("instances")
-@data_dir_option()
+@vh.command(
+    "instances",
+    epilog=examples(
+        "vh instances --out instances.jsonl.gz",
+        "vh instances --scene 1 --scene 2 --sample 40 --seed 0 --workers 2 --out s40.jsonl.gz",
+    ),
+)
+@data_dir_option("the scene graphs and the task programs")
 @click.option(
     "--scene",
     "scenes",
-    type=int,
+    type=click.IntRange(1, 6),
     multiple=True,
-    help="Scene number 1-6 (repeatable; default: all six).",
+    metavar="N",
+    help="Scene number 1-6, one the data directory has (repeatable; default: all six).",
 )
+@sample_option("programs", limit_alias=True)
+@seed_option("the program sample and of each instance's preparation")
+@workers_option(jobs_alias=True)
 @click.option(
-    "--limit",
-    type=click.IntRange(min=1),
-    default=None,
-    help="Map only this many programs, drawn with --seed.",
+    "--out",
+    "out",
+    type=click.Path(dir_okay=False, path_type=Path),
+    required=True,
+    help="Instances file to write, one JSON object a line (gzipped when it ends in .gz).",
 )
-@click.option("--seed", type=int, default=0, show_default=True)
-@processes_option("--jobs")
-@click.option("--out", "out", type=click.Path(dir_okay=False, path_type=Path), required=True)
 def instances_command(
     data_dir: str | None,
     scenes: tuple[int, ...],
-    limit: int | None,
+    sample: int | None,
     seed: int,
-    jobs: int,
+    workers: int,
     out: Path,
 ) -> None:
     """Map programs onto scenes with VirtualHome's check_script; keep executable ones."""
     from reduction_lab.virtualhome import data, instances
 
     located = data.resolve_data_dir(data_dir)
-    chosen = scenes or data.SCENES
-    programs = instances.select_programs(data.load_programs(located), limit, seed)
+    chosen = _scenes(located, scenes)
+    programs = instances.select_programs(data.load_programs(located), sample, seed)
     if not out.parent.exists():
         raise ReductionLabError(f"--out: directory {out.parent} does not exist")
     outcomes: list[instances.Outcome] = []
@@ -60,7 +102,7 @@ def instances_command(
     def executable() -> Iterator[instances.Instance]:
         # Stream: an instance is ~0.7 MB of graphs; keep only the outcomes' reasons.
         with progress_bar("preparing", len(programs) * len(chosen)) as bar:
-            for outcome in instances.generate(located, chosen, limit, seed, processes=jobs):
+            for outcome in instances.generate(located, chosen, sample, seed, processes=workers):
                 outcomes.append(
                     instances.Outcome(outcome.program_id, outcome.scene, None, outcome.reason)
                 )
@@ -80,9 +122,19 @@ def instances_command(
     click.echo(f"wrote {written} instances to {out}", err=True)
 
 
-@vh.command("agree")
+@vh.command(
+    "agree",
+    epilog=examples(
+        "vh agree --instances inst.jsonl.gz",
+        "vh agree --instances inst.jsonl.gz --perturb 3 --seed 1 --workers 2 --format json",
+    ),
+)
 @click.option(
-    "--instances", "instances_file", required=True, type=click.Path(dir_okay=False, path_type=Path)
+    "--instances",
+    "instances_file",
+    required=True,
+    type=click.Path(dir_okay=False, path_type=Path),
+    help=_INSTANCES_HELP,
 )
 @click.option(
     "--perturb",
@@ -91,16 +143,16 @@ def instances_command(
     show_default=True,
     help="Perturbed scripts per instance.",
 )
-@click.option("--seed", type=int, default=0, show_default=True)
-@format_option("json", "text")
-@processes_option("--jobs")
+@seed_option("the perturbations")
+@format_option("text", "json")
+@workers_option(jobs_alias=True)
 @data_dir_option("for the simulator's resource files")
 def agree_command(
     instances_file: Path,
     perturb: int,
     seed: int,
     output_format: str,
-    jobs: int,
+    workers: int,
     data_dir: str | None,
 ) -> None:
     """Replay and perturbation agreement of the world model with VirtualHome."""
@@ -114,7 +166,7 @@ def agree_command(
             perturb,
             seed,
             progress=bar.advance,
-            processes=jobs,
+            processes=workers,
             data_dir=data_dir,
         )
     if output_format == "json":
@@ -123,11 +175,18 @@ def agree_command(
         click.echo(report.to_text())
 
 
-@vh.command("execute")
+@vh.command(
+    "execute",
+    epilog=examples("vh execute wash.txt --instances inst.jsonl.gz --instance 'ID@scene1'"),
+)
 @click.argument("script_file", type=click.Path(dir_okay=False, path_type=Path))
-@click.option("--instance", "instance_id", required=True, help="Instance id.")
+@click.option("--instance", "instance_id", required=True, help="Instance id (ID@sceneN).")
 @click.option(
-    "--instances", "instances_file", required=True, type=click.Path(dir_okay=False, path_type=Path)
+    "--instances",
+    "instances_file",
+    required=True,
+    type=click.Path(dir_okay=False, path_type=Path),
+    help=_INSTANCES_HELP,
 )
 @data_dir_option("for the simulator's resource files")
 def execute_command(
