@@ -26,14 +26,13 @@ ROOT = Path(__file__).resolve().parent.parent
 CORE_MODULES = (
     "syntax",
     "herbrand",
-    "grounding",
     "ground_program",
     "dependency_graph",
     "loops",
     "formulas",
     "errors",
 )
-CORE_PACKAGES = ("semantics", "reductions", "generators", "theory")
+CORE_PACKAGES = ("grounding", "semantics", "reductions", "generators", "theory")
 """The theory engine, the reduction checker, the executable theory and its generators
 (modules and packages of ``reduction_lab``)."""
 
