@@ -1,0 +1,121 @@
+"""Grounding a program over a set of constants: the paper's Π|_D.
+
+Section "Answer Set Programming with Variables" defines, for a rule r and a set
+of constants 𝒟, ``r|_𝒟 = { rσ | σ is a complete variable assignment for r over 𝒟 }``
+and ``Π|_𝒟 = ⋃_{r∈Π} r|_𝒟``. Two modes compute it, both through clingo:
+
+``exact``
+    The definition read literally. Every rule is instantiated with every
+    assignment of its variables to constants of D (including variables that are
+    local to a choice element); built-in comparisons and arithmetic are
+    evaluated by clingo, and an instance is kept iff its comparisons hold.
+    Rules without variables are kept as they are, even when they mention
+    constants outside D. Positive and negative body atoms are *not* consulted:
+    an instance whose body can never hold is still a rule of Π|_D.
+
+``clingo``
+    clingo's own (intelligent) grounding of Π with every variable guarded by D
+    (``X`` may only take a value whose constants lie in D). clingo instantiates
+    a rule only where its positive body atoms are possibly derivable and its
+    negative body atoms are not facts, so Π|_D in this mode is a subset of the
+    exact one with the same answer sets; bodies are kept whole (clingo's removal
+    of fact atoms from bodies is not applied), so dependency arcs to facts stay.
+
+Both modes follow the same mechanics: each rule ``r_i`` is compiled into a meta
+rule ``__rl_i(i, σ) :- guards, ...`` whose instances are exactly the kept
+assignments σ, and a record ``__rl_r(i, σ, head, pos, neg, bounds)`` whose
+arguments clingo evaluates (arithmetic, intervals, ``#const``); the engine never
+evaluates a term itself. An instance whose terms are undefined (``a+1``) is
+dropped, as clingo drops it.
+
+Details that matter for the theory (see ``docs/definitions.md``):
+
+* intervals and pools are syntactic sugar: ``p(1..3).`` is three rules in both
+  modes, whatever D is; an interval's values need not be in D;
+* a choice element's condition must be decided at grounding time (its atoms
+  are facts or underivable, as for domain predicates); elements whose condition
+  holds are kept and the condition is dropped;
+* classical negation ``-p`` is an atom of its own and every pair ``p``, ``-p``
+  of atoms of the ground program gets the constraint ``:- p, -p.``;
+* anonymous variables ``_`` are ordinary variables, except in negative literals,
+  where clingo's projection semantics differs from instantiation and they are refused.
+
+>>> from reduction_lab.syntax import parse_program
+>>> from clingo import Function
+>>> program = parse_program("f(a). f(b). g(a,b). :- g(X,Y), f(X), f(Y).")
+>>> print(ground(program, [Function("a")]).text(), end="")
+f(a).
+f(b).
+g(a,b).
+:- f(a), g(a,a).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+
+import clingo
+from clingo import Symbol
+
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.ground_program import GroundingMode, GroundProgram
+from reduction_lab.grounding.compile import (
+    DomainContext,
+    atom_record,
+    atom_term,
+    callback_guard,
+    const_names_clash,
+    domain_guard,
+    guarded_rule,
+    is_function_free,
+    meta_rules,
+)
+from reduction_lab.grounding.decode import decode_atom, identity, read_rules
+from reduction_lab.grounding.plan import check_exact_size, plan_rule
+from reduction_lab.herbrand import herbrand_universe
+from reduction_lab.syntax import Program
+
+__all__ = ["DEFAULT_MAX_GROUND_RULES", "ground"]
+
+DEFAULT_MAX_GROUND_RULES = 1_000_000
+"""Default limit on the size of a ground program (raise with ``--max-ground-rules``)."""
+
+
+def ground(
+    program: Program,
+    domain: Iterable[Symbol] | None = None,
+    mode: GroundingMode = "exact",
+    max_rules: int = DEFAULT_MAX_GROUND_RULES,
+) -> GroundProgram:
+    """Π|_D for D = ``domain`` (HU(Π) when ``None``) in the given mode.
+
+    Raises :class:`GroundingLimitError` when the ground program would exceed
+    ``max_rules`` rules (in ``exact`` mode this is checked before grounding, from
+    the number of assignments to enumerate).
+    """
+    if mode not in ("exact", "clingo"):
+        raise ReductionLabError(f"--mode: unknown grounding mode '{mode}' (exact or clingo)")
+    constants = herbrand_universe(program) if domain is None else frozenset(domain)
+    plans = [plan_rule(index, rule) for index, rule in enumerate(program.rules)]
+    if mode == "exact":
+        check_exact_size(plans, len(constants), max_rules)
+    needs_facts = mode == "clingo" or any(
+        element.positive or element.negative for plan in plans for element in plan.elements
+    )
+    lines = [str(definition) for definition in program.definitions]
+    lines += [f"__rl_dom({constant})." for constant in sorted(constants)]
+    guard = domain_guard if is_function_free(program) else callback_guard
+    if needs_facts:
+        lines += [guarded_rule(plan, guard) for plan in plans]
+    encode = atom_record if const_names_clash(program) else atom_term
+    decode = decode_atom if encode is atom_record else identity
+    for plan in plans:
+        lines += meta_rules(plan, mode, guard, encode)
+    control = clingo.Control(["--warn=none"])
+    try:
+        control.add("base", [], "\n".join(lines))
+        control.ground([("base", [])], context=DomainContext(constants))
+    except RuntimeError as error:
+        raise ReductionLabError(f"clingo could not ground the program: {error}") from None
+    rules = read_rules(control, plans, needs_facts, max_rules, decode)
+    return GroundProgram.from_rules(rules, constants, mode)
