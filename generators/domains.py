@@ -20,7 +20,9 @@ from clingo import Symbol
 from hypothesis import strategies as st
 
 from reduction_lab.generators.choices import Chooser, DrawChooser, RandomChooser
-from reduction_lab.generators.programs import ProgramShape, ProgramSpec, build_program
+from reduction_lab.generators.construction import build_program
+from reduction_lab.generators.shapes import ProgramShape
+from reduction_lab.generators.specs import ProgramSpec
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.syntax import Program
 
