@@ -98,3 +98,19 @@ def virtualhome_simulator_or_skip() -> data.DataDir:
         pytest.skip(reason)
     simulator.configure(located.resources_dir)
     return located
+
+
+def session_processes(leader: int) -> list[int]:
+    """The live processes of the session that ``leader`` started (zombies are left out:
+    this container's init does not reap every one of them)."""
+    found = []
+    for entry in Path("/proc").iterdir():
+        if not entry.name.isdigit():
+            continue
+        try:
+            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[3]) == leader and fields[0] != "Z":
+            found.append(int(entry.name))
+    return found

@@ -23,7 +23,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import virtualhome_simulator_or_skip
+from conftest import session_processes, virtualhome_simulator_or_skip
 
 from reduction_lab import jobs
 from reduction_lab.evaluation import run as evaluation
@@ -100,26 +100,11 @@ def _wait_for_first_row(process: subprocess.Popen, results: Path) -> None:
     pytest.fail("no row within 60 s")
 
 
-def _session(leader: int) -> list[int]:
-    """Live processes of the session ``leader`` started (zombies are gone already)."""
-    found = []
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
-        try:
-            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        if int(fields[3]) == leader and fields[0] != "Z":
-            found.append(int(entry.name))
-    return found
-
-
 def _no_process_left(leader: int) -> None:
     deadline = time.monotonic() + 10
-    while _session(leader) and time.monotonic() < deadline:
+    while session_processes(leader) and time.monotonic() < deadline:
         time.sleep(0.1)
-    assert _session(leader) == [], "processes of the run are left"
+    assert session_processes(leader) == [], "processes of the run are left"
 
 
 def _interrupt(process: subprocess.Popen) -> tuple[str, str, float]:

@@ -14,6 +14,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 import pytest
+from conftest import session_processes
 
 from reduction_lab import jobs
 from reduction_lab.jobs import Executor, Pool
@@ -150,21 +151,6 @@ SLOW_RUN = textwrap.dedent(
 )
 
 
-def _session(leader: int) -> list[int]:
-    """Live processes of the session ``leader`` started (zombies do not compute)."""
-    found = []
-    for entry in Path("/proc").iterdir():
-        if not entry.name.isdigit():
-            continue
-        try:
-            fields = (entry / "stat").read_text().rsplit(")", 1)[1].split()
-        except OSError:
-            continue
-        if int(fields[3]) == leader and fields[0] != "Z":
-            found.append(int(entry.name))
-    return found
-
-
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 @pytest.mark.parametrize("how", ["sigint-to-group", "sigterm-to-parent"])
 def test_ctrl_c_stops_the_workers_at_once_without_tracebacks(tmp_path: Path, how: str) -> None:
@@ -181,7 +167,7 @@ def test_ctrl_c_stops_the_workers_at_once_without_tracebacks(tmp_path: Path, how
         assert process.stdout is not None
         assert process.stdout.readline() == "first\n"  # workers up, two slow jobs running
         time.sleep(0.3)
-        assert len(_session(process.pid)) >= 3  # the parent and its two workers
+        assert len(session_processes(process.pid)) >= 3  # the parent and its two workers
         sent = time.monotonic()
         if how == "sigint-to-group":
             os.killpg(process.pid, signal.SIGINT)
@@ -197,9 +183,9 @@ def test_ctrl_c_stops_the_workers_at_once_without_tracebacks(tmp_path: Path, how
     assert seconds < 2, f"took {seconds:.1f} s to stop"
     assert stderr == "stopped\n"  # no traceback from the parent or a worker
     deadline = time.monotonic() + 5
-    while _session(process.pid) and time.monotonic() < deadline:
+    while session_processes(process.pid) and time.monotonic() < deadline:
         time.sleep(0.05)
-    assert _session(process.pid) == [], "processes of the run are left"
+    assert session_processes(process.pid) == [], "processes of the run are left"
 
 
 def test_a_dask_cluster_gives_the_same_results() -> None:
