@@ -31,7 +31,7 @@ from reduction_lab.virtualhome import instances, world_model
 
 def first_step(instance: instances.Instance, objects: frozenset[int] | None) -> tuple[int, float]:
     skeleton = ground_truth_skeleton(instance)
-    facts = world_model.graph_facts(instance.init_graph, objects)
+    facts = world_model.graph_facts(instance.initial, objects)
     ctl = build_control(facts.text, encode(skeleton), skeleton)
     began = time.perf_counter()
     ctl.ground([("base", []), ("step", [clingo.Number(1)]), ("check", [clingo.Number(1)])])
@@ -50,7 +50,7 @@ def main() -> None:
     rows = []
     for instance in instances.read_jsonl(args.instances)[: args.limit]:
         skeleton = ground_truth_skeleton(instance)
-        domain = reducer.reduce_domain(instance.init_graph, skeleton.objects())
+        domain = reducer.reduce_domain(instance.initial, skeleton.objects())
         reduced, reduced_seconds = first_step(instance, domain.domain)
         full, full_seconds = first_step(instance, None)
         rows.append(

@@ -342,7 +342,8 @@ def test_damaged_or_foreign_outputs_are_one_line_errors(
     # The same ids, another instance (prepared with another seed, say).
     other = tmp_path / "other.jsonl"
     homes = _homes(2)
-    changed = {**homes[0].init_graph, "nodes": homes[0].init_graph["nodes"][:-1]}
+    initial = homes[0].initial
+    changed = replace(initial, nodes=initial.nodes[:-1]).to_json()
     write_jsonl([replace(homes[0], init_graph=changed), homes[1]], other)
     run_cli(*args, "--out", str(tmp_path / "fresh"))
     result = run_cli(*args[:2], str(other), *args[3:], "--out", str(tmp_path / "fresh"))

@@ -14,6 +14,7 @@ from conftest import virtualhome_data_or_skip
 from reduction_lab.planning import examples as home
 from reduction_lab.planning import planner as pipeline
 from reduction_lab.virtualhome import data, instances
+from reduction_lab.virtualhome.scene import SceneGraph
 
 
 @pytest.fixture
@@ -271,19 +272,19 @@ def test_an_impossible_skeleton_step_is_unsolvable_at_once(run_cli, home_file: s
 
 
 @pytest.fixture(scope="module")
-def scene_file(tmp_path_factory: pytest.TempPathFactory) -> tuple[str, dict]:
+def scene_file(tmp_path_factory: pytest.TempPathFactory) -> tuple[str, SceneGraph]:
     """A task on VirtualHome's scene 1 (about 350 objects), no preparation needed."""
     located = virtualhome_data_or_skip()
     graph = data.load_scene(located, 1)
     instance = instances.Instance("scene1/task", 1, "a task", "", graph, graph, ())
     path = tmp_path_factory.mktemp("scene") / "scene1.jsonl"
     instances.write_jsonl([instance], path)
-    return str(path), graph
+    return str(path), instance.initial
 
 
 def test_timeout_is_honoured_while_grounding_over_every_object(run_cli, scene_file) -> None:  # type: ignore[no-untyped-def]
-    path, graph = scene_file
-    switch = next(int(n["id"]) for n in graph["nodes"] if "HAS_SWITCH" in n.get("properties", []))
+    path, scene = scene_file
+    switch = next(n.id for n in scene.nodes if "HAS_SWITCH" in n.properties)
     began = time.perf_counter()
     result = run_cli(
         "plan", "--instance", "scene1/task", "--instances", path,
@@ -302,12 +303,12 @@ def test_timeout_is_honoured_while_grounding_over_every_object(run_cli, scene_fi
     ), record["reason"]
     assert wall < 3 + pipeline.TIMEOUT_SLACK
     assert record["t_asp"]["total"] <= record["t_wall"] < 3 + pipeline.TIMEOUT_SLACK
-    assert record["domain_size"]["reduced"] == record["domain_size"]["full"] == len(graph["nodes"])
+    assert record["domain_size"]["reduced"] == record["domain_size"]["full"] == len(scene.nodes)
 
 
 def test_an_impossible_step_on_a_real_scene_is_unsolvable_at_once(run_cli, scene_file) -> None:  # type: ignore[no-untyped-def]
-    path, graph = scene_file
-    room = next(int(n["id"]) for n in graph["nodes"] if n.get("category") == "Rooms")
+    path, scene = scene_file
+    room = next(n.id for n in scene.nodes if n.is_room)
     began = time.perf_counter()
     result = run_cli(
         "plan", "--instance", "scene1/task", "--instances", path,

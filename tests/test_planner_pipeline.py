@@ -24,6 +24,7 @@ from reduction_lab.skeletons.language import Act, holds
 from reduction_lab.skeletons.parsing import parse_skeleton
 from reduction_lab.virtualhome import environment, world_model
 from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scene import graph_edges, graph_node
 from reduction_lab.virtualhome.scripts import parse_script
 
 OFFLINE = environment.offline()
@@ -46,8 +47,8 @@ def test_goal_condition_and_ground_truth_skeleton_of_the_home() -> None:
     condition = goal.goal_condition(instance)
     assert {"in(4,5)", "state(7,on)", "state(5,open)"} <= condition.positive
     assert {"on(4,3)", "state(7,off)", "state(5,closed)"} <= condition.negative
-    assert condition.achieved(instance.final_graph)
-    assert not condition.achieved(instance.init_graph)
+    assert condition.achieved(instance.final)
+    assert not condition.achieved(instance.initial)
     # walks and the grab are preparatory; the open stays (the fridge ends open)
     skeleton = ground_truth_skeleton(instance)
     assert [a.term() for a in skeleton.actions()] == ["open(5)", "putin(4,5)", "switchon(7)"]
@@ -69,7 +70,7 @@ def test_every_variant_solves_the_home_with_a_certified_shortest_plan(variant: V
     assert result.certified_full_program is True and result.certified_simulator is None
     lines = parse_script("\n".join(result.plan))
     # every variant reaches the task's goal; the skeleton's last item is the plan's last
-    replay = world_model.replay(instance.init_graph, lines)
+    replay = world_model.replay(instance.initial, lines)
     assert replay.consistent
     assert holds(goal.goal_condition(instance).formula(), goal.state_terms(replay.final))
     actions = [line.action for line in lines]
@@ -131,21 +132,24 @@ def test_the_reduced_domain_is_the_closure() -> None:
 
 
 def _home_with_a_towel_on_the_chair() -> Instance:
-    graph = home.home_graph()
-    graph["nodes"] += [
-        home.graph_node(13, "chair", "Furniture", ["SITTABLE", "MOVABLE"], []),
-        home.graph_node(14, "towel", "Props", ["GRABBABLE"], []),
-    ]
-    graph["edges"] += [
-        {"from_id": a, "relation_type": r, "to_id": b}
-        for a, r, b in [
-            (13, "INSIDE", 2),
-            (14, "INSIDE", 2),
-            (14, "ON", 13),
-            (14, "CLOSE", 13),
-            (13, "CLOSE", 14),
-        ]
-    ]
+    house = home.home_graph()
+    graph = {
+        "nodes": [
+            *house["nodes"],
+            graph_node(13, "chair", "Furniture", ["SITTABLE", "MOVABLE"], []),
+            graph_node(14, "towel", "Props", ["GRABBABLE"], []),
+        ],
+        "edges": [
+            *house["edges"],
+            *graph_edges(
+                (13, "INSIDE", 2),
+                (14, "INSIDE", 2),
+                (14, "ON", 13),
+                (14, "CLOSE", 13),
+                (13, "CLOSE", 14),
+            ),
+        ],
+    }
     return Instance("test/chair", 0, "Sit on the chair", "", graph, graph, ())
 
 
@@ -176,13 +180,13 @@ def test_the_simulator_certifies_the_widened_plan() -> None:
 def test_the_full_program_certificate_rejects_a_bad_plan() -> None:
     instance = home.home_instance()
     encoding = encode(parse_skeleton("grab(4)"))
-    bad = certify.full_program(instance.init_graph, parse_script("[GRAB] <cup> (4)"), encoding)
+    bad = certify.full_program(instance.initial, parse_script("[GRAB] <cup> (4)"), encoding)
     assert not bad.passed and "not_close" in bad.reason
     good = certify.full_program(
-        instance.init_graph, parse_script("[WALK] <cup> (4)\n[GRAB] <cup> (4)"), encoding
+        instance.initial, parse_script("[WALK] <cup> (4)\n[GRAB] <cup> (4)"), encoding
     )
     assert good.passed
-    unmet = certify.full_program(instance.init_graph, parse_script("[WALK] <cup> (4)"), encoding)
+    unmet = certify.full_program(instance.initial, parse_script("[WALK] <cup> (4)"), encoding)
     assert not unmet.passed and "does not satisfy" in unmet.reason
 
 

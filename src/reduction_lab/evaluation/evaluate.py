@@ -39,14 +39,14 @@ def execute(instance: Instance, lines: Sequence[ScriptLine], environment: Enviro
     from reduction_lab.virtualhome import simulator
 
     if not lines:  # needs no simulator
-        value = metrics.gcr(instance.init_graph, instance.init_graph, instance.final_graph)
+        value = metrics.gcr(instance.initial, instance.initial, instance.final)
         return Execution(False, 0.0, value, "no plan")
     if environment.simulator_problem is not None:
         return Execution(None, None, None, f"no simulator: {environment.simulator_problem}")
     simulator.configure(environment.require_data().resources_dir)  # once per process
     outcome = simulator.execute([line.format() for line in lines], instance.init_graph)
-    achieved = outcome.final_graph or instance.init_graph
-    value = metrics.gcr(instance.init_graph, achieved, instance.final_graph)
+    achieved = outcome.final_graph or instance.initial
+    value = metrics.gcr(instance.initial, achieved, instance.final)
     fraction = metrics.executed_fraction(len(lines), outcome.failed_line, outcome.executable)
     return Execution(outcome.executable, fraction, value, outcome.message)
 
@@ -75,9 +75,9 @@ def evaluate(
     if initial is None:
         grounded = None
     elif chosen.sgr:
-        grounded = sgr.ground(initial, instance.init_graph, _backends[config.embeddings])
+        grounded = sgr.ground(initial, instance.initial, _backends[config.embeddings])
     else:
-        grounded = sgr.ground_unrefined(initial, instance.init_graph)
+        grounded = sgr.ground_unrefined(initial, instance.initial)
     lines: tuple[ScriptLine, ...]
     domain = None
     if not chosen.asp:  # the skeleton is the plan

@@ -31,6 +31,7 @@ from typing import Any
 
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.planning.status import Status
+from reduction_lab.virtualhome.scene import SceneGraph
 from reduction_lab.virtualhome.world_model import WorldState
 
 Condition = Hashable
@@ -72,12 +73,16 @@ def conditions(state: WorldState) -> frozenset[Condition]:
     return frozenset(state.states) | frozenset(state.relations)
 
 
-def as_conditions(
-    value: WorldState | Mapping[str, Any] | Collection[Condition],
-) -> frozenset[Condition]:
-    """D from a :class:`WorldState`, a VirtualHome graph dict or a set of conditions."""
+ConditionSource = WorldState | SceneGraph | Mapping[str, Any] | Collection[Condition]
+
+
+def as_conditions(value: ConditionSource) -> frozenset[Condition]:
+    """D from a :class:`WorldState`, a scene graph (the view or VirtualHome's JSON) or a
+    set of conditions."""
     if isinstance(value, WorldState):
         return conditions(value)
+    if isinstance(value, SceneGraph):
+        return conditions(WorldState.from_graph(value))
     if isinstance(value, Mapping):
         if "nodes" not in value or "edges" not in value:
             raise ReductionLabError("a graph needs 'nodes' and 'edges'")
@@ -92,11 +97,7 @@ def goal_conditions(
     return frozenset(goal) - frozenset(initial)
 
 
-def gcr(
-    initial: WorldState | Mapping[str, Any] | Collection[Condition],
-    achieved: WorldState | Mapping[str, Any] | Collection[Condition],
-    goal: WorldState | Mapping[str, Any] | Collection[Condition],
-) -> float:
+def gcr(initial: ConditionSource, achieved: ConditionSource, goal: ConditionSource) -> float:
     """The goal condition recall of one instance (the paper's formula, verbatim).
 
     ``achieved`` is D_method, the states and relations after the method's plan ran.

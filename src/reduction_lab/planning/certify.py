@@ -24,6 +24,7 @@ import clingo
 from reduction_lab.planning import encodings
 from reduction_lab.skeletons.encoding import SkeletonEncoding
 from reduction_lab.virtualhome import simulator, world_model
+from reduction_lab.virtualhome.scene import SceneGraph
 from reduction_lab.virtualhome.scripts import ScriptLine
 
 
@@ -37,7 +38,7 @@ class Check:
 
 
 def full_program(
-    graph: Mapping[str, Any] | world_model.GraphFacts,
+    graph: SceneGraph | Mapping[str, Any] | world_model.GraphFacts,
     lines: Sequence[ScriptLine],
     encoding: SkeletonEncoding,
 ) -> Check:

@@ -25,6 +25,7 @@ from reduction_lab.skeletons.language import Skeleton
 from reduction_lab.skeletons.parsing import parse_skeleton
 from reduction_lab.virtualhome import world_model
 from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scene import SceneGraph, graph_edges, graph_node
 
 if TYPE_CHECKING:
     from reduction_lab.virtualhome.environment import Environment
@@ -84,26 +85,6 @@ def solve_wash_encoded(skeleton: Skeleton | None = None) -> incremental.Outcome:
         step + "\n" + encoding.step,
         encoding.check,
     )
-
-
-def graph_node(
-    node_id: int, class_name: str, category: str, properties: list[str], states: list[str]
-) -> dict[str, Any]:
-    """A node of a VirtualHome environment graph, in VirtualHome's own form."""
-    return {
-        "id": node_id,
-        "class_name": class_name,
-        "category": category,
-        "properties": properties,
-        "states": states,
-        "prefab_name": None,
-        "bounding_box": None,
-    }
-
-
-def graph_edges(*triples: tuple[int, str, int]) -> list[dict[str, Any]]:
-    """Edges of a VirtualHome environment graph from ``(from_id, relation, to_id)``."""
-    return [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in triples]
 
 
 def home_graph() -> dict[str, Any]:
@@ -166,13 +147,15 @@ def home_graph() -> dict[str, Any]:
     return {"nodes": nodes, "edges": graph_edges(*triples)}
 
 
-def _graph_of(state: world_model.WorldState, init: dict[str, Any]) -> dict[str, Any]:
+def _graph_of(state: world_model.WorldState, init: SceneGraph) -> dict[str, Any]:
+    """The JSON graph of a world-model state: ``init``'s nodes with the state's states,
+    the state's relations and ``init``'s BETWEEN edges (which no action changes)."""
     states: dict[int, list[str]] = {}
     for node_id, name in sorted(state.states):
         states.setdefault(node_id, []).append(name)
-    nodes = [{**node, "states": states.get(int(node["id"]), [])} for node in init["nodes"]]
-    edges = [{"from_id": a, "relation_type": r, "to_id": b} for a, r, b in sorted(state.relations)]
-    edges += [e for e in init["edges"] if e["relation_type"] == "BETWEEN"]
+    nodes = [{**node.to_json(), "states": states.get(node.id, [])} for node in init.nodes]
+    edges = graph_edges(*sorted(state.relations))
+    edges += [e.to_json() for e in init.edges if e.relation == "BETWEEN"]
     return {"nodes": nodes, "edges": edges}
 
 
@@ -182,7 +165,8 @@ def home_instance() -> Instance:
     from reduction_lab.virtualhome.scripts import parse_script
 
     init = home_graph()
-    replay = world_model.replay(init, parse_script("\n".join(HOME_SCRIPT)))
+    scene = SceneGraph.from_json(init)
+    replay = world_model.replay(scene, parse_script("\n".join(HOME_SCRIPT)))
     if not replay.consistent:  # pragma: no cover - the built-in script is executable
         raise AssertionError(f"built-in home script rejected: {replay.violations}")
     return Instance(
@@ -191,7 +175,7 @@ def home_instance() -> Instance:
         title="Put the cup in the fridge and switch the lamp on",
         description="Built-in example of the planner.",
         init_graph=init,
-        final_graph=_graph_of(replay.final, init),
+        final_graph=_graph_of(replay.final, scene),
         script=HOME_SCRIPT,
     )
 
@@ -216,9 +200,8 @@ def run(echo: Callable[[str], object], environment: Environment) -> None:
     echo("")
     instance = home_instance()
     skeleton = parse_skeleton(HOME_SKELETON)
-    graph = instance.init_graph
-    domain = reducer.reduce_domain(graph, skeleton.objects())
-    classes = {int(n["id"]): n["class_name"] for n in graph["nodes"]}
+    domain = reducer.reduce_domain(instance.initial, skeleton.objects())
+    classes = instance.initial.classes()
     echo(f"== A built-in home: {instance.title.lower()} ==")
     echo(f"skeleton: {skeleton}")
     echo(

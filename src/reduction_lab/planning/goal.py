@@ -30,6 +30,8 @@ from reduction_lab.skeletons.language import (
     holds,
     skeleton_from_script,
 )
+from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scene import SceneGraph, as_scene
 from reduction_lab.virtualhome.scripts import ScriptLine, parse_script
 from reduction_lab.virtualhome.world_model import WorldState
 
@@ -76,18 +78,18 @@ class GoalCondition:
     def size(self) -> int:
         return len(self.positive) + len(self.negative) + len(self.held)
 
-    def achieved(self, graph: Mapping[str, Any]) -> bool:
+    def achieved(self, graph: SceneGraph | Mapping[str, Any]) -> bool:
         return holds(self.formula(), state_terms(graph))
 
 
-def character_id(graph: Mapping[str, Any]) -> int:
-    for node in graph["nodes"]:
-        if node.get("class_name") == "character":
-            return int(node["id"])
-    raise ValueError("the graph has no character node")
+def character_id(graph: SceneGraph | Mapping[str, Any]) -> int:
+    character = as_scene(graph).character()
+    if character is None:
+        raise ValueError("the graph has no character node")
+    return character
 
 
-def state_terms(graph: Mapping[str, Any] | WorldState) -> frozenset[str]:
+def state_terms(graph: SceneGraph | Mapping[str, Any] | WorldState) -> frozenset[str]:
     """A graph's states and relations as world-model fluent terms (``in(27,41)``)."""
     state = graph if isinstance(graph, WorldState) else WorldState.from_graph(graph)
     terms = {f"state({n},{s.lower()})" for n, s in state.states}
@@ -101,11 +103,11 @@ def state_terms(graph: Mapping[str, Any] | WorldState) -> frozenset[str]:
     return frozenset(terms)
 
 
-def goal_condition(instance: Any) -> GoalCondition:
+def goal_condition(instance: Instance) -> GoalCondition:
     """What the ground-truth final graph adds to or removes from the initial one."""
-    init, final = instance.init_graph, instance.final_graph
+    init, final = instance.initial, instance.final
     character = character_id(init)
-    rooms = {int(n["id"]) for n in init["nodes"] if n.get("category") == "Rooms"}
+    rooms = init.rooms()
     before, after = WorldState.from_graph(init), WorldState.from_graph(final)
     positive = {f"state({n},{s.lower()})" for n, s in after.states - before.states}
     negative = {
@@ -176,7 +178,7 @@ def fluent_terms(formula: Formula) -> Iterable[str]:
 
 
 def ground_truth_skeleton(
-    instance: Any, goal_test: Callable[[ScriptLine], bool] | None = None
+    instance: Instance, goal_test: Callable[[ScriptLine], bool] | None = None
 ) -> Skeleton:
     """The instance's ground-truth script with its preparatory steps removed.
 

@@ -122,7 +122,7 @@ def _stopped(
     wall: float,
 ) -> PlanResult:
     """The result of a run killed at the deadline, from its last progress report."""
-    everything = len(instance.init_graph["nodes"])
+    everything = len(instance.initial.nodes)
     last = run.last
     if last is None:
         reason = f"stopped at the deadline ({timeout:g} s) before the search started"

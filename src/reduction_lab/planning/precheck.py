@@ -33,6 +33,7 @@ from typing import Any
 
 from reduction_lab.skeletons.language import Act, Skeleton, part_objects
 from reduction_lab.virtualhome import world_model
+from reduction_lab.virtualhome.scene import SceneGraph, as_scene
 
 
 @dataclass(frozen=True)
@@ -47,9 +48,11 @@ class Impossible:
         return f"skeleton item {self.item} {self.text}: {self.why}"
 
 
-def missing_objects(skeleton: Skeleton, graph: Mapping[str, Any]) -> tuple[Impossible, ...]:
+def missing_objects(
+    skeleton: Skeleton, graph: SceneGraph | Mapping[str, Any]
+) -> tuple[Impossible, ...]:
     """The items that name node ids not in the scene (pure)."""
-    ids = {int(n["id"]) for n in graph["nodes"]}
+    ids = as_scene(graph).ids()
     found = []
     for index, part in enumerate(skeleton.flat(), start=1):
         missing = sorted(part_objects(part) - ids)
@@ -71,7 +74,7 @@ def too_long(skeleton: Skeleton, tmax: int) -> str:
 
 
 def applicable(
-    terms: Iterable[str], graph: Mapping[str, Any], objects: Iterable[int] | None
+    terms: Iterable[str], graph: SceneGraph | Mapping[str, Any], objects: Iterable[int] | None
 ) -> set[str]:
     """The action terms with ``action_of`` in the world model over the given objects."""
     terms = sorted(set(terms))
@@ -89,31 +92,33 @@ def applicable(
     return found
 
 
-def inapplicable_actions(skeleton: Skeleton, graph: Mapping[str, Any]) -> tuple[Impossible, ...]:
+def inapplicable_actions(
+    skeleton: Skeleton, graph: SceneGraph | Mapping[str, Any]
+) -> tuple[Impossible, ...]:
     """The action items whose static preconditions fail in the scene (uses clingo)."""
+    scene = as_scene(graph)
     acts = [(i, p) for i, p in enumerate(skeleton.flat(), start=1) if isinstance(p, Act)]
     if not acts:
         return ()
     terms = {act.term() for _, act in acts}
     objects = {a for _, act in acts for a in act.args}
-    suspect = terms - applicable(terms, graph, objects)
+    suspect = terms - applicable(terms, scene, objects)
     if suspect:
-        suspect -= applicable(suspect, graph, None)  # confirmed on the whole scene
-    nodes = {int(n["id"]): n for n in graph["nodes"]}
+        suspect -= applicable(suspect, scene, None)  # confirmed on the whole scene
     found = []
     for index, act in acts:
         if act.term() in suspect:
-            found.append(Impossible(index, act.term(), _why(act, nodes)))
+            found.append(Impossible(index, act.term(), _why(act, scene)))
     return tuple(found)
 
 
-def _why(act: Act, nodes: Mapping[int, Mapping[str, Any]]) -> str:
+def _why(act: Act, scene: SceneGraph) -> str:
     described = []
     for node_id in dict.fromkeys(act.args):
-        node = nodes[node_id]
-        props = ", ".join(sorted(str(p).upper() for p in node.get("properties", [])))
+        node = scene.node(node_id)
+        props = ", ".join(sorted(p.upper() for p in node.properties))
         having = f"has properties {props}" if props else "has no properties"
-        described.append(f"<{node.get('class_name', '?')}> ({node_id}) {having}")
+        described.append(f"<{node.class_name or '?'}> ({node_id}) {having}")
     subject = "; ".join(described) if described else "the character"
     return (
         f"[{act.action}] is never applicable: {subject}, and the world model's static "
@@ -122,8 +127,9 @@ def _why(act: Act, nodes: Mapping[int, Mapping[str, Any]]) -> str:
     )
 
 
-def impossible(skeleton: Skeleton, graph: Mapping[str, Any], tmax: int) -> str:
+def impossible(skeleton: Skeleton, graph: SceneGraph | Mapping[str, Any], tmax: int) -> str:
     """Why the skeleton can never be satisfied within T_max by static facts, or ``""``."""
+    graph = as_scene(graph)
     missing = missing_objects(skeleton, graph)
     if missing:
         return "; ".join(map(str, missing))

@@ -17,6 +17,7 @@ from reduction_lab.planning import encodings
 from reduction_lab.skeletons.encoding import SkeletonEncoding
 from reduction_lab.skeletons.language import Skeleton
 from reduction_lab.virtualhome import world_model
+from reduction_lab.virtualhome.scene import SceneGraph, as_scene
 from reduction_lab.virtualhome.scripts import ScriptLine, ScriptObject
 
 
@@ -41,10 +42,10 @@ def build_control(
 
 
 def plan_lines(
-    actions: Sequence[clingo.Symbol], graph: Mapping[str, Any]
+    actions: Sequence[clingo.Symbol], graph: SceneGraph | Mapping[str, Any]
 ) -> tuple[ScriptLine, ...]:
     """Action terms ``putin(27,41)`` as script lines ``[PUTIN] <cup> (27) <sink> (41)``."""
-    classes = {int(n["id"]): str(n.get("class_name", "")) for n in graph["nodes"]}
+    classes = as_scene(graph).classes()
     lines = []
     for action in actions:
         objects = tuple(

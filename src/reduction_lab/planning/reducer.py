@@ -34,6 +34,7 @@ from typing import Any
 from clingo import Number, Symbol
 
 from reduction_lab.reductions.domain_closure import closed_under
+from reduction_lab.virtualhome.scene import SceneGraph, as_scene
 
 LEVELS = (0, 1, 2, 3)
 FULL = 3  # the level that does not reduce
@@ -55,24 +56,25 @@ class ReducedDomain:
         return len(self.domain)
 
 
-def relation_pairs(graph: Mapping[str, Any], level: int = 0) -> frozenset[tuple[int, int]]:
+def relation_pairs(
+    graph: SceneGraph | Mapping[str, Any], level: int = 0
+) -> frozenset[tuple[int, int]]:
     """ℛ at a widening level: the directed pairs (o₁, o₂) of the initial graph."""
-    nodes = {int(n["id"]): n for n in graph["nodes"]}
-    character = {i for i, n in nodes.items() if n.get("class_name") == "character"}
+    scene = as_scene(graph)
+    character = {n.id for n in scene.nodes if n.is_character}
 
     def props(node_id: int) -> set[str]:
-        return {str(p).upper() for p in nodes[node_id].get("properties", [])}
+        return {p.upper() for p in scene.node(node_id).properties}
 
     def holdable(node_id: int) -> bool:
         return (
-            bool(props(node_id) & _HOLDABLE)
-            or nodes[node_id].get("class_name") in _HOLDABLE_CLASSES
+            bool(props(node_id) & _HOLDABLE) or scene.node(node_id).class_name in _HOLDABLE_CLASSES
         )
 
     pairs: set[tuple[int, int]] = set()
-    for edge in graph["edges"]:
-        a, b, kind = int(edge["from_id"]), int(edge["to_id"]), str(edge["relation_type"]).upper()
-        if a not in nodes or b not in nodes:
+    for edge in scene.edges:
+        a, b, kind = edge.from_id, edge.to_id, edge.relation.upper()
+        if a not in scene or b not in scene:
             continue
         if kind in ("INSIDE", "ON") or (kind in ("HOLDS_RH", "HOLDS_LH") and a in character):
             pairs.add((a, b))
@@ -82,18 +84,18 @@ def relation_pairs(graph: Mapping[str, Any], level: int = 0) -> frozenset[tuple[
             pairs.add((a, b))
         if kind == "ON" and props(b) & {"SITTABLE", "LIEABLE"}:
             pairs.add((b, a))
-        if kind == "INSIDE" and "CAN_OPEN" in props(b) and nodes[b].get("category") != "Rooms":
+        if kind == "INSIDE" and "CAN_OPEN" in props(b) and not scene.node(b).is_room:
             pairs.add((b, a))
     return frozenset(pairs)
 
 
-def neighbours(graph: Mapping[str, Any], of: Iterable[int]) -> frozenset[int]:
+def neighbours(graph: SceneGraph | Mapping[str, Any], of: Iterable[int]) -> frozenset[int]:
     """The CLOSE and FACING neighbours (either direction) of the nodes ``of``."""
     members = set(of)
     found: set[int] = set()
-    for edge in graph["edges"]:
-        if str(edge["relation_type"]).upper() in ("CLOSE", "FACING"):
-            a, b = int(edge["from_id"]), int(edge["to_id"])
+    for edge in as_scene(graph).edges:
+        if edge.relation.upper() in ("CLOSE", "FACING"):
+            a, b = edge.from_id, edge.to_id
             if a in members:
                 found.add(b)
             if b in members:
@@ -101,33 +103,30 @@ def neighbours(graph: Mapping[str, Any], of: Iterable[int]) -> frozenset[int]:
     return frozenset(found)
 
 
-def relevant(graph: Mapping[str, Any], mentioned: Iterable[int]) -> frozenset[int]:
+def relevant(graph: SceneGraph | Mapping[str, Any], mentioned: Iterable[int]) -> frozenset[int]:
     """𝒟: the mentioned objects that exist, the character and the rooms."""
-    ids = {int(n["id"]) for n in graph["nodes"]}
-    seed = {i for i in mentioned if i in ids}
-    seed |= {
-        int(n["id"])
-        for n in graph["nodes"]
-        if n.get("class_name") == "character" or n.get("category") == "Rooms"
-    }
+    scene = as_scene(graph)
+    seed = {i for i in mentioned if i in scene}
+    seed |= {n.id for n in scene.nodes if n.is_character or n.is_room}
     return frozenset(seed)
 
 
 def reduce_domain(
-    graph: Mapping[str, Any], mentioned: Iterable[int], level: int = 0
+    graph: SceneGraph | Mapping[str, Any], mentioned: Iterable[int], level: int = 0
 ) -> ReducedDomain:
     """D* at a widening level: 0 and 1 close under :func:`relation_pairs`; 2 adds one hop
     of CLOSE/FACING to level 1 and closes again; 3 is every object (no reduction)."""
-    seed = relevant(graph, mentioned)
-    everything = frozenset(int(n["id"]) for n in graph["nodes"])
+    scene = as_scene(graph)
+    seed = relevant(scene, mentioned)
+    everything = frozenset(n.id for n in scene.nodes)
     if level >= FULL:
         return ReducedDomain(seed, everything, len(everything), level)
     pairs: list[tuple[Symbol, Symbol]] = [
-        (Number(a), Number(b)) for a, b in relation_pairs(graph, level)
+        (Number(a), Number(b)) for a, b in relation_pairs(scene, level)
     ]
     closed = frozenset(s.number for s in closed_under((Number(i) for i in seed), pairs))
     if level == 2:
         # one hop of CLOSE/FACING from every member, then closed again
-        wider = closed | neighbours(graph, closed)
+        wider = closed | neighbours(scene, closed)
         closed = frozenset(s.number for s in closed_under((Number(i) for i in wider), pairs))
     return ReducedDomain(seed, closed, len(everything), level)

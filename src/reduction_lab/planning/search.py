@@ -14,9 +14,8 @@ left. A plan that fails a certificate is never returned.
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, replace
-from typing import Any
 
 from reduction_lab.planning import bounded, incremental, precheck, reducer
 from reduction_lab.planning import certify as certificates
@@ -30,6 +29,7 @@ from reduction_lab.skeletons.language import Skeleton
 from reduction_lab.virtualhome import world_model
 from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scene import SceneGraph
 
 
 @dataclass(frozen=True)
@@ -109,7 +109,7 @@ class _Attempt:
 
 
 def _ladder(
-    graph: Mapping[str, Any], mentioned: frozenset[int], level: int
+    graph: SceneGraph, mentioned: frozenset[int], level: int
 ) -> list[reducer.ReducedDomain]:
     """The widening levels from ``level`` on, without those that add nothing."""
     ladder: list[reducer.ReducedDomain] = []
@@ -135,8 +135,8 @@ def search(
     """The planning run (in the planning process): precheck, D* ladder, search,
     certificates. ``deadline`` is a ``time.perf_counter()`` value; the simulator's
     certificate runs only when ``environment.simulator``."""
-    graph = instance.init_graph
-    everything = len(graph["nodes"])
+    graph = instance.initial
+    everything = len(graph.nodes)
     if variant.skeleton:
         plan_skeleton = ground_truth_skeleton(instance) if chosen is None else chosen
         mentioned = plan_skeleton.objects()
@@ -210,7 +210,7 @@ def search(
             reason = f"simulator not checked: {environment.simulator_problem}"
             return attempt.result(Status.SOLVED, text, True, None, reason, ended=Ended.PLAN)
         report(attempt.progress("running the plan in the simulator"))
-        sim_check = certificates.executes(graph, lines)
+        sim_check = certificates.executes(instance.init_graph, lines)
         if not sim_check.passed:
             reason = f"the world model's plan {list(text)} is rejected: {sim_check.reason}"
             return attempt.result(Status.UNSOLVABLE, (), True, False, reason, Ended.SIMULATOR)
