@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from reduction_lab.cli.options import error_text
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.virtualhome import data
 
@@ -62,10 +63,12 @@ def test_environment_variable_and_errors(tmp_path: Path, monkeypatch: pytest.Mon
     monkeypatch.setenv(data.ENV_VAR, str(tmp_path / "missing"))
     with pytest.raises(ReductionLabError, match=r"^\$REDUCTION_LAB_DATA_DIR: .* is not a dir"):
         data.resolve_data_dir(None)
-    with pytest.raises(ReductionLabError, match=r"^--data-dir: .* is not a directory"):
+    with pytest.raises(ReductionLabError, match=r"^data_dir: .* is not a directory") as raised:
         data.resolve_data_dir(str(tmp_path / "missing"))
+    assert error_text(raised.value).startswith("--data-dir: ")
     (tmp_path / "empty").mkdir()
     with pytest.raises(ReductionLabError, match="has no scenes/ directory"):
         data.resolve_data_dir(str(tmp_path / "empty"))
-    with pytest.raises(ReductionLabError, match=r"--scene 4: .* does not exist"):
+    with pytest.raises(ReductionLabError, match=r"^scene 4: .* does not exist") as raised:
         data.load_scene(data.resolve_data_dir(str(root)), 4)
+    assert error_text(raised.value).startswith("--scene 4: ")

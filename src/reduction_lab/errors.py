@@ -25,8 +25,9 @@ class ReductionLabError(Exception):
     """A clear, one-line error about the user's input.
 
     ``parameter`` names the library function's parameter the error is about (``seed``,
-    ``relations``); the CLI renders it as the flag that set it (``--seed``,
-    ``--relation``), the library's own message as ``parameter: message``.
+    ``relations``) and ``value`` the value given to it, when the message is about that
+    value; the CLI renders them as the flag that set it (``--seed``, ``--scene 7``), the
+    library's own message as ``parameter value: message``.
     """
 
     def __init__(
@@ -35,17 +36,46 @@ class ReductionLabError(Exception):
         location: SourceLocation | None = None,
         *,
         parameter: str | None = None,
+        value: object = None,
     ) -> None:
         self.message = " ".join(message.split())
         self.location = location
         self.parameter = parameter
+        self.value = None if value is None else str(value)
         super().__init__(str(self))
 
+    def relocated(self, location: SourceLocation | None) -> ReductionLabError:
+        """The same error (its parameter and value kept) at another location."""
+        return ReductionLabError(self.message, location, parameter=self.parameter, value=self.value)
+
+    def subject(self, name: str) -> str:
+        """``name`` (the parameter or its flag) followed by the value, if any."""
+        return name if self.value is None else f"{name} {self.value}"
+
     def __str__(self) -> str:
-        text = self.message if self.parameter is None else f"{self.parameter}: {self.message}"
+        text = self.message
+        if self.parameter is not None:
+            text = f"{self.subject(self.parameter)}: {text}"
         if self.location is None:
             return text
         return f"{self.location}: {text}"
+
+    def __reduce__(self) -> tuple[object, ...]:
+        # Sent between processes with its parameter, which ``args`` alone would lose.
+        return (
+            _rebuild,
+            (type(self), self.message, self.location, self.parameter, self.value),
+        )
+
+
+def _rebuild(
+    kind: type[ReductionLabError],
+    message: str,
+    location: SourceLocation | None,
+    parameter: str | None,
+    value: str | None,
+) -> ReductionLabError:
+    return kind(message, location, parameter=parameter, value=value)
 
 
 class UnsupportedConstructError(ReductionLabError):

@@ -159,9 +159,11 @@ def herbrand_universe(program: Program) -> frozenset[Symbol]:
 
 
 def parse_domain(
-    text: str, universe: frozenset[Symbol], flag: str = "--domain"
+    text: str, universe: frozenset[Symbol], parameter: str = "domain"
 ) -> frozenset[Symbol]:
     """Parse a comma-separated list of constants in clingo term syntax, D ⊆ HU(Π).
+
+    ``parameter`` is the parameter the errors name (the CLI shows its flag).
 
     >>> from clingo import Function, Number
     >>> sorted(str(c) for c in parse_domain('a, 3, "x y"', frozenset(
@@ -169,19 +171,22 @@ def parse_domain(
     ['"x y"', '3', 'a']
     """
     if not text.strip():
-        raise DomainError(f"{flag}: the domain is empty (give at least one constant)")
+        raise DomainError("the domain is empty (give at least one constant)", parameter=parameter)
     try:
         parsed = clingo.parse_term(f"({text},)", logger=lambda _code, _message: None)
     except RuntimeError:
-        raise DomainError(f"{flag}: cannot parse '{text}' as comma-separated constants") from None
+        raise DomainError(
+            f"cannot parse '{text}' as comma-separated constants", parameter=parameter
+        ) from None
     constants = list(parsed.arguments)
     for constant in constants:
         if not is_constant(constant):
-            raise DomainError(f"{flag}: '{constant}' is not a constant")
+            raise DomainError(f"'{constant}' is not a constant", parameter=parameter)
     outside = [c for c in constants if c not in universe]
     if outside:
         raise DomainError(
-            f"{flag}: {', '.join(map(str, outside))} not in HU(Π) = {describe_universe(universe)}"
+            f"{', '.join(map(str, outside))} not in HU(Π) = {describe_universe(universe)}",
+            parameter=parameter,
         )
     return frozenset(constants)
 

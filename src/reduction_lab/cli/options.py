@@ -63,6 +63,15 @@ PARAMETER_FLAGS: dict[str, str] = {
     "mode": "--mode",
     "max_rules": "--max-ground-rules",
     "oracle": "--oracle",
+    "variant": "--variant",
+    "variants": "--variants",
+    "skeletons": "--skeletons",
+    "out": "--out",
+    "instances": "--instances",
+    "workers": "--workers",
+    "embeddings": "--embeddings",
+    "scene": "--scene",
+    "data_dir": "--data-dir",
 }
 """The flag of each library parameter that a :class:`ReductionLabError` may name."""
 
@@ -73,7 +82,7 @@ def error_text(error: ReductionLabError) -> str:
         return str(error)
     flag = PARAMETER_FLAGS.get(error.parameter, error.parameter)
     where = "" if error.location is None else f"{error.location}: "
-    return f"{where}{flag}: {error.message}"
+    return f"{where}{error.subject(flag)}: {error.message}"
 
 
 # --- options -----------------------------------------------------------------------
@@ -282,14 +291,14 @@ def read_program(files: Iterable[str]) -> Program:
 def resolve_domain(
     program: Program,
     domain_text: str | None,
-    flag: str = "--domain",
+    parameter: str = "domain",
     universe: frozenset[Symbol] | None = None,
 ) -> frozenset[Symbol] | None:
     """Parse --domain against HU(Π); ``None`` (meaning HU(Π)) when the flag is absent."""
     if domain_text is None:
         return None
     return parse_domain(
-        domain_text, herbrand_universe(program) if universe is None else universe, flag
+        domain_text, herbrand_universe(program) if universe is None else universe, parameter
     )
 
 

@@ -189,7 +189,7 @@ def reduce_command(
     """
     program = read_program(files)
     universe = herbrand_universe(program)
-    seed = parse_domain(seed_text, universe, flag="--seed")
+    seed = parse_domain(seed_text, universe, parameter="seed")
     closure = compute_closure(program, seed, list(relations) or None, universe=universe)
     report = None
     if run_check:

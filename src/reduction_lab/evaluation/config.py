@@ -61,4 +61,6 @@ def skeleton_source(config: EvalConfig, pool: Sequence[Instance] = ()) -> ss.Ske
         settings = llm.endpoint_settings(config.llm_base_url, config.llm_model)
         cache = llm.ResponseCache(Path(config.llm_cache)) if config.llm_cache else None
         return ss.LLMSource(llm.ChatClient(settings, cache=cache), pool)
-    raise ReductionLabError(f"--skeletons {spec!r}: use synthetic[:LEVEL], replay:FILE or llm")
+    raise ReductionLabError(
+        "use synthetic[:LEVEL], replay:FILE or llm", parameter="skeletons", value=repr(spec)
+    )

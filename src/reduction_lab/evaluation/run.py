@@ -51,8 +51,9 @@ def _results(
         yield from jobs.run(job, pairs, executor, ordered=False, threaded=True)
     except jobs.WorkerDied:
         raise ReductionLabError(
-            "--workers: a worker process died (killed, or out of memory); "
-            "the rows written so far stay, the same command resumes"
+            "a worker process died (killed, or out of memory); "
+            "the rows written so far stay, the same command resumes",
+            parameter="workers",
         ) from None
 
 
@@ -101,7 +102,9 @@ def run(
     pool = [i for i in everything if llm.reserved_for_prompting(i.id)]
     chosen = [i for i in everything if not llm.reserved_for_prompting(i.id)][:limit]
     if not chosen:
-        raise ReductionLabError(f"--instances: {instances_path} has no instance to evaluate")
+        raise ReductionLabError(
+            f"{instances_path} has no instance to evaluate", parameter="instances"
+        )
     skeleton_source(config, pool if config.skeletons == "llm" else ())  # fail early
     forget_sources()
     with store.exclusive(out):

@@ -107,7 +107,7 @@ def exclusive(out: Path) -> Iterator[None]:
         out.mkdir(parents=True, exist_ok=True)
         descriptor = os.open(out / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
     except OSError as error:
-        raise ReductionLabError(f"--out {out}: {error.strerror}") from None
+        raise ReductionLabError(str(error.strerror), parameter="out", value=out) from None
     try:
         try:
             import fcntl
@@ -118,8 +118,10 @@ def exclusive(out: Path) -> Iterator[None]:
             fcntl.flock(descriptor, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             raise ReductionLabError(
-                f"--out {out}: another reduction-lab eval is running on it; "
-                "wait for it to end or use another --out"
+                "another reduction-lab eval is running on it; "
+                "wait for it to end or use another --out",
+                parameter="out",
+                value=out,
             ) from None
         yield
     finally:
@@ -215,8 +217,10 @@ def check_run(directory: Path, config: EvalConfig) -> None:
         results = directory / RESULTS
         if results.is_file() and results.stat().st_size > 0:
             raise ReductionLabError(
-                f"--out {directory}: {RESULTS} without {MANIFEST}, so the settings of its "
-                "rows are unknown; use another --out"
+                f"{RESULTS} without {MANIFEST}, so the settings of its "
+                "rows are unknown; use another --out",
+                parameter="out",
+                value=directory,
             )
         write_atomic(path, json.dumps(identity, indent=1) + "\n")
         return
@@ -255,6 +259,8 @@ def check_fingerprints(
         digest = recorded.get(instance.id)
         if digest is not None and digest != fingerprint(instance):
             raise ReductionLabError(
-                f"--instances {instances_path}: {instance.id} is not the instance its rows "
-                "in --out were made from (its script or graphs differ); use another --out"
+                f"{instance.id} is not the instance its rows "
+                "in --out were made from (its script or graphs differ); use another --out",
+                parameter="instances",
+                value=instances_path,
             )

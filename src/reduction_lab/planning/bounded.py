@@ -148,7 +148,8 @@ def _child(task: Callable[[Report], Any], sender: Any, parent: int) -> None:
         value = task(lambda progress: sender.send(("progress", progress)))
         message: tuple[str, Any] = ("done", value)
     except ReductionLabError as error:
-        message = ("error", ReductionLabError(str(error)))
+        # sent as a plain ReductionLabError (a subclass's own attributes need not pickle)
+        message = ("error", error.relocated(error.location))
     except BaseException as error:  # a bug: the parent raises it with this traceback
         message = ("error", RuntimeError(f"in the planning process: {error!r}\n{_trace()}"))
     try:

@@ -76,7 +76,7 @@ def plan_instance(
     if variant not in PLANNER_VARIANTS:
         known = ", ".join(v.name for v in PLANNER_VARIANTS)
         raise ReductionLabError(
-            f"variant: {str(variant)!r} does not run the planner (one of {known})"
+            f"{str(variant)!r} does not run the planner (one of {known})", parameter="variant"
         )
     started = time.perf_counter()
     deadline = started + timeout

@@ -50,7 +50,9 @@ def answer_sets(
         if limit is None:
             return generator
         return (answer for _, answer in zip(range(limit), generator, strict=False))
-    raise ReductionLabError(f"--oracle: unknown oracle '{oracle}' (clingo, sat or reduct)")
+    raise ReductionLabError(
+        f"unknown oracle '{oracle}' (clingo, sat or reduct)", parameter="oracle"
+    )
 
 
 def sorted_answer_sets(

@@ -284,7 +284,9 @@ def make_backend(name: str, **options: Any) -> EmbeddingBackend:
         return MiniLMBackend(**options)
     if name == "openai":
         return OpenAIBackend(**options)
-    raise ReductionLabError(f"--embeddings {name!r}: the backends are {', '.join(BACKENDS)}")
+    raise ReductionLabError(
+        f"the backends are {', '.join(BACKENDS)}", parameter="embeddings", value=repr(name)
+    )
 
 
 @dataclass(frozen=True)

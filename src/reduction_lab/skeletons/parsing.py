@@ -146,11 +146,9 @@ def parse_item(text: str, location: SourceLocation | None = None) -> Item:
 def _shifted(error: ReductionLabError, location: SourceLocation) -> ReductionLabError:
     """An error located in an item's own text, relocated to where the item starts."""
     if error.location is None:
-        return ReductionLabError(error.message, location)
+        return error.relocated(location)
     column = location.column + error.location.column - 1
-    return ReductionLabError(
-        error.message, SourceLocation(location.filename, location.line, column)
-    )
+    return error.relocated(SourceLocation(location.filename, location.line, column))
 
 
 def _parse_args(text: str, location: SourceLocation) -> tuple[int, ...]:
@@ -328,5 +326,5 @@ def validated(skeleton: Skeleton, filename: str) -> Skeleton:
     except ReductionLabError as error:
         if error.location is not None:
             raise
-        raise ReductionLabError(error.message, SourceLocation(filename, 1, 1)) from None
+        raise error.relocated(SourceLocation(filename, 1, 1)) from None
     return skeleton

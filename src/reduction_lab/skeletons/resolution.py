@@ -48,7 +48,7 @@ def resolve_script_objects(
         try:
             (line,) = to_node_ids([item.source.line], classes, id_mapping, where.filename, aliases)
         except ReductionLabError as error:
-            raise ReductionLabError(error.message, where) from None
+            raise error.relocated(where) from None
         (act,) = skeleton_from_script([line]).items
         return act
 

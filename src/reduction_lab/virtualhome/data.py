@@ -53,7 +53,7 @@ class DataDir:
 def resolve_data_dir(flag: str | None) -> DataDir:
     """Locate the data directory from the flag, the environment or the default."""
     if flag is not None:
-        root, origin = Path(flag), "--data-dir"
+        root, origin = Path(flag), None  # the errors name the parameter
     elif os.environ.get(ENV_VAR):
         root, origin = Path(os.environ[ENV_VAR]), f"${ENV_VAR}"
     else:
@@ -63,14 +63,20 @@ def resolve_data_dir(flag: str | None) -> DataDir:
                 f"no VirtualHome data directory: pass --data-dir DIR or set ${ENV_VAR} "
                 f"({root} does not exist)"
             )
+
+    def refused(why: str) -> ReductionLabError:
+        if origin is None:
+            return ReductionLabError(f"{root} {why}", parameter="data_dir")
+        return ReductionLabError(f"{origin}: {root} {why}")
+
     if not root.is_dir():
-        raise ReductionLabError(f"{origin}: {root} is not a directory")
+        raise refused("is not a directory")
     scenes_dir = _first_dir(root, ("scenes", "example_graphs"))
     resources_dir = _first_dir(root, ("resources",))
     if scenes_dir is None:
-        raise ReductionLabError(f"{origin}: {root} has no scenes/ directory of scene graphs")
+        raise refused("has no scenes/ directory of scene graphs")
     if resources_dir is None:
-        raise ReductionLabError(f"{origin}: {root} has no resources/ directory")
+        raise refused("has no resources/ directory")
     return DataDir(root, scenes_dir, resources_dir)
 
 
@@ -93,7 +99,7 @@ def load_scene(data: DataDir, scene: int) -> dict[str, Any]:
     """The scene graph ``TrimmedTestScene<scene>`` in VirtualHome's ``{nodes, edges}`` form."""
     path = data.scene_path(scene)
     if not path.is_file():
-        raise ReductionLabError(f"--scene {scene}: {path} does not exist")
+        raise ReductionLabError(f"{path} does not exist", parameter="scene", value=scene)
     graph = _read_json(path)
     if not isinstance(graph, dict) or "nodes" not in graph or "edges" not in graph:
         raise ReductionLabError(f"{path}: not a scene graph (needs 'nodes' and 'edges')")

@@ -198,7 +198,7 @@ def generate(
     scenes = tuple(scenes)
     for scene in scenes:
         if scene not in data.SCENES:
-            raise ReductionLabError(f"--scene {scene}: the scenes are 1 to 6")
+            raise ReductionLabError("the scenes are 1 to 6", parameter="scene", value=scene)
         data.load_scene(located, scene)  # fail early on a missing scene file
     programs = select_programs(data.load_programs(located), limit, seed)
     jobs = ((program, scene, seed) for scene in scenes for program in programs)
@@ -231,7 +231,7 @@ def write_jsonl(instances: Iterable[Instance], path: Path) -> int:
 def iter_jsonl(path: Path) -> Iterator[Instance]:
     """Read an instances file written by :func:`write_jsonl`, one instance at a time."""
     if not path.is_file():
-        raise ReductionLabError(f"--instances: {path} does not exist")
+        raise ReductionLabError(f"{path} does not exist", parameter="instances")
     with _open(path, "r") as handle:
         for number, line in enumerate(handle, start=1):
             if not line.strip():
@@ -257,7 +257,7 @@ def read_jsonl(path: Path) -> list[Instance]:
 def count_jsonl(path: Path) -> int:
     """The number of instances in a file (without parsing them)."""
     if not path.is_file():
-        raise ReductionLabError(f"--instances: {path} does not exist")
+        raise ReductionLabError(f"{path} does not exist", parameter="instances")
     with _open(path, "r") as handle:
         return sum(1 for line in handle if line.strip())
 
@@ -265,7 +265,7 @@ def count_jsonl(path: Path) -> int:
 def find_instance(path: Path, instance_id: str) -> Instance | None:
     """The instance with ``instance_id``, parsing only that line."""
     if not path.is_file():
-        raise ReductionLabError(f"--instances: {path} does not exist")
+        raise ReductionLabError(f"{path} does not exist", parameter="instances")
     needle = '"id":' + json.dumps(instance_id)
     with _open(path, "r") as handle:
         for number, line in enumerate(handle, start=1):
