@@ -15,6 +15,7 @@ import importlib.util
 import random
 import sys
 import types
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -103,7 +104,15 @@ def _fix_joined_executor(execution: types.ModuleType) -> None:
     # `modify` and `in_place` parameters that FindExecutor passes to it, so every
     # [Find] of an object the character is not close to raises TypeError. Same body,
     # with the two parameters passed on to the joined executors.
-    def execute(self, script, state, info, char_index, modify=True, in_place=False):  # type: ignore[no-untyped-def]
+    def execute(
+        self: Any,
+        script: Any,
+        state: Any,
+        info: Any,
+        char_index: int,
+        modify: bool = True,
+        in_place: bool = False,
+    ) -> Iterator[Any]:
         for executor in self.executors:
             yield from executor.execute(script, state, info, char_index, modify, in_place)
 
