@@ -76,7 +76,7 @@ def plan_instance(
     if variant not in PLANNER_VARIANTS:
         known = ", ".join(v.name for v in PLANNER_VARIANTS)
         raise ReductionLabError(
-            f"variant: {str(variant)!r} does not run the planner (one of {known})"
+            f"{str(variant)!r} does not run the planner (one of {known})", parameter="variant"
         )
     started = time.perf_counter()
     deadline = started + timeout
@@ -122,7 +122,7 @@ def _stopped(
     wall: float,
 ) -> PlanResult:
     """The result of a run killed at the deadline, from its last progress report."""
-    everything = len(instance.init_graph["nodes"])
+    everything = len(instance.initial.nodes)
     last = run.last
     if last is None:
         reason = f"stopped at the deadline ({timeout:g} s) before the search started"
