@@ -1,7 +1,7 @@
 """Adapter to VirtualHome's evolving-graph executor (PyPI wheel ``virtualhome==2.3.0``).
 
 The CLMASP paper (Section "Evaluation") judges plans by executing them in VirtualHome
-v2.3.0. This module is the only place that touches the wheel. It works around three
+v2.3.0. This module is the only place that touches the wheel. It works around four
 defects of the wheel (each marked ``WORKAROUND``) and otherwise uses the simulator as
 it is: :func:`prepare` is VirtualHome's own ``check_script`` and :func:`execute` its
 ``ScriptExecutor.execute``.
@@ -15,6 +15,7 @@ import importlib.util
 import random
 import sys
 import types
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -95,6 +96,7 @@ def _import_evolving_graph() -> dict[str, types.ModuleType]:
             "(install the `vh` extra: numpy, termcolor, tqdm)"
         ) from error
     _fix_joined_executor(_modules["execution"])
+    _fix_set_orders(_modules["scripts"], _modules["environment"])
     return _modules
 
 
@@ -103,11 +105,68 @@ def _fix_joined_executor(execution: types.ModuleType) -> None:
     # `modify` and `in_place` parameters that FindExecutor passes to it, so every
     # [Find] of an object the character is not close to raises TypeError. Same body,
     # with the two parameters passed on to the joined executors.
-    def execute(self, script, state, info, char_index, modify=True, in_place=False):  # type: ignore[no-untyped-def]
+    def execute(
+        self: Any,
+        script: Any,
+        state: Any,
+        info: Any,
+        char_index: int,
+        modify: bool = True,
+        in_place: bool = False,
+    ) -> Iterator[Any]:
         for executor in self.executors:
             yield from executor.execute(script, state, info, char_index, modify, in_place)
 
     execution.JoinedExecutor.execute = execute
+
+
+def _fix_set_orders(scripts: types.ModuleType, environment: types.ModuleType) -> None:
+    # WORKAROUND 4: three places iterate a set whose elements hash by a string (the
+    # script's (class, instance) pairs; the Property, State and Relation enums, which
+    # hash by name), so their order, and with it the preparation, changes with
+    # PYTHONHASHSEED from one run to the next:
+    # - Script.obtain_objects returns list(set(...)); add_missing_object_from_script
+    #   numbers the objects it adds (1000, 1001, ...) and matches same-class objects to
+    #   scene nodes in that order. Same objects, in order of first appearance.
+    # - GraphNode.to_dict lists its `properties` and `states` sets. Same lists, in the
+    #   enums' order (the order the scene files list properties in).
+    # - EnvironmentState.to_dict iterates `new pairs | graph pairs`, a set of
+    #   (node id, Relation). Same edges, the graph's pairs first, in insertion order.
+    def obtain_objects(self: Any) -> list[tuple[str, int]]:
+        return list(
+            dict.fromkeys(
+                (parameter.name, parameter.instance)
+                for script_line in self._script_lines
+                for parameter in script_line.parameters
+            )
+        )
+
+    def node_to_dict(self: Any) -> dict[str, Any]:
+        return {
+            "id": self.id,
+            "class_name": self.class_name,
+            "category": self.category,
+            "properties": [p.name for p in sorted(self.properties, key=_enum_value)],
+            "states": [s.name for s in sorted(self.states, key=_enum_value)],
+            "prefab_name": self.prefab_name,
+            "bounding_box": None if self.bounding_box is None else self.bounding_box.to_dict(),
+        }
+
+    def state_to_dict(self: Any) -> dict[str, Any]:
+        edges: list[dict[str, Any]] = []
+        from_pairs = dict.fromkeys([*self._graph.get_from_pairs(), *self._new_edges_from])
+        for from_n, r in from_pairs:
+            for to_n in self.get_node_ids_from(from_n, r):
+                edges.append({"from_id": from_n, "relation_type": r.name, "to_id": to_n})
+        return {"nodes": [n.to_dict() for n in self.get_nodes()], "edges": edges}
+
+    scripts.Script.obtain_objects = obtain_objects
+    environment.GraphNode.to_dict = node_to_dict
+    environment.EnvironmentState.to_dict = state_to_dict
+
+
+def _enum_value(member: Any) -> Any:
+    return member.value
 
 
 def configure(resources_dir: Path) -> dict[str, types.ModuleType]:
