@@ -4,7 +4,8 @@ VirtualHome's preparation (``check_script``) adds the objects a program needs, s
 the states and relations of its preconditions, places random distractors and runs
 the evolving-graph executor; the instances are the programs it executes. Each is
 seeded on its own (from ``--seed``, the scene and the program id), so the output
-does not depend on order or parallelism.
+does not depend on order or parallelism; nor on the string-hash seed
+(``PYTHONHASHSEED``): the simulator adapter fixes the order of the wheel's sets.
 """
 
 from __future__ import annotations
