@@ -51,7 +51,7 @@ def real(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, Path, dict]:
     located = virtualhome_simulator_or_skip()
     programs = [p for p in data.load_programs(located) if p.id in PROGRAMS]
     # The preparation of one (program, scene) job of `reduction-lab vh instances`.
-    instances._init_worker(str(located.root), (1,))
+    instances._init_worker(located, (1,))
     outcomes = [instances._prepare_one((program, 1, 0)) for program in programs]
     assert [o.reason for o in outcomes] == ["executable"] * len(PROGRAMS)
     directory = tmp_path_factory.mktemp("interrupt")
