@@ -54,3 +54,19 @@ def test_no_source_file_is_past_one_question(root: str) -> None:
         if (n := len(path.read_text(encoding="utf-8").splitlines())) > MAX_LINES
     }
     assert long == {}
+
+
+def test_every_package_is_installed() -> None:
+    """A package missing from pyproject's explicit list works in an editable install and
+    is absent from a wheel: every folder with an ``__init__.py`` must be listed."""
+    import tomllib
+
+    listed = set(
+        tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"]["packages"]
+    )
+    found = {
+        ".".join(path.parent.relative_to(ROOT / "src").parts)
+        for path in (ROOT / "src/reduction_lab").rglob("__init__.py")
+    }
+    mapped = {"reduction_lab.theory", "reduction_lab.generators"}
+    assert found | mapped == listed
