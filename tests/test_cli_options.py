@@ -294,22 +294,30 @@ def test_no_jobs_in_help_and_every_timeout_in_seconds(path: str, command: click.
 
 
 def test_limit_means_the_first_n_and_sample_a_random_draw() -> None:
+    seen = {"first": 0, "sample": 0}
     for path, command in COMMANDS:
         for param in command.params:
             if isinstance(param, click.Option) and "--limit" in param.opts:
                 if "--sample" in param.opts:
                     assert "at random" in (param.help or ""), path
+                    seen["sample"] += 1
                 else:
                     assert (param.help or "").startswith("Only the first N "), path
+                    seen["first"] += 1
+    assert seen["first"] >= 2 and seen["sample"] >= 1, seen  # loops, eval; vh instances
 
 
 def test_format_offers_text_first_and_by_default() -> None:
+    checked = []
     for path, command in COMMANDS:
         for param in command.params:
             if isinstance(param, click.Option) and "--format" in param.opts:
                 assert isinstance(param.type, click.Choice), path
                 assert list(param.type.choices)[:2] == ["text", "json"], path
                 assert param.default == "text", path
+                checked.append(path)
+    expected = {"reduction-lab vh agree", "reduction-lab plan", "reduction-lab check"}
+    assert expected <= set(checked), checked
 
 
 def test_vh_instances_accepts_limit_and_jobs_as_hidden_aliases() -> None:
