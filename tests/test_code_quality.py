@@ -1,4 +1,4 @@
-"""The repository stays ruff clean (lint and format), as the brief asks."""
+"""The repository stays ruff clean (lint and format)."""
 
 from __future__ import annotations
 

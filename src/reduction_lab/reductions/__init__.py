@@ -1,4 +1,4 @@
-"""The reduction checker: admissible, safe and loop-admissible reductions (issue 3).
+"""The reduction checker: admissible, safe and loop-admissible reductions.
 
 Public API (every function returns a :class:`PropertyResult` or a
 :class:`CheckReport`; a failing result carries a witness):

@@ -29,7 +29,7 @@ class Property(StrEnum):
 
     The first three are the paper's definitions read literally; the two
     ``loop-admissible-*`` variants strengthen condition 1 of loop-admissibility
-    (see ``docs/definitions.md``, section "Reductions (issue 3)").
+    (see ``docs/definitions.md``, section "Reductions").
     """
 
     ADMISSIBLE = "admissible"

@@ -1,6 +1,6 @@
 """Agreement of the ASP world model with VirtualHome's evolving-graph executor.
 
-Two checks (issue 5's acceptance test). Replay: the ground-truth script of each
+Two checks. Replay: the ground-truth script of each
 instance, fixed as ``occurs`` facts, must be consistent in the model, and the final
 state the model derives must equal the simulator's final graph. Perturbation: scripts
 with steps dropped or swapped are judged by both; a script the model accepts and the
