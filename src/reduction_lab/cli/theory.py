@@ -25,6 +25,7 @@ from reduction_lab.jobs import Executor, progress_bar
 from reduction_lab.theory.base import DEFAULT_MAX_RULES
 from reduction_lab.theory.battery import ClaimResult, plan, run_battery
 from reduction_lab.theory.claims import CLAIMS
+from reduction_lab.theory.exhaustive import DEFAULT_MAX_PAIRS, verify_scope
 
 
 @main_group.command(
@@ -33,6 +34,7 @@ from reduction_lab.theory.claims import CLAIMS
         "verify",
         "verify --samples 20 --seed 0 --workers 2",
         "verify --claim lin-zhao --format json",
+        "verify --scope small --claim loop-admissible-implies-admissible",
         "verify --executor dask://127.0.0.1:8786",
     ),
 )
@@ -71,6 +73,26 @@ from reduction_lab.theory.claims import CLAIMS
     default=None,
     help="Run on an existing Dask distributed scheduler instead of local processes.",
 )
+@click.option(
+    "--scope",
+    default=None,
+    metavar="NAME|k",
+    help="Decide the (Π, D) claims on every pair of a scope instead of samples "
+    "(tiny, small, medium, or k rules; see reduction_lab.generators.scopes).",
+)
+@click.option(
+    "--max-pairs",
+    type=POSITIVE,
+    default=DEFAULT_MAX_PAIRS,
+    show_default=True,
+    help="With --scope: refuse a larger scope, stop (unknown) after this many pairs.",
+)
+@click.option(
+    "--max-seconds",
+    type=float,
+    default=None,
+    help="With --scope: stop (unknown) after this many seconds.",
+)
 @format_option("text", "json")
 def verify_command(
     claims: tuple[str, ...],
@@ -79,10 +101,19 @@ def verify_command(
     max_rules: int,
     workers: int,
     executor: str | None,
+    scope: str | None,
+    max_pairs: int,
+    max_seconds: float | None,
     output_format: str,
 ) -> None:
     """Run the theory battery: every claim of the paper on seeded random samples."""
     names = list(claims) or list(CLAIMS)
+    if scope is not None:
+        try:
+            click.echo(verify_scope(names, scope, max_pairs, max_seconds, output_format))
+        except ValueError as error:  # an unknown scope, or one too large for the budget
+            raise click.UsageError(f"--scope: {error}") from None
+        return
     total = sum(plan(CLAIMS[n], samples) for n in names)
     where = Executor.parse(executor, workers)
     with progress_bar(
