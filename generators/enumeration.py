@@ -27,7 +27,7 @@ the scope.
 >>> from reduction_lab.generators.scopes import SCOPES
 >>> scope = SCOPES["tiny"]
 >>> [str(p.rules[0]) for p in enumerate_programs(scope) if len(p.rules) == 1][:3]
-['e(a).', 'p :- p.', 'p :- not p.']
+['e(a).', ':- not e(a).', ':- not p.']
 >>> count_programs(scope) < count_programs(scope, reduce=False)
 True
 >>> next(iter(enumerate_pairs(scope)))  # the empty program, D = HU(Π) = ∅

@@ -17,7 +17,7 @@ comparison ``(operator, left, right)``.
 >>> from reduction_lab.generators.scopes import SCOPES
 >>> alphabet = Alphabet.of(SCOPES["tiny"])
 >>> [str(alphabet.rule(i)) for i in range(3)]
-['e(a).', 'e(b).', 'p :- p.']
+['e(a).', 'e(b).', ':- not e(a).']
 >>> len(alphabet.actions)  # p ↔ q, a ↔ b
 4
 """

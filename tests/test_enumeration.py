@@ -182,14 +182,18 @@ def test_priming_builds_the_instance_the_case_would() -> None:
         assert primed.universe == fresh.universe
 
 
-def test_the_counterexample_is_the_first_in_small() -> None:
-    [result] = run_exhaustive(["loop-admissible-implies-admissible"], SCOPES["small"])
+def test_the_first_counterexample_is_a_smallest_one() -> None:
+    # small without constraints and with one fact: the same minimal counterexample as small
+    # (3 rules, 6 atoms, |D| = 1; verify --scope small finds it at pair 8844 of 16873).
+    scope = parse_scope("small,constraints=false,facts=1")
+    [result] = run_exhaustive(["loop-admissible-implies-admissible"], scope)
     assert result.verdict == "counterexample"
     assert result.size == (3, 6, 1)
     assert result.counterexample is not None
     assert "not q" in result.counterexample.program
-    [below] = run_exhaustive(["loop-admissible-implies-admissible"], SCOPES["small"].with_(total=2))
-    assert below.verdict == "holds"
+    assert "total=2" in result.text()
+    [below] = run_exhaustive(["loop-admissible-implies-admissible"], scope.with_(total=2))
+    assert below.verdict == "holds" and below.pairs > 100
 
 
 def test_budgets_give_unknown_and_too_large_is_refused() -> None:

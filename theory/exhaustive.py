@@ -94,8 +94,8 @@ class ExhaustiveResult:
         )
         return (
             f"{self.name}: {label} with {rules} rules, {atoms} atoms, |D| = {domain} "
-            f"(pair {self.pairs} of scope {self.scope}), smallest in scope {self.scope}; "
-            f"{below}"
+            f"(pair {self.pairs} of scope {self.scope}), smallest in scope {self.scope} "
+            f"(every pair before it holds); {below}"
         )
 
     def to_json(self) -> dict[str, object]:
