@@ -6,6 +6,18 @@ A :class:`Claim` quotes the paper, draws its input from a seed
 the check returns ``None``; an *existential* claim (the remark "a
 loop-admissible reduction need not be safe") is witnessed by a sample on which
 the check returns a :class:`Counterexample` — there it is the witness.
+
+A claim records the verdict it is known to have (:attr:`Claim.expected`): the paper's
+false claims (``docs/theory-findings.md``) expect a counterexample, so that a run which
+misses it is a failure of the verifier, not a confirmation of the claim.
+
+>>> claim = Claim("c", "t", "s", sample=lambda seed, k: seed, check=lambda n: None)
+>>> claim.expectation
+<ClaimVerdict.HOLDS: 'holds'>
+>>> Claim("c", "t", "s", sample=lambda s, k: s, check=lambda n: None, kind="existential",
+...       expected=ClaimVerdict.HOLDS)
+Traceback (most recent call last):
+ValueError: claim c: an existential claim expects witnessed or not witnessed, not holds
 """
 
 from __future__ import annotations
@@ -16,6 +28,8 @@ from dataclasses import dataclass, field
 from typing import Any, Literal
 
 from clingo import Symbol
+
+from reduction_lab.theory.verdicts import ClaimVerdict
 
 Kind = Literal["universal", "existential"]
 
@@ -64,6 +78,12 @@ class Outcome:
     by_definition: bool = False
 
 
+_EXPECTABLE: dict[str, tuple[ClaimVerdict, ...]] = {
+    "universal": (ClaimVerdict.HOLDS, ClaimVerdict.COUNTEREXAMPLE),
+    "existential": (ClaimVerdict.WITNESSED, ClaimVerdict.NOT_WITNESSED),
+}
+
+
 @dataclass(frozen=True)
 class Claim:
     """One claim of the paper, made executable."""
@@ -86,6 +106,24 @@ class Claim:
     """Recognises the samples on which a universal claim holds by definition (Property 2
     when D* = HU(Π*)): a run counts them apart and does not check them, so its report
     says how many samples were informative. ``check`` still decides them correctly."""
+    expected: ClaimVerdict | None = None
+    """The verdict the claim is known to have; ``None``: holds (universal) or witnessed
+    (existential)."""
+
+    def __post_init__(self) -> None:
+        allowed = _EXPECTABLE[self.kind]
+        if self.expected is not None and self.expected not in allowed:
+            raise ValueError(
+                f"claim {self.name}: an {self.kind} claim expects "
+                f"{' or '.join(map(str, allowed))}, not {self.expected}"
+            )
+
+    @property
+    def expectation(self) -> ClaimVerdict:
+        """The verdict a correct verifier reports, given enough samples."""
+        if self.expected is not None:
+            return self.expected
+        return ClaimVerdict.WITNESSED if self.kind == "existential" else ClaimVerdict.HOLDS
 
     @property
     def stream(self) -> str:
@@ -130,6 +168,7 @@ __all__ = [
     "DEFAULT_MAX_RULES",
     "Check",
     "Claim",
+    "ClaimVerdict",
     "Counterexample",
     "Kind",
     "Outcome",

@@ -1,0 +1,221 @@
+"""What a run of a claim decided, and what it covered.
+
+A verdict never says more than was computed. :class:`Coverage` records how the inputs
+were chosen (:class:`Mode`: seeded random samples, every input of an exhaustive scope,
+or one fixed input), how many were decided, how many hold by definition, how many a
+budget left undecided, and the hit rate (counterexamples, or witnesses of an existential
+claim, per decided input) with its 95% Wilson interval. :class:`ClaimVerdict` is the
+verdict itself; :func:`verdict_text` renders both together, so a random run reads
+``holds on 200 random samples (seed 0)``, never a bare ``holds``.
+
+>>> coverage = Coverage(Mode.RANDOM, planned=200, decided=200, seed=3)
+>>> verdict_text(ClaimVerdict.HOLDS, coverage)
+'holds on 200 random samples (seed 3)'
+>>> exhaustive = Coverage(Mode.EXHAUSTIVE, planned=40, decided=40, scope="tiny", programs=12)
+>>> verdict_text(ClaimVerdict.HOLDS, exhaustive)
+'holds (exhaustive, scope tiny: 12 programs / 40 pairs)'
+>>> cut = Coverage(Mode.RANDOM, planned=200, decided=57, seed=0)
+>>> verdict_text(ClaimVerdict.UNKNOWN, cut)
+'unknown: time limit reached after 57 of 200 random samples (seed 0)'
+>>> rate = Coverage(Mode.RANDOM, planned=1000, decided=1000, seed=0, hits=14).hit_rate
+>>> (rate.hits, rate.trials, round(rate.low, 4), round(rate.high, 4))
+(14, 1000, 0.0084, 0.0234)
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from enum import StrEnum
+
+
+class ClaimVerdict(StrEnum):
+    """The verdict of a claim on a run (the values are ``verify``'s JSON ``verdict``)."""
+
+    HOLDS = "holds"
+    """A universal claim: no decided input is a counterexample (see the coverage)."""
+    COUNTEREXAMPLE = "counterexample"
+    """A universal claim: some input is a counterexample (the smallest one is kept)."""
+    WITNESSED = "witnessed"
+    """An existential claim: some input is a witness."""
+    NOT_WITNESSED = "not witnessed"
+    """An existential claim: no decided input is a witness (see the coverage)."""
+    UNKNOWN = "unknown"
+    """Not decided: a budget cut the run, or samples raised errors, before any
+    counterexample (witness) was found and before every input was decided."""
+
+    @property
+    def decisive(self) -> bool:
+        """Found something: one input settles it, whatever was left undecided."""
+        return self in (ClaimVerdict.COUNTEREXAMPLE, ClaimVerdict.WITNESSED)
+
+
+class Mode(StrEnum):
+    """How a run chose the inputs of a claim."""
+
+    RANDOM = "random"
+    """Seeded random samples (``--samples N --seed S``)."""
+    EXHAUSTIVE = "exhaustive"
+    """Every input of a named scope (up to isomorphism)."""
+    FIXED = "fixed"
+    """The one input the claim is about (the example Π′)."""
+
+
+Z_95 = 1.959963984540054
+"""The two-sided 95% quantile of the standard normal distribution."""
+
+
+@dataclass(frozen=True)
+class HitRate:
+    """Hits (counterexamples or witnesses) per decided input, with a 95% Wilson interval."""
+
+    hits: int
+    trials: int
+    low: float
+    high: float
+
+    @property
+    def estimate(self) -> float:
+        return self.hits / self.trials if self.trials else 0.0
+
+    def to_json(self) -> dict[str, object]:
+        return {
+            "hits": self.hits,
+            "trials": self.trials,
+            "estimate": round(self.estimate, 6),
+            "wilson_95": [round(self.low, 6), round(self.high, 6)],
+        }
+
+
+def wilson(hits: int, trials: int, z: float = Z_95) -> HitRate:
+    """The Wilson score interval of a binomial proportion (Wilson 1927): unlike the normal
+    approximation it stays inside [0, 1] and is informative at 0 hits (the upper bound
+    says how rare a counterexample the sampler could have missed)."""
+    if not 0 <= hits <= trials:
+        raise ValueError(f"hits must be between 0 and trials, got {hits} of {trials}")
+    if trials == 0:
+        return HitRate(0, 0, 0.0, 1.0)
+    p = hits / trials
+    denominator = 1 + z * z / trials
+    centre = (p + z * z / (2 * trials)) / denominator
+    half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / denominator
+    return HitRate(hits, trials, max(0.0, centre - half), min(1.0, centre + half))
+
+
+@dataclass(frozen=True)
+class Coverage:
+    """What a run computed for one claim.
+
+    ``planned`` inputs were to be decided and ``decided`` were (fewer when a budget cut
+    the run: ``left`` says how many); ``by_definition`` of the decided ones hold by
+    definition (counted, not checked); ``errors`` raised an exception (not decided).
+    A random run names its ``seed``; an exhaustive run its ``scope`` and the number of
+    ``programs`` (``planned`` counts the (Π, D) pairs).
+    """
+
+    mode: Mode
+    planned: int
+    decided: int
+    seed: int | None = None
+    scope: str | None = None
+    programs: int | None = None
+    by_definition: int = 0
+    hits: int = 0
+    errors: int = 0
+
+    def __post_init__(self) -> None:
+        if not 0 <= self.decided + self.errors <= self.planned:
+            raise ValueError(
+                f"decided ({self.decided}) and errors ({self.errors}) exceed planned "
+                f"({self.planned})"
+            )
+
+    @property
+    def left(self) -> int:
+        """Inputs a budget left undecided (neither decided nor raising)."""
+        return self.planned - self.decided - self.errors
+
+    @property
+    def complete(self) -> bool:
+        """Every planned input was decided."""
+        return self.decided == self.planned
+
+    @property
+    def hit_rate(self) -> HitRate:
+        return wilson(self.hits, self.decided)
+
+    def text(self) -> str:
+        """What was covered, as a phrase: ``200 random samples (seed 0)``."""
+        if self.mode is Mode.FIXED:
+            return "one fixed input"
+        if self.mode is Mode.EXHAUSTIVE:
+            programs = "" if self.programs is None else f"{self.programs} programs / "
+            return f"exhaustive, scope {self.scope}: {programs}{self.planned} pairs"
+        return f"{self.planned} random samples (seed {self.seed})"
+
+    def to_json(self) -> dict[str, object]:
+        data: dict[str, object] = {"mode": str(self.mode)}
+        if self.mode is Mode.EXHAUSTIVE:
+            data |= {"scope": self.scope, "programs": self.programs, "pairs": self.planned}
+        elif self.mode is Mode.RANDOM:
+            data |= {"samples": self.planned, "seed": self.seed}
+        data |= {
+            "decided": self.decided,
+            "left": self.left,
+            "errors": self.errors,
+            "holds_by_definition": self.by_definition,
+            "hit_rate": self.hit_rate.to_json(),
+        }
+        return data
+
+
+def decide(hits: int, coverage: Coverage, existential: bool) -> ClaimVerdict:
+    """The verdict a run supports: a hit decides it; no hit decides it only when every
+    planned input was decided (a budget cut or an error leaves it unknown)."""
+    if hits:
+        return ClaimVerdict.WITNESSED if existential else ClaimVerdict.COUNTEREXAMPLE
+    if not coverage.complete:
+        return ClaimVerdict.UNKNOWN
+    return ClaimVerdict.NOT_WITNESSED if existential else ClaimVerdict.HOLDS
+
+
+def verdict_text(verdict: ClaimVerdict, coverage: Coverage) -> str:
+    """The verdict with what it covers (``verify``'s table)."""
+    if verdict is ClaimVerdict.UNKNOWN:
+        why = "time limit reached" if coverage.left else "samples raised errors"
+        done = coverage.decided
+        if coverage.mode is Mode.RANDOM:
+            return f"unknown: {why} after {done} of {coverage.text()}"
+        return f"unknown: {why} after {done} of {coverage.planned} ({coverage.text()})"
+    if verdict is ClaimVerdict.COUNTEREXAMPLE:
+        return f"counterexample ({coverage.hits} of {coverage.decided} failing)"
+    if verdict is ClaimVerdict.WITNESSED:
+        return f"witnessed ({coverage.hits} of {coverage.decided})"
+    word = "holds" if verdict is ClaimVerdict.HOLDS else "no witness"
+    if coverage.mode is Mode.RANDOM:
+        return f"{word} on {coverage.text()}"
+    return f"{word} ({coverage.text()})"
+
+
+def expectation_text(verdict: ClaimVerdict) -> str:
+    """What a recorded expectation says (for ``verify``'s messages)."""
+    return {
+        ClaimVerdict.HOLDS: "holds",
+        ClaimVerdict.COUNTEREXAMPLE: "a counterexample",
+        ClaimVerdict.WITNESSED: "a witness",
+        ClaimVerdict.NOT_WITNESSED: "no witness",
+        ClaimVerdict.UNKNOWN: "unknown",
+    }[verdict]
+
+
+__all__ = [
+    "Z_95",
+    "ClaimVerdict",
+    "Coverage",
+    "HitRate",
+    "Mode",
+    "decide",
+    "expectation_text",
+    "verdict_text",
+    "wilson",
+]
