@@ -99,7 +99,9 @@ def wilson(hits: int, trials: int, z: float = Z_95) -> HitRate:
     denominator = 1 + z * z / trials
     centre = (p + z * z / (2 * trials)) / denominator
     half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / denominator
-    return HitRate(hits, trials, max(0.0, centre - half), min(1.0, centre + half))
+    low = 0.0 if hits == 0 else max(0.0, centre - half)  # exact at the ends, not 1e-18
+    high = 1.0 if hits == trials else min(1.0, centre + half)
+    return HitRate(hits, trials, low, high)
 
 
 @dataclass(frozen=True)

@@ -1,8 +1,12 @@
 """``reduction-lab verify``: run the executable theory battery.
 
-Prints one row per claim: its name, the samples tried, the verdict, the
-counterexample (or witness) in clingo syntax and the seconds it took. The
-verdicts are findings, so the exit code is 0 whatever they are (2 on bad usage).
+Prints one row per claim: its name, the samples tried, the verdict with what it covers
+(``holds on 200 random samples (seed 0)``, ``counterexample``, ``unknown``), the verdict
+the claim records, the failing samples and the seconds it took; then each counterexample
+(or witness) in clingo syntax. The exit code says whether every verdict is the recorded
+one (:func:`~reduction_lab.theory.report.exit_status`): 0 yes, 1 no (a false claim whose
+known counterexample was missed included, or a sample raised an error), 3 when a time
+limit left a claim undecided and nothing else went wrong, 2 on bad usage.
 """
 
 from __future__ import annotations
@@ -15,16 +19,20 @@ import click
 from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import (
     DASK_ADDRESS,
+    MAX_SECONDS,
     POSITIVE,
+    SECONDS,
     count,
     examples,
     format_option,
     workers_option,
 )
 from reduction_lab.jobs import Executor, progress_bar
-from reduction_lab.theory.base import DEFAULT_MAX_RULES
+from reduction_lab.theory.base import DEFAULT_MAX_RULES, Claim
 from reduction_lab.theory.battery import ClaimResult, plan, run_battery
-from reduction_lab.theory.claims import CLAIMS
+from reduction_lab.theory.claims import CLAIMS, ClaimModuleError, load_claims
+from reduction_lab.theory.report import exit_status
+from reduction_lab.theory.verdicts import expectation_text
 
 
 @main_group.command(
@@ -33,6 +41,7 @@ from reduction_lab.theory.claims import CLAIMS
         "verify",
         "verify --samples 20 --seed 0 --workers 2",
         "verify --claim lin-zhao --format json",
+        "verify --claim-module my_claims.py --time-limit 60",
         "verify --executor dask://127.0.0.1:8786",
     ),
 )
@@ -40,8 +49,16 @@ from reduction_lab.theory.claims import CLAIMS
     "--claim",
     "claims",
     multiple=True,
-    type=click.Choice(list(CLAIMS)),
-    help="A claim to run (repeatable); default: all of them.",
+    metavar="NAME",
+    help="A claim to run (repeatable): a registered one or one of --claim-module's; "
+    "default: all of them.",
+)
+@click.option(
+    "--claim-module",
+    "modules",
+    multiple=True,
+    metavar="FILE.py|MODULE",
+    help="Also run the claims a Python file or module defines (repeatable; docs/api.md).",
 )
 @click.option(
     "--samples",
@@ -64,6 +81,13 @@ from reduction_lab.theory.claims import CLAIMS
     show_default=True,
     help="Largest number of (non-fact) rules of a sampled program.",
 )
+@click.option(
+    "--time-limit",
+    type=SECONDS,
+    default=None,
+    help="Stop the whole run after SECONDS (checked between samples); a claim not decided "
+    f"by then is unknown, exit code 3 (more than 0, at most {MAX_SECONDS:g} s).",
+)
 @workers_option()
 @click.option(
     "--executor",
@@ -72,47 +96,86 @@ from reduction_lab.theory.claims import CLAIMS
     help="Run on an existing Dask distributed scheduler instead of local processes.",
 )
 @format_option("text", "json")
+@click.pass_context
 def verify_command(
+    ctx: click.Context,
     claims: tuple[str, ...],
+    modules: tuple[str, ...],
     samples: int,
     seed: int,
     max_rules: int,
+    time_limit: float | None,
     workers: int,
     executor: str | None,
     output_format: str,
 ) -> None:
-    """Run the theory battery: every claim of the paper on seeded random samples."""
-    names = list(claims) or list(CLAIMS)
-    total = sum(plan(CLAIMS[n], samples) for n in names)
+    """Run the theory battery: every claim of the paper on seeded random samples, and
+    exit 0 only if each verdict is the one the claim records."""
+    chosen = select(claims, modules)
+    total = sum(plan(claim, samples) for claim in chosen)
     where = Executor.parse(executor, workers)
     with progress_bar(
         "verifying", total, show=sys.stderr.isatty() and output_format == "text"
     ) as bar:
         results = run_battery(
-            names,
+            chosen,
             samples,
             seed,
             max_rules,
             executor=where,
             progress=lambda name, done: bar.advance(done, description=name),
+            time_limit=time_limit,
         )
+    status = exit_status(results)
     if output_format == "json":
-        click.echo(json.dumps({"claims": [r.to_json() for r in results]}, indent=2))
+        report = {"claims": [r.to_json() for r in results], "exit_status": status}
+        click.echo(json.dumps(report, indent=2))
     else:
         click.echo(render_table(results))
+    for result in results:
+        problem = result.problem()
+        if problem is not None:
+            click.echo(f"reduction-lab verify: {problem}", err=True)
+    ctx.exit(status)
+
+
+def select(names: tuple[str, ...], modules: tuple[str, ...]) -> list[Claim]:
+    """The claims to run: the named ones (default: every registered claim and every
+    claim of the modules), each module's claims loaded once; bad input is a usage error."""
+    extra: dict[str, Claim] = {}
+    for source in modules:
+        try:
+            loaded = load_claims(source)
+        except ClaimModuleError as error:
+            raise click.BadParameter(str(error), param_hint="'--claim-module'") from None
+        for claim in loaded:
+            if claim.name in extra:
+                message = f"{source}: claim {claim.name!r} is defined by another module too"
+                raise click.BadParameter(message, param_hint="'--claim-module'")
+            extra[claim.name] = claim
+    known = {**CLAIMS, **extra}
+    if not names:
+        return list(known.values())
+    unknown = [name for name in names if name not in known]
+    if unknown:
+        raise click.BadParameter(
+            f"unknown claim {unknown[0]!r} (one of {', '.join(known)})", param_hint="'--claim'"
+        )
+    return [known[name] for name in dict.fromkeys(names)]
 
 
 def render_table(results: list[ClaimResult]) -> str:
     """The results as a table; the counterexamples follow it in clingo syntax."""
-    rows = [("claim", "samples", "by definition", "verdict", "failing", "seconds")]
+    rows = [("claim", "samples", "by definition", "verdict", "expected", "seconds")]
     for r in results:
+        mark = "" if r.as_expected and not r.errors else "  ✗"
         rows.append(
             (
                 r.name,
                 str(r.samples),
                 str(r.by_definition),
                 r.verdict_text,
-                str(r.failures),
+                expectation_text(r.expected) + mark,
                 f"{r.seconds:.2f}",
             )
         )
@@ -124,10 +187,10 @@ def render_table(results: list[ClaimResult]) -> str:
     lines.insert(1, "  ".join("-" * w for w in widths))
     for r in results:
         if r.counterexample is not None:
-            label = "witness" if r.kind == "existential" else "counterexample"
+            label = "witness" if r.kind == "existential" else "smallest counterexample"
             lines += [
                 "",
-                f"{r.name}: {label} (clingo syntax)",
+                f"{r.name}: {label} found (clingo syntax)",
                 r.counterexample.clingo_text().rstrip(),
             ]
         if r.errors:
