@@ -10,10 +10,24 @@ from pathlib import Path
 import pytest
 from click.testing import CliRunner
 
+from reduction_lab.claims import program_claim
 from reduction_lab.cli import _register_commands, main_group
+from reduction_lab.herbrand import herbrand_universe
+from reduction_lab.reductions import Verdict, check_admissible
+from reduction_lab.syntax import Program
 from reduction_lab.theory.base import sample_seed
 from reduction_lab.theory.battery import chunks, run_battery
 from reduction_lab.theory.claims import CLAIMS
+from reduction_lab.theory.report import EXIT_UNEXPECTED, EXIT_UNKNOWN, exit_status
+from reduction_lab.theory.verdicts import (
+    Z_95,
+    ClaimVerdict,
+    Coverage,
+    HitRate,
+    Mode,
+    decide,
+    wilson,
+)
 
 QUICK = ["lin-zhao", "example-pi-prime", "loop-admissible-not-safe"]
 
@@ -82,6 +96,7 @@ def test_verify_json_output_and_exit_code() -> None:
         assert set(claim) >= {"name", "samples", "verdict", "counterexample", "seconds"}
         assert claim["holds_by_definition"] == 0  # neither claim has such samples
         assert claim["verdict"] in ("holds", "counterexample", "witnessed", "not witnessed")
+        assert claim["as_expected"] is True
     assert data["claims"][0]["verdict"] == "holds" and data["claims"][0]["counterexample"] is None
 
 
@@ -109,9 +124,129 @@ def test_samples_that_hold_by_definition_are_counted_apart_and_hold_when_checked
 
 def test_verify_text_table() -> None:
     _register_commands()
-    result = CliRunner().invoke(main_group, ["verify", "--claim", "example-pi-prime"])
+    result = CliRunner().invoke(
+        main_group,
+        ["verify", "--claim", "example-pi-prime", "--claim", "lin-zhao", "--samples", "5"],
+    )
     assert result.exit_code == 0
-    assert "holds on all samples" in result.output and "example-pi-prime" in result.output
+    assert "holds (one fixed input)" in result.output
+    assert "holds on 5 random samples (seed 0)" in result.output
+    assert "holds on all samples" not in result.output  # says what it covers
+
+
+def test_the_json_keeps_the_old_fields_and_adds_the_coverage() -> None:
+    [result] = run_battery(["lin-zhao"], samples=7, seed=2)
+    data = result.to_json()
+    old = ["name", "kind", "samples", "holds_by_definition", "verdict", "failing_samples"]
+    old += ["counterexample", "errors", "first_error", "seconds"]
+    assert list(data)[: len(old)] == old
+    assert (data["samples"], data["verdict"], data["expected"], data["as_expected"]) == (
+        7,
+        "holds",
+        "holds",
+        True,
+    )
+    assert data["verdict_text"] == "holds on 7 random samples (seed 2)"
+    coverage = data["coverage"]
+    assert (coverage["mode"], coverage["samples"], coverage["seed"], coverage["left"]) == (
+        "random",
+        7,
+        2,
+        0,
+    )
+    assert coverage["hit_rate"]["hits"] == 0 and coverage["hit_rate"]["wilson_95"][0] == 0
+
+
+def test_wilson_interval_matches_the_closed_forms() -> None:
+    # At 0 hits the upper end is z²/(n+z²); the interval contains the estimate and
+    # narrows with n; 144 of 100 000 (the long run of loop-admissible-implies-admissible).
+    z2 = Z_95**2
+    assert wilson(0, 200).high == pytest.approx(z2 / (200 + z2))
+    assert wilson(200, 200).low == pytest.approx(200 / (200 + z2))
+    rate = wilson(144, 100_000)
+    assert rate.low < rate.estimate == 0.00144 < rate.high
+    assert (rate.high - rate.low) < (wilson(14, 10_000).high - wilson(14, 10_000).low)
+    assert wilson(0, 0) == HitRate(0, 0, 0.0, 1.0)
+    with pytest.raises(ValueError):
+        wilson(3, 2)
+
+
+def test_a_time_limit_gives_unknown_never_holds() -> None:
+    [cut] = run_battery(["lin-zhao"], samples=50, seed=0, time_limit=1e-6)
+    assert cut.verdict is ClaimVerdict.UNKNOWN and not cut.as_expected
+    assert cut.coverage.left == 50 - cut.coverage.decided > 0
+    assert exit_status([cut]) == EXIT_UNKNOWN
+    assert cut.verdict_text.startswith("unknown: time limit reached after")
+    # A decided verdict stands even when the limit cut the rest: one counterexample is enough.
+    found = Coverage(Mode.RANDOM, planned=50, decided=3, seed=0, hits=1)
+    assert decide(1, found, existential=False) is ClaimVerdict.COUNTEREXAMPLE
+    _register_commands()
+    result = CliRunner().invoke(
+        main_group, ["verify", "--claim", "lin-zhao", "--time-limit", "0.000001"]
+    )
+    assert result.exit_code == EXIT_UNKNOWN, result.output
+    assert "unknown: time limit reached" in result.output
+
+
+def test_claims_record_the_expected_verdicts() -> None:
+    assert CLAIMS["loop-admissible-implies-admissible"].expectation is ClaimVerdict.COUNTEREXAMPLE
+    assert CLAIMS["skeleton-property"].expectation is ClaimVerdict.COUNTEREXAMPLE
+    assert CLAIMS["loop-admissible-not-safe"].expectation is ClaimVerdict.WITNESSED
+    assert CLAIMS["lin-zhao"].expectation is ClaimVerdict.HOLDS
+    with pytest.raises(ValueError, match="universal claim expects holds or counterexample"):
+        program_claim("x", "s", never_fails, expected=ClaimVerdict.WITNESSED)
+
+
+def never_fails(program: object, domain: object) -> None:
+    return None
+
+
+MISSED = program_claim(
+    "never-found",
+    "A false claim whose counterexample no sample shows.",
+    never_fails,
+    expected=ClaimVerdict.COUNTEREXAMPLE,
+)
+
+
+def test_a_missed_counterexample_is_a_failure_of_the_verifier(tmp_path: Path) -> None:
+    [result] = run_battery([MISSED], samples=20, seed=0)
+    assert result.verdict is ClaimVerdict.HOLDS and not result.as_expected
+    assert exit_status([result]) == EXIT_UNEXPECTED
+    module = tmp_path / "missed_claims.py"
+    module.write_text(
+        "from reduction_lab.claims import ClaimVerdict, program_claim\n"
+        "def never(program, domain):\n    return None\n"
+        "MISSED = program_claim('never-found', 's', never, "
+        "expected=ClaimVerdict.COUNTEREXAMPLE)\n"
+    )
+    _register_commands()
+    result = CliRunner().invoke(
+        main_group,
+        ["verify", "--claim-module", str(module), "--claim", "never-found", "--samples", "20"],
+    )
+    assert result.exit_code == EXIT_UNEXPECTED
+    assert (
+        "never-found: expected a counterexample, but none was found in 20 random samples "
+        "(seed 0): the sampler missed it" in result.output
+    )
+
+
+def test_user_claims_run_the_same_serially_and_in_parallel() -> None:
+    mine = program_claim("hu-is-admissible", "HU(Π) is admissible.", hu_is_admissible)
+    serial = run_battery([mine, "lin-zhao"], samples=24, seed=5, workers=1)
+    parallel = run_battery([mine, "lin-zhao"], samples=24, seed=5, workers=2)
+    assert _summary(serial) == _summary(parallel)
+    assert [r.verdict for r in serial] == [ClaimVerdict.HOLDS, ClaimVerdict.HOLDS]
+    with pytest.raises(ValueError, match="given twice"):
+        run_battery([mine, mine], samples=1)
+
+
+def hu_is_admissible(program: Program, domain: frozenset) -> str | None:
+    universe = herbrand_universe(program)
+    if universe and check_admissible(program, universe).verdict != Verdict.HOLDS:
+        return "HU(Π) is not admissible"
+    return None
 
 
 @pytest.mark.parametrize(
@@ -166,9 +301,11 @@ def test_long_run_batches_add_up_and_a_cut_batch_does_not_count(tmp_path: Path) 
                 "json",
             ],
         )
-        assert outcome.exit_code == 0, outcome.output
-        (tmp_path / f"batch.{seed}.json").write_text(outcome.output)
-    (tmp_path / "batch.5.json.part").write_text(outcome.output[:40])  # cut short
+        # 30 samples may miss the remark's rare witness: then verify exits 1, and says so.
+        report = json.loads(outcome.stdout)
+        assert outcome.exit_code == report["exit_status"] in (0, 1), outcome.output
+        (tmp_path / f"batch.{seed}.json").write_text(outcome.stdout)
+    (tmp_path / "batch.5.json.part").write_text(outcome.stdout[:40])  # cut short
     summariser = _load_longrun_summariser()
     claims = {c.name: c for c in summariser.totals(sorted(tmp_path.glob("batch.*.json")))}
     separate = [

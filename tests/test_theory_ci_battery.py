@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from reduction_lab.theory.battery import run_battery
 from reduction_lab.theory.claims import CLAIMS
+from reduction_lab.theory.report import EXIT_AS_EXPECTED, exit_status
 
 PLANNING = ["skeleton-property", "skeleton-property-repaired", "planning-reduction-property"]
 EXPECTED = {
@@ -30,6 +31,10 @@ def test_every_claim_on_a_few_hundred_samples() -> None:
     results += run_battery(PLANNING, samples=300, seed=0, workers=2)
     verdicts = {r.name: r.verdict for r in results}
     assert verdicts == EXPECTED
+    # The registry records the same verdicts, so `verify` exits 0 on this run.
+    assert {name: claim.expectation for name, claim in CLAIMS.items()} == EXPECTED
+    assert exit_status(results) == EXIT_AS_EXPECTED
+    assert all(r.coverage.complete and r.coverage.seed == 0 for r in results if r.samples > 1)
     assert all(r.errors == 0 for r in results), [r.first_error for r in results]
     by_definition = {r.name: r.by_definition for r in results}
     # Only Property 2 has samples that hold by definition (D* = HU(Π*)), and not all.

@@ -125,9 +125,9 @@ def claims_of(module: ModuleType) -> tuple[Claim, ...]:
         found = vars(module).values()
         claims = tuple(value for value in found if isinstance(value, Claim))
     else:
-        found = declared.values() if isinstance(declared, Mapping) else declared
-        claims = tuple(found)  # type: ignore[arg-type]
-        if not all(isinstance(claim, Claim) for claim in claims):
+        found = list(declared.values() if isinstance(declared, Mapping) else declared)
+        claims = tuple(value for value in found if isinstance(value, Claim))
+        if len(claims) != len(found):
             raise ClaimModuleError(f"{module.__name__}: CLAIMS holds something not a Claim")
     if not claims:
         raise ClaimModuleError(f"{module.__name__}: defines no Claim")
