@@ -165,7 +165,7 @@ class _Progress:
 
 
 def run_exhaustive(
-    claims: Sequence[str],
+    claims: Sequence[str | Claim],
     scope: Scope,
     max_pairs: int | None = DEFAULT_MAX_PAIRS,
     max_seconds: float | None = None,
@@ -175,7 +175,7 @@ def run_exhaustive(
     the scope's estimate exceeds ``max_pairs``; a run that reaches ``max_pairs`` pairs
     or ``max_seconds`` seconds stops, and the claims not yet decided are ``unknown``."""
     check_budget(scope, max_pairs)
-    chosen = [get_claim(name) for name in claims]
+    chosen = [c if isinstance(c, Claim) else get_claim(c) for c in claims]
     running = [_Progress(claim) for claim in chosen if enumerable(claim)]
     alphabet = Alphabet.of(scope)
     start = time.perf_counter()
@@ -263,7 +263,11 @@ def render(results: Sequence[ExhaustiveResult]) -> str:
 
 
 def verify_scope(
-    names: Sequence[str], scope: str, max_pairs: int, max_seconds: float | None, output: str
+    names: Sequence[str | Claim],
+    scope: str,
+    max_pairs: int,
+    max_seconds: float | None,
+    output: str,
 ) -> str:
     """``reduction-lab verify --scope``'s report (``output``: ``text`` or ``json``).
     Raises :class:`ValueError` for an unknown scope and :class:`ScopeTooLarge` for one
