@@ -14,12 +14,15 @@ choices below *is* the generator: reordering them changes every seeded program.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 
 from reduction_lab.generators.choices import Chooser
+from reduction_lab.generators.motifs import Vocabulary, build_directed
 from reduction_lab.generators.shapes import (
     COMPARISON_OPERATORS,
     CONSTANT_NAMES,
+    DIRECTED_BIASES,
     EXTENSIONAL_NAMES,
     INTENSIONAL_NAMES,
     SMALL,
@@ -143,8 +146,29 @@ def _mirror(rule: Rule, bias: Bias, intensional: tuple[str, ...]) -> Rule | None
     return mirror if mirror.is_safe() else None
 
 
+def _noise(shape: ProgramShape) -> Callable[[Chooser, Vocabulary], list[Rule]]:
+    """One rule of the uniform construction over a directed program's vocabulary."""
+    uniform = shape.with_(bias="uniform")
+
+    def rule(chooser: Chooser, vocabulary: Vocabulary) -> list[Rule]:
+        context = _Context(
+            chooser,
+            uniform,
+            vocabulary.constants,
+            vocabulary.extensional,
+            vocabulary.intensional,
+            dict(vocabulary.arities),
+        )
+        return [_rule(context)]
+
+    return rule
+
+
 def build_program(chooser: Chooser, shape: ProgramShape = SMALL) -> ProgramSpec:
-    """A random safe program, every choice made by ``chooser``."""
+    """A random safe program, every choice made by ``chooser`` (a directed bias:
+    :func:`~reduction_lab.generators.motifs.build_directed`, with uniform noise)."""
+    if shape.bias in DIRECTED_BIASES:
+        return build_directed(chooser, shape, _noise(shape))
     constants = CONSTANT_NAMES[: chooser.integer(shape.min_constants, shape.max_constants)]
     extensional = EXTENSIONAL_NAMES[: chooser.integer(shape.min_extensional, shape.max_extensional)]
     intensional = INTENSIONAL_NAMES[: chooser.integer(shape.min_intensional, shape.max_intensional)]

@@ -3,7 +3,9 @@
 A domain is drawn as a subset of the sorted Herbrand universe; it shrinks
 towards the smallest set (by default one constant, the first one). Empty sets
 are allowed only when asked for (``min_size=0``): the reduction checker, like
-the CLI, refuses an empty D.
+the CLI, refuses an empty D. A directed shape (``domain_bias="outside-facts"``)
+draws a strict subset that leaves out a constant of a fact
+(:func:`build_strict_domain`), so that Π|_D loses the instances over it.
 
 >>> from reduction_lab.syntax import parse_program
 >>> program = parse_program("f(a). f(b). g(a,b). :- g(X,Y), f(X), f(Y).")
@@ -16,7 +18,7 @@ from __future__ import annotations
 from collections.abc import Collection
 from dataclasses import dataclass
 
-from clingo import Symbol
+from clingo import Symbol, parse_term
 from hypothesis import strategies as st
 
 from reduction_lab.generators.choices import Chooser, DrawChooser, RandomChooser
@@ -43,6 +45,31 @@ def build_domain(
         if constant not in chosen:
             chosen.append(constant)
     return frozenset(chosen)
+
+
+def build_strict_domain(
+    chooser: Chooser,
+    universe: Collection[Symbol],
+    outside: Collection[Symbol] = (),
+    min_size: int = 1,
+) -> frozenset[Symbol]:
+    """A strict subset of ``universe`` that leaves out one constant of ``outside`` (any
+    constant when none of ``outside`` is in the universe), the others kept or left out
+    as by :func:`build_domain`; the whole universe when it has fewer than two constants
+    (a non-empty D cannot be a strict subset then)."""
+    constants = sorted(universe)
+    if len(constants) < 2 or min_size >= len(constants):
+        return build_domain(chooser, universe, min_size)
+    candidates = sorted(set(outside) & set(constants)) or constants
+    left_out = chooser.choice(candidates)
+    rest = [c for c in constants if c != left_out]
+    return build_domain(chooser, rest, min_size)
+
+
+def fact_constants(spec: ProgramSpec) -> frozenset[Symbol]:
+    """The constants of the facts of a program."""
+    names = {a for rule in spec.rules if rule.is_fact and rule.head for a in rule.head.arguments}
+    return frozenset(parse_term(name) for name in names)
 
 
 def random_domain(seed: int, program: Program, min_size: int = 1) -> frozenset[Symbol]:
@@ -82,9 +109,14 @@ class ProgramWithDomain:
 def build_program_with_domain(
     chooser: Chooser, shape: ProgramShape, min_size: int = 1
 ) -> ProgramWithDomain:
+    """A random program of ``shape`` and a D drawn by its ``domain_bias``."""
     spec = build_program(chooser, shape)
     universe = herbrand_universe(spec.program())
-    return ProgramWithDomain(spec, build_domain(chooser, universe, min_size))
+    if shape.domain_bias == "outside-facts":
+        domain = build_strict_domain(chooser, universe, fact_constants(spec), min_size)
+    else:
+        domain = build_domain(chooser, universe, min_size)
+    return ProgramWithDomain(spec, domain)
 
 
 def random_program_with_domain(

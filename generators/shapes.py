@@ -4,16 +4,19 @@ A :class:`ProgramShape` bounds every choice the construction makes (how many
 constants, predicates, facts, rules and body literals; the arities; the
 probabilities of negation, comparisons, variables and constraints) and names
 its bias. :data:`SMALL`, :data:`POSITIVE_LOOPS` and :data:`NEGATIVE_CYCLES` are
-the presets the tests and ``reduction-lab verify`` use, registered in
-:data:`SHAPES` under the bias they carry.
+the *structural* presets (sizes and preferences of predicates);
+:data:`SUPPORT_GAP`, :data:`LOOP_GAP` and :data:`CYCLE_GAP` are the *directed* ones,
+built from motifs (:mod:`reduction_lab.generators.motifs`) and drawn with a D that
+leaves out a constant of a fact (``domain_bias="outside-facts"``). All six are
+registered in :data:`SHAPES` under the bias they carry.
 
 >>> resolve_shape("positive", {}) is POSITIVE_LOOPS
 True
 >>> resolve_shape(None, {"max_rules": 6}).max_rules
 6
->>> ProgramShape(bias="cyclic")
+>>> ProgramShape(bias="cyclic")  # doctest: +ELLIPSIS
 Traceback (most recent call last):
-ValueError: bias must be one of uniform, positive, negative, not 'cyclic'
+ValueError: bias must be one of uniform, positive, negative, ..., not 'cyclic'
 """
 
 from __future__ import annotations
@@ -21,8 +24,19 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from typing import Literal
 
-Bias = Literal["uniform", "positive", "negative"]
-BIASES: tuple[Bias, ...] = ("uniform", "positive", "negative")
+Bias = Literal["uniform", "positive", "negative", "support-gap", "loop-gap", "cycle-gap"]
+BIASES: tuple[Bias, ...] = (
+    "uniform",
+    "positive",
+    "negative",
+    "support-gap",
+    "loop-gap",
+    "cycle-gap",
+)
+DIRECTED_BIASES: tuple[Bias, ...] = ("support-gap", "loop-gap", "cycle-gap")
+"""The biases built from motifs (:mod:`reduction_lab.generators.motifs`)."""
+DomainBias = Literal["uniform", "outside-facts"]
+DOMAIN_BIASES: tuple[DomainBias, ...] = ("uniform", "outside-facts")
 
 CONSTANT_NAMES = ("a", "b", "c", "i", "j", "k", "m", "n")
 EXTENSIONAL_NAMES = ("d", "e", "f")
@@ -66,6 +80,9 @@ class ProgramShape:
     mixing_probability: float = 0.1
     bias: Bias = "uniform"
     bias_probability: float = 0.7
+    domain_bias: DomainBias = "uniform"
+    """How D is drawn: ``uniform`` (every constant kept with probability 1/2) or
+    ``outside-facts`` (a strict subset leaving out a constant of a fact)."""
 
     def with_(self, **changes: object) -> ProgramShape:
         """A copy with some parameters changed."""
@@ -74,6 +91,8 @@ class ProgramShape:
     def __post_init__(self) -> None:
         if self.bias not in BIASES:
             raise ValueError(f"bias must be one of {', '.join(BIASES)}, not {self.bias!r}")
+        if self.domain_bias not in DOMAIN_BIASES:
+            raise ValueError(f"domain_bias must be one of {', '.join(DOMAIN_BIASES)}")
         checks = [
             (1 <= self.min_constants <= self.max_constants <= len(CONSTANT_NAMES), "constants"),
             (
@@ -121,10 +140,36 @@ NEGATIVE_CYCLES = ProgramShape(
 )
 """Biased towards negative cycles (many answer sets)."""
 
+_DIRECTED = ProgramShape(
+    min_constants=2,
+    min_intensional=2,
+    min_rules=1,
+    min_facts=1,
+    max_negative=2,
+    comparison_probability=0.3,
+    domain_bias="outside-facts",
+)
+
+SUPPORT_GAP = _DIRECTED.with_(bias="support-gap")
+"""A rule of Π|_D whose body says ``not q`` while q is derived in Π only by an instance
+with a constant outside D (the mechanism of the counterexamples to the theorem
+"loop-admissible implies admissible")."""
+
+LOOP_GAP = _DIRECTED.with_(bias="loop-gap", min_intensional=3)
+"""A positive loop whose external support says ``not q``, q derived only outside D
+(negation through a loop: case 4 of that theorem's proof)."""
+
+CYCLE_GAP = _DIRECTED.with_(bias="cycle-gap", min_intensional=3)
+"""An odd or an even negative cycle whose answer sets depend on a q derived only outside D
+(Π|_D has other answer sets than Π: the remark "loop-admissible need not be safe")."""
+
 SHAPES: dict[str, ProgramShape] = {
     "uniform": SMALL,
     "positive": POSITIVE_LOOPS,
     "negative": NEGATIVE_CYCLES,
+    "support-gap": SUPPORT_GAP,
+    "loop-gap": LOOP_GAP,
+    "cycle-gap": CYCLE_GAP,
 }
 
 

@@ -1,4 +1,21 @@
-"""Shared plumbing for the claims about (Π, D): ground once, decide with the checker."""
+"""Shared plumbing for the claims about (Π, D): sample, ground once, decide with the checker.
+
+The samples are a mixture: sample ``k`` of a run has the shape
+``SHAPE_NAMES[seed % 6]``, the three structural shapes of the generator (uniform,
+positive loops, negative cycles) and the three directed ones
+(:mod:`reduction_lab.generators.motifs`: a ``not`` on an atom only an instance outside
+D derives, in a rule, through a loop, in a cycle). The structural ones keep the
+older distribution in the stream: a sample seed ≡ 0, 1, 2 (mod 6) gives the program
+and D it gave when the round robin had only those three (≡ 0, 1, 2 mod 3 then).
+The directed ones make the counterexamples of the false claims common (about 6 in 100
+samples instead of 1.4 in 1 000, ``bench/theory_hit_rates.py``), so that 200 samples
+find them at every seed.
+
+>>> shape_for(6, 4).bias, shape_for(9, 4).bias
+('uniform', 'support-gap')
+>>> sample_program_with_domain(9, 4) == sample_program_with_domain(9, 4)
+True
+"""
 
 from __future__ import annotations
 
@@ -19,20 +36,33 @@ from reduction_lab.reductions.instance import ReductionInstance
 from reduction_lab.syntax import Program, parse_program
 from reduction_lab.theory.base import Counterexample, atoms_text, program_size
 
-SHAPE_NAMES: tuple[str, ...] = ("uniform", "positive", "negative")
+SHAPE_NAMES: tuple[str, ...] = (
+    "uniform",
+    "positive",
+    "negative",
+    "support-gap",
+    "loop-gap",
+    "cycle-gap",
+)
+STRUCTURAL_SHAPE_NAMES: tuple[str, ...] = SHAPE_NAMES[:3]
+"""The round robin before the directed shapes (``--shapes structural`` of the bench)."""
 PROGRAM_DOMAIN_FAMILY = "program-with-domain"
 """The family of the claims about a random (Π, D): they share their samples."""
 
 
-def shape_for(seed: int, max_rules: int) -> ProgramShape:
-    """The shape of a sample: the three biases in turn, at most ``max_rules`` rules."""
-    shape = SHAPES[SHAPE_NAMES[seed % len(SHAPE_NAMES)]]
+def shape_for(seed: int, max_rules: int, names: tuple[str, ...] = SHAPE_NAMES) -> ProgramShape:
+    """The shape of a sample: the shapes ``names`` in turn, at most ``max_rules`` rules."""
+    shape = SHAPES[names[seed % len(names)]]
     return shape.with_(max_rules=max_rules, min_rules=min(shape.min_rules, max_rules))
 
 
-def sample_program_with_domain(seed: int, max_rules: int) -> ProgramWithDomain:
-    """A random (Π, D) for a seed."""
-    return build_program_with_domain(RandomChooser.from_seed(seed), shape_for(seed, max_rules))
+def sample_program_with_domain(
+    seed: int, max_rules: int, names: tuple[str, ...] = SHAPE_NAMES
+) -> ProgramWithDomain:
+    """A random (Π, D) for a seed (``names``: the round robin of shapes; the default
+    mixes the structural and the directed shapes)."""
+    shape = shape_for(seed, max_rules, names)
+    return build_program_with_domain(RandomChooser.from_seed(seed), shape)
 
 
 @dataclass(frozen=True)
