@@ -1,0 +1,172 @@
+"""Hit rates of the theory claims, the structural generator against the directed mixture.
+
+Usage: python bench/theory_hit_rates.py [--samples N] [--planning-samples M] [--seed S]
+                                        [--claim NAME ...] [--old-tree DIR]
+                                        [--seeds K] [--run-samples R]
+
+For each claim, the fraction of samples that are counterexamples (a witness, for an
+existential claim) on the first N samples of ``verify --seed S``'s stream, with the 95%
+Wilson interval (``reduction_lab.theory.hit_rate``), for two generators:
+
+* *old*: the round robin of the three structural shapes (uniform, positive loops,
+  negative cycles), which is the generator of commit eaeaaac: its samples are those
+  that commit draws, program for program and D for D (``--old-tree DIR`` recomputes the
+  old column with the code of a tree instead, e.g. ``git -C MAIN archive eaeaaac src
+  theory generators``, unpacked and arranged as the installed package);
+* *new*: the default mixture, the structural shapes and the directed ones
+  (``generators/motifs.py``).
+
+The planning claims draw the same problems under both (their generator is unchanged).
+The table also gives, from the interval's low end p, the chance (1 − p)^R that a run of
+R samples (``verify``'s default, 200) finds nothing. With ``--seeds K`` a second table
+checks, for each master seed 0 .. K−1, that the first R samples of each claim with hits
+contain one, and how many samples and seconds it took to reach the first.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import time
+
+from reduction_lab.generators.choices import RandomChooser
+from reduction_lab.generators.programs import ProgramSpec, build_program
+from reduction_lab.theory.base import Sampler
+from reduction_lab.theory.claims import CLAIMS, get_claim
+from reduction_lab.theory.common import (
+    PROGRAM_DOMAIN_FAMILY,
+    STRUCTURAL_SHAPE_NAMES,
+    sample_program_with_domain,
+    shape_for,
+)
+from reduction_lab.theory.hit_rate import HitRate, first_hit, hit_rates, wilson_interval
+
+TARGETS = ("loop-admissible-implies-admissible", "loop-admissible-not-safe", "skeleton-property")
+PLANNING = {"skeleton-property", "skeleton-property-repaired", "planning-reduction-property"}
+
+
+def _old_family(seed: int, max_rules: int) -> object:
+    return sample_program_with_domain(seed, max_rules, STRUCTURAL_SHAPE_NAMES)
+
+
+def _old_lin_zhao(seed: int, max_rules: int) -> ProgramSpec:
+    return build_program(
+        RandomChooser.from_seed(seed), shape_for(seed, max_rules, STRUCTURAL_SHAPE_NAMES)
+    )
+
+
+OLD_SAMPLERS: dict[str, Sampler] = {PROGRAM_DOMAIN_FAMILY: _old_family, "lin-zhao": _old_lin_zhao}
+
+# Runs in a tree of an older commit: only the API every commit since the battery has.
+_OLD_TREE_SCRIPT = """
+import json, sys
+from reduction_lab.theory.base import sample_seed
+from reduction_lab.theory.claims import get_claim
+names, samples, seed = json.loads(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3])
+claims = [get_claim(n) for n in names]
+hits = dict.fromkeys(names, 0)
+for stream in dict.fromkeys(c.stream for c in claims):
+    group = [c for c in claims if c.stream == stream]
+    for index in range(samples):
+        sample = group[0].sample(sample_seed(seed, stream, index), 4)
+        for claim in group:
+            hits[claim.name] += claim.evaluate(sample).counterexample is not None
+print(json.dumps(hits))
+"""
+
+
+def old_tree_hits(tree: str, names: list[str], samples: int, seed: int) -> dict[str, int]:
+    environment = {**os.environ, "PYTHONPATH": tree}
+    command = [sys.executable, "-c", _OLD_TREE_SCRIPT, json.dumps(names), str(samples), str(seed)]
+    output = subprocess.run(command, env=environment, capture_output=True, text=True, check=True)
+    return {str(k): int(v) for k, v in json.loads(output.stdout).items()}
+
+
+def _cell(hits: int, samples: int) -> str:
+    low, high = wilson_interval(hits, samples)
+    return f"{hits}/{samples} = {100 * hits / samples:.2f}% [{100 * low:.2f}, {100 * high:.2f}]"
+
+
+def _miss(rate: HitRate | tuple[int, int], run: int) -> str:
+    hits, samples = (rate.hits, rate.samples) if isinstance(rate, HitRate) else rate
+    low = wilson_interval(hits, samples)[0]
+    return f"{(1 - low) ** run:.2g}"
+
+
+def rates_table(args: argparse.Namespace, names: list[str]) -> None:
+    print(
+        "| claim | samples | old: hits, rate [95% Wilson] | new: hits, rate [95% Wilson] |", end=""
+    )
+    print(
+        f" old P(miss in {args.run_samples}) | new P(miss in {args.run_samples}) | new s/sample |"
+    )
+    print("| --- | ---: | --- | --- | ---: | ---: | ---: |")
+    for group in (
+        [n for n in names if n not in PLANNING],
+        [n for n in names if n in PLANNING],
+    ):
+        if not group:
+            continue
+        samples = args.planning_samples if group[0] in PLANNING else args.samples
+        new = hit_rates(group, samples, args.seed)
+        if args.old_tree:
+            old_hits = old_tree_hits(args.old_tree, group, samples, args.seed)
+        else:
+            old = hit_rates(group, samples, args.seed, samplers=OLD_SAMPLERS)
+            old_hits = {r.claim: r.hits for r in old}
+        for rate in new:
+            before = old_hits[rate.claim]
+            print(
+                f"| {rate.claim} | {samples} | {_cell(before, samples)} | "
+                f"{_cell(rate.hits, samples)} | {_miss((before, samples), args.run_samples)} | "
+                f"{_miss(rate, args.run_samples)} | {rate.seconds / samples:.4f} |"
+            )
+
+
+def seeds_table(args: argparse.Namespace, names: list[str]) -> None:
+    print()
+    print(f"First hit among the first {args.run_samples} samples, master seeds 0-{args.seeds - 1}:")
+    print()
+    print("| claim | seeds found | first hit at sample (per seed) | seconds to it (max) |")
+    print("| --- | ---: | --- | ---: |")
+    for name in names:
+        claim = get_claim(name)
+        if claim.fixed:
+            continue
+        found, indices, slowest = 0, [], 0.0
+        for seed in range(args.seeds):
+            began = time.perf_counter()
+            hit = first_hit(claim, args.run_samples, seed)
+            slowest = max(slowest, time.perf_counter() - began)
+            found += hit is not None
+            indices.append("-" if hit is None else str(hit[0]))
+        print(f"| {name} | {found}/{args.seeds} | {' '.join(indices)} | {slowest:.2f} |")
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--samples", type=int, default=2000)
+    parser.add_argument("--planning-samples", type=int, default=200)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--claim", action="append", choices=sorted(CLAIMS), default=None)
+    parser.add_argument("--old-tree", default=None, help="compute 'old' with this source tree")
+    parser.add_argument("--seeds", type=int, default=0, help="also check master seeds 0..K-1")
+    parser.add_argument("--run-samples", type=int, default=200)
+    args = parser.parse_args()
+    names = args.claim or [n for n in CLAIMS if not CLAIMS[n].fixed]
+    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs")
+    print()
+    began = time.perf_counter()
+    rates_table(args, names)
+    if args.seeds:
+        seeds_table(args, [n for n in names if n in TARGETS])
+    print()
+    print(f"({time.perf_counter() - began:.0f} s in all, one process)")
+
+
+if __name__ == "__main__":
+    main()
