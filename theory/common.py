@@ -46,6 +46,13 @@ SHAPE_NAMES: tuple[str, ...] = (
 )
 STRUCTURAL_SHAPE_NAMES: tuple[str, ...] = SHAPE_NAMES[:3]
 """The round robin before the directed shapes (``--shapes structural`` of the bench)."""
+PROGRAM_SIZES = (
+    "random programs (three structural and three directed shapes in turn), ≤ K rules, ≤ 3 constants"
+)
+"""How big the sampled programs are (for a claim's report)."""
+PROGRAM_DOMAIN_SIZES = PROGRAM_SIZES + (
+    ", random non-empty D (a strict subset missing a fact's constant for a directed shape)"
+)
 PROGRAM_DOMAIN_FAMILY = "program-with-domain"
 """The family of the claims about a random (Π, D): they share their samples."""
 

@@ -15,7 +15,12 @@ from reduction_lab.generators.domains import ProgramWithDomain
 from reduction_lab.reductions import Property
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample
-from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case, sample_program_with_domain
+from reduction_lab.theory.common import (
+    PROGRAM_DOMAIN_FAMILY,
+    PROGRAM_DOMAIN_SIZES,
+    Case,
+    sample_program_with_domain,
+)
 
 STATEMENT = (
     "Every safe reduction is admissible; for D ⊆ HU(Π), Π|_D ⊆ Π|_HU(Π); "
@@ -49,6 +54,6 @@ CLAIM = Claim(
     statement=STATEMENT,
     sample=sample_program_with_domain,
     check=check,
-    sizes="random programs (three biases), ≤ K rules, ≤ 3 constants, random non-empty D",
+    sizes=PROGRAM_DOMAIN_SIZES,
     family=PROGRAM_DOMAIN_FAMILY,
 )

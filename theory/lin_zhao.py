@@ -29,7 +29,7 @@ from reduction_lab.loops import enumerate_loops
 from reduction_lab.semantics import answer_sets
 from reduction_lab.semantics.reduct import is_answer_set, is_model
 from reduction_lab.theory.base import Claim, Counterexample, atoms_text, program_size
-from reduction_lab.theory.common import shape_for
+from reduction_lab.theory.common import PROGRAM_SIZES, shape_for
 
 STATEMENT = (
     "Given an ASP ground program Π and an interpretation I. If I is a model of Π, then I is "
@@ -115,5 +115,5 @@ CLAIM = Claim(
     statement=STATEMENT,
     sample=sample,
     check=check,
-    sizes="random programs (three biases), ≤ K rules, ≤ 3 constants",
+    sizes=PROGRAM_SIZES,
 )

@@ -18,7 +18,12 @@ from reduction_lab.generators.domains import ProgramWithDomain
 from reduction_lab.reductions import Property
 from reduction_lab.theory import reference
 from reduction_lab.theory.base import Claim, Counterexample, atoms_text
-from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case, sample_program_with_domain
+from reduction_lab.theory.common import (
+    PROGRAM_DOMAIN_FAMILY,
+    PROGRAM_DOMAIN_SIZES,
+    Case,
+    sample_program_with_domain,
+)
 from reduction_lab.theory.loop_admissible_repaired import support_preserving
 
 STATEMENT = "A loop-admissible reduction D does not imply a safe reduction."
@@ -51,6 +56,6 @@ CLAIM = Claim(
     sample=sample_program_with_domain,
     check=check,
     kind="existential",
-    sizes="random programs (three biases), ≤ K rules, ≤ 3 constants, random non-empty D",
+    sizes=PROGRAM_DOMAIN_SIZES,
     family=PROGRAM_DOMAIN_FAMILY,
 )
