@@ -43,7 +43,7 @@ from reduction_lab.theory.common import (
     sample_program_with_domain,
     shape_for,
 )
-from reduction_lab.theory.hit_rate import HitRate, first_hit, hit_rates, wilson_interval
+from reduction_lab.theory.hit_rate import SampledHits, first_hit, hit_rates, wilson_interval
 
 TARGETS = ("loop-admissible-implies-admissible", "loop-admissible-not-safe", "skeleton-property")
 PLANNING = {"skeleton-property", "skeleton-property-repaired", "planning-reduction-property"}
@@ -91,8 +91,8 @@ def _cell(hits: int, samples: int) -> str:
     return f"{hits}/{samples} = {100 * hits / samples:.2f}% [{100 * low:.2f}, {100 * high:.2f}]"
 
 
-def _miss(rate: HitRate | tuple[int, int], run: int) -> str:
-    hits, samples = (rate.hits, rate.samples) if isinstance(rate, HitRate) else rate
+def _miss(rate: SampledHits | tuple[int, int], run: int) -> str:
+    hits, samples = (rate.hits, rate.samples) if isinstance(rate, SampledHits) else rate
     low = wilson_interval(hits, samples)[0]
     return f"{(1 - low) ** run:.2g}"
 

@@ -20,7 +20,6 @@ cheaply that a run of a given size finds one. ``sampler`` replaces the claim's o
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
@@ -33,28 +32,18 @@ from reduction_lab.theory.base import (
     sample_seed,
 )
 from reduction_lab.theory.claims import get_claim
-
-Z_95 = 1.959963984540054
-"""The 97.5% quantile of the standard normal distribution (a two-sided 95% interval)."""
+from reduction_lab.theory.verdicts import wilson
 
 
-def wilson_interval(hits: int, samples: int, z: float = Z_95) -> tuple[float, float]:
-    """The Wilson score interval for a binomial proportion ``hits / samples``
-    ((0, 1) when there are no samples)."""
-    if samples <= 0:
-        return 0.0, 1.0
-    p = hits / samples
-    denominator = 1 + z * z / samples
-    centre = (p + z * z / (2 * samples)) / denominator
-    half = z * math.sqrt(p * (1 - p) / samples + z * z / (4 * samples * samples)) / denominator
-    # At 0 (or all) hits the bound is exactly 0 (or 1); rounding would leave it off by 1e-18.
-    low = 0.0 if hits == 0 else max(0.0, centre - half)
-    high = 1.0 if hits == samples else min(1.0, centre + half)
-    return low, high
+def wilson_interval(hits: int, samples: int) -> tuple[float, float]:
+    """The 95% Wilson interval of ``hits / samples`` (:func:`~reduction_lab.theory.verdicts.wilson`,
+    the one implementation); (0, 1) when there are no samples."""
+    interval = wilson(hits, samples)
+    return interval.low, interval.high
 
 
 @dataclass(frozen=True)
-class HitRate:
+class SampledHits:
     """The hits of a claim on the first ``samples`` samples of a stream."""
 
     claim: str
@@ -104,7 +93,7 @@ def hit_rates(
     seed: int = 0,
     max_rules: int = DEFAULT_MAX_RULES,
     samplers: Mapping[str, Sampler] | None = None,
-) -> list[HitRate]:
+) -> list[SampledHits]:
     """The hit rates of ``claims`` on samples ``0 .. samples-1`` of master seed ``seed``,
     in order. Claims of one stream (family) share each sample, as in a run; ``samplers``
     replaces the sampler of a stream (by its name). A sample whose draw or check raises
@@ -136,7 +125,7 @@ def hit_rates(
                     errors[claim.name] += 1
                 seconds[claim.name] += time.perf_counter() - began + share
     return [
-        HitRate(c.name, samples, hits[c.name], errors[c.name], seconds[c.name], seed)
+        SampledHits(c.name, samples, hits[c.name], errors[c.name], seconds[c.name], seed)
         for c in resolved
     ]
 
@@ -147,7 +136,7 @@ def hit_rate(
     seed: int = 0,
     max_rules: int = DEFAULT_MAX_RULES,
     sampler: Sampler | None = None,
-) -> HitRate:
+) -> SampledHits:
     """The hit rate of one claim (:func:`hit_rates`; ``sampler`` replaces its own)."""
     resolved = _claim(claim)
     samplers = None if sampler is None else {resolved.stream: sampler}
