@@ -316,6 +316,6 @@ def test_long_run_batches_add_up_and_a_cut_batch_does_not_count(tmp_path: Path) 
         assert claims[name].samples == 90
         assert claims[name].failing == sum(batch[index].failures for batch in separate)
         assert summariser.seed_ranges(claims[name].seeds) == "1–2, 4"
-    assert claims["conp-reduction"].verdict == "holds on all samples"
+    assert claims["conp-reduction"].verdict == "holds on all these random samples"
     table = summariser.table(list(claims.values()))
     assert "| `conp-reduction` | 90 | 0 | 1–2, 4 | 0 |" in table

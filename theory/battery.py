@@ -41,7 +41,7 @@ from reduction_lab.theory.verdicts import Coverage, Mode
 
 VerdictName = Literal["holds", "counterexample", "witnessed", "not witnessed", "unknown"]
 VERDICT_TEXT: dict[VerdictName, str] = {
-    "holds": "holds on all samples",
+    "holds": "holds on all these random samples",
     "counterexample": "counterexample found",
     "witnessed": "witness found",
     "not witnessed": "no witness found",
