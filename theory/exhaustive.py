@@ -1,136 +1,160 @@
-"""Deciding the (Π, D) claims on every pair of a scope (the small-scope hypothesis).
+"""Deciding claims on every input of a scope (the small-scope hypothesis), with the
+random engine's result type.
 
-:func:`run_exhaustive` runs the claims of the (Π, D) family (their ``check``,
-unchanged) on every pair that :func:`~reduction_lab.generators.enumeration.enumerate_pairs`
-yields for a :class:`~reduction_lab.generators.scopes.Scope`: one pair per
-isomorphism class, by increasing number of rules, then atoms, then |D|. Each
-claim's verdict says what was covered:
+:func:`run_exhaustive` runs each claim's ``check`` (through
+:meth:`~reduction_lab.theory.base.Claim.evaluate`, unchanged) on every input of a
+:class:`~reduction_lab.generators.scopes.Scope`, one per isomorphism class, in the
+order of :mod:`~reduction_lab.generators.enumeration` (fewest rules, then atoms, then
+|D|), and returns a :class:`~reduction_lab.theory.report.ClaimResult` per claim whose
+:class:`~reduction_lab.theory.verdicts.Coverage` is ``Mode.EXHAUSTIVE``: the table, the
+JSON and :func:`~reduction_lab.theory.report.exit_status` are the random engine's.
+What a claim is about decides what is enumerated (:func:`input_kind`):
 
-* ``holds``: no counterexample on any of the N programs / M pairs of the scope;
-* ``counterexample`` (``witnessed`` for an existential claim): the first one met,
-  which is a smallest of the scope (fewest rules, then atoms, then |D|), since every
-  pair before it held; the scope with one rule fewer holds exhaustively;
-* ``unknown``: the budget (pairs or seconds) cut the run first, or a check raised;
-* ``not enumerable``: the claim is not about a (Π, D) (its input is a formula, a
-  planning problem, a fixed program).
+* a claim about (Π, D) (the paper's Definitions 1 to 5, a user's
+  :func:`~reduction_lab.theory.custom.program_claim`) runs on every pair D ⊆ HU(Π) of
+  every program (:func:`~reduction_lab.generators.enumeration.pair_numbers`);
+* a claim about a program alone (Theorem 1, :mod:`~reduction_lab.theory.lin_zhao`) runs
+  on every program (:func:`~reduction_lab.generators.enumeration.program_numbers`);
+* a claim about something else (a 3-CNF formula, a planning problem, the one program
+  Π′ of the paper) is :class:`NotEnumerable`, with the reason.
+
+A claim's verdict says what was covered: ``holds (exhaustive, scope S: N programs / M
+pairs)``; the first counterexample met, which is a smallest one of the scope since every
+input before it held (:attr:`ClaimResult.proof` is the command whose run on the scope with
+one rule fewer shows that nothing smaller exists); or ``unknown`` when the time limit
+cut the run first. A scope with more inputs than ``max_pairs`` is refused
+(:class:`ScopeTooLarge`) before any claim is run.
 
 >>> from reduction_lab.generators.scopes import SCOPES
 >>> [result] = run_exhaustive(["definitions"], SCOPES["tiny"])
->>> print(result.text())
-definitions: holds on all 140 programs / 212 (Π, D) pairs of scope tiny (exhaustive)
+>>> result.verdict_text
+'holds (exhaustive, scope tiny: 140 programs / 212 pairs)'
+>>> [first] = run_exhaustive(["lin-zhao"], SCOPES["tiny"])
+>>> first.verdict_text
+'holds (exhaustive, scope tiny: 140 programs)'
+>>> print(input_kind(get_claim("conp-reduction")).text())
+conp-reduction: not enumerable: its input is a 3-CNF formula, not a program of the fragment
 """
 
 from __future__ import annotations
 
-import json
 import time
-from collections.abc import Sequence
-from dataclasses import dataclass, field, replace
-from typing import Literal
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, fields
+from enum import StrEnum
+from itertools import islice
+from typing import Any
 
 from clingo import Symbol
 
 from reduction_lab.generators.domains import ProgramWithDomain
-from reduction_lab.generators.enumeration import estimate_programs, pair_numbers
+from reduction_lab.generators.enumeration import (
+    Pair,
+    estimate_programs,
+    pair_numbers,
+    program_numbers,
+    spec_of,
+)
 from reduction_lab.generators.isomorphism import Alphabet
 from reduction_lab.generators.scopes import Scope, parse_scope
+from reduction_lab.generators.specs import ProgramSpec
 from reduction_lab.ground_program import GroundProgram
 from reduction_lab.grounding import ground
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.reductions.instance import ReductionInstance
 from reduction_lab.syntax import Program
-from reduction_lab.theory.base import Claim, Counterexample
+from reduction_lab.theory.base import DEFAULT_MAX_RULES, Claim, Counterexample
 from reduction_lab.theory.claims import get_claim
 from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case
+from reduction_lab.theory.report import ClaimResult
+from reduction_lab.theory.verdicts import Coverage, Mode, Unit
 
-ExhaustiveVerdict = Literal[
-    "holds", "counterexample", "witnessed", "not witnessed", "unknown", "not enumerable"
-]
 DEFAULT_MAX_PAIRS = 100_000
-"""The default budget: a scope estimated to have more pairs is refused up front."""
+"""The default budget: a scope with more inputs (pairs, or programs) is refused."""
+COMMAND = "reduction-lab verify"
 
 
 class ScopeTooLarge(ValueError):
-    """The scope's estimated size exceeds the pair budget (nothing was run)."""
+    """The scope has more inputs than the budget (nothing was run)."""
+
+
+class Inputs(StrEnum):
+    """What an enumerable claim is about."""
+
+    PAIRS = "pairs"
+    """A program Π and a set D ⊆ HU(Π) (a :class:`ProgramWithDomain`)."""
+    PROGRAMS = "programs"
+    """A program alone (a :class:`~reduction_lab.generators.specs.ProgramSpec`)."""
 
 
 @dataclass(frozen=True)
-class ExhaustiveResult:
-    """One claim decided on a scope."""
+class NotEnumerable:
+    """A claim whose input no scope enumerates, and why (``verify --scope`` lists it
+    apart: it has no verdict, and does not change the exit status)."""
 
     name: str
-    kind: str
-    scope: str
-    verdict: ExhaustiveVerdict
-    programs: int = 0
-    """Programs (isomorphism classes) the claim was decided on."""
-    pairs: int = 0
-    counterexample: Counterexample | None = None
-    size: tuple[int, int, int] | None = None
-    """(rules, atoms, |D|) of the counterexample."""
-    seconds: float = 0.0
-    reason: str = ""
-    """Why a verdict is unknown (the budget that cut the run, or the first error)."""
+    reason: str
 
     def text(self) -> str:
-        """The verdict in one line (the counterexample's program follows in the CLI)."""
-        covered = f"{self.programs} programs / {self.pairs} (Π, D) pairs of scope {self.scope}"
-        if self.verdict == "holds":
-            return f"{self.name}: holds on all {covered} (exhaustive)"
-        if self.verdict == "not witnessed":
-            return f"{self.name}: no witness on any of the {covered} (exhaustive)"
-        if self.verdict == "not enumerable":
-            return f"{self.name}: not enumerable (its input is not a (Π, D) of a scope)"
-        if self.verdict == "unknown":
-            return f"{self.name}: unknown ({self.reason}); none found in the first {covered}"
-        assert self.size is not None
-        rules, atoms, domain = self.size
-        label = "witness" if self.verdict == "witnessed" else "counterexample"
-        below = (
-            f"scopes below hold exhaustively: reduction-lab verify --claim {self.name} "
-            f"--scope '{self.scope},total={rules - 1}'"
-            if rules
-            else "no smaller program exists"
-        )
-        return (
-            f"{self.name}: {label} with {rules} rules, {atoms} atoms, |D| = {domain} "
-            f"(pair {self.pairs} of scope {self.scope}), smallest in scope {self.scope} "
-            f"(every pair before it holds); {below}"
-        )
+        return f"{self.name}: not enumerable: {self.reason}"
 
     def to_json(self) -> dict[str, object]:
-        return {
-            "name": self.name,
-            "kind": self.kind,
-            "scope": self.scope,
-            "verdict": self.verdict,
-            "exhaustive": self.verdict in {"holds", "not witnessed"},
-            "programs": self.programs,
-            "pairs": self.pairs,
-            "counterexample": None
-            if self.counterexample is None
-            else self.counterexample.to_json(),
-            "size": None
-            if self.size is None
-            else dict(zip(("rules", "atoms", "domain"), self.size, strict=True)),
-            "reason": self.reason,
-            "seconds": round(self.seconds, 3),
-        }
+        return {"name": self.name, "reason": self.reason}
 
 
-def enumerable(claim: Claim) -> bool:
-    """Whether a claim's input is a (Π, D), which a scope enumerates."""
-    return claim.family == PROGRAM_DOMAIN_FAMILY and not claim.fixed
+INPUT_NAMES = {"Formula": "a 3-CNF formula", "PlanningProblem": "a planning problem"}
+
+
+def input_kind(claim: Claim) -> Inputs | NotEnumerable:
+    """What a scope enumerates for ``claim``: told by its family, else by the type of the
+    input its sampler draws (one sample is drawn to see it)."""
+    if claim.fixed:
+        return NotEnumerable(claim.name, "it is about one fixed input, which runs once")
+    if claim.family == PROGRAM_DOMAIN_FAMILY:
+        return Inputs.PAIRS
+    try:
+        drawn: object = claim.sample(0, DEFAULT_MAX_RULES)
+    except Exception as error:  # the sampler is the claim's: say why it cannot be told
+        return NotEnumerable(claim.name, f"its sampler raised {type(error).__name__}: {error}")
+    if isinstance(drawn, ProgramWithDomain):
+        return Inputs.PAIRS
+    if isinstance(drawn, ProgramSpec):
+        return Inputs.PROGRAMS
+    kind = type(drawn).__name__
+    return NotEnumerable(
+        claim.name,
+        f"its input is {INPUT_NAMES.get(kind, 'a ' + kind)}, not a program of the fragment",
+    )
+
+
+def split(claims: Sequence[str | Claim]) -> tuple[list[tuple[Claim, Inputs]], list[NotEnumerable]]:
+    """The claims a scope enumerates (with their inputs) and the others, in order."""
+    chosen = [c if isinstance(c, Claim) else get_claim(c) for c in claims]
+    kinds = [(claim, input_kind(claim)) for claim in chosen]
+    runnable = [(c, k) for c, k in kinds if isinstance(k, Inputs)]
+    return runnable, [k for _c, k in kinds if isinstance(k, NotEnumerable)]
 
 
 def check_budget(scope: Scope, max_pairs: int | None) -> None:
-    """Refuse a scope whose estimated number of programs exceeds ``max_pairs``."""
+    """Refuse a scope whose lower-bound estimate of programs exceeds ``max_pairs``
+    (without enumerating it)."""
     estimate = estimate_programs(scope)
     if max_pairs is not None and estimate > max_pairs:
         raise ScopeTooLarge(
             f"scope {scope.name} has at least {estimate} programs up to isomorphism, "
-            f"more than the budget of {max_pairs} pairs (raise --max-pairs or pick a smaller scope)"
+            f"more than the budget of {max_pairs} (raise --max-pairs or pick a smaller scope)"
         )
+
+
+def _listed(scope: Scope, what: Inputs, max_pairs: int | None) -> list[Any]:
+    numbers = pair_numbers(scope) if what is Inputs.PAIRS else program_numbers(scope)
+    listed = list(numbers if max_pairs is None else islice(numbers, max_pairs + 1))
+    if max_pairs is not None and len(listed) > max_pairs:
+        raise ScopeTooLarge(
+            f"scope {scope.name} has more than {max_pairs} {what} up to isomorphism "
+            "(raise --max-pairs or pick a smaller scope)"
+        )
+    return listed
 
 
 Shared = dict[str, tuple[Program, frozenset[Symbol], GroundProgram]]
@@ -156,126 +180,219 @@ def prime(sample: ProgramWithDomain, shared: Shared) -> Case:
 
 
 @dataclass
-class _Progress:
+class _Tally:
     claim: Claim
-    seen: set[tuple[int, ...]] = field(default_factory=set)
-    pairs: int = 0
+    decided: int = 0
+    errors: int = 0
+    by_definition: int = 0
     busy: float = 0.0
-    found: ExhaustiveResult | None = None
+    found: Counterexample | None = None
+    smallest: tuple[int, ...] | None = None
+    first_error: str | None = None
+
+
+def _decide(
+    tallies: list[_Tally],
+    inputs: list[Any],
+    make: Callable[[Any], object],
+    size: Callable[[Any], tuple[int, ...]],
+    unit: str,
+    deadline: float | None,
+) -> None:
+    """Decide every input in order for the claims not yet settled, each claim stopping at
+    its first hit (counterexample or witness), all of them at the deadline."""
+    for index, item in enumerate(inputs):
+        live = [t for t in tallies if t.found is None]
+        if not live or (deadline is not None and time.perf_counter() >= deadline):
+            return
+        sample = make(item)
+        for tally in live:
+            began = time.perf_counter()
+            try:
+                outcome = tally.claim.evaluate(sample)
+            except Exception as error:  # a crash is a finding: counted, the run goes on
+                tally.errors += 1
+                message = f"{unit} {index + 1}: {type(error).__name__}: {error}"
+                tally.first_error = tally.first_error or message
+                continue
+            finally:
+                tally.busy += time.perf_counter() - began
+            tally.decided += 1
+            tally.by_definition += outcome.by_definition
+            if outcome.counterexample is not None:
+                tally.found, tally.smallest = outcome.counterexample, size(item)
+
+
+def _pair_size(pair: Pair) -> tuple[int, int, int]:
+    return (pair.rules, pair.atoms, len(pair.domain))
+
+
+def _pair_maker(alphabet: Alphabet) -> Callable[[Pair], ProgramWithDomain]:
+    """The claims' input of a pair, primed (:func:`prime`); the ground programs are kept
+    for the current (rules, atoms) bucket only, which holds all the pairs of a program."""
+    shared: Shared = {}
+    bucket = [(-1, -1)]
+
+    def make(pair: Pair) -> ProgramWithDomain:
+        if (pair.rules, pair.atoms) != bucket[0]:
+            bucket[0] = (pair.rules, pair.atoms)
+            shared.clear()
+        sample = pair.sample(alphabet)
+        prime(sample, shared)
+        return sample
+
+    return make
+
+
+def proof_scope(scope: Scope, rules: int) -> str | None:
+    """The scope ``S,total=k-1`` whose exhaustive run shows that no counterexample of
+    ``scope`` has fewer than ``rules`` rules, as ``--scope`` takes it (``None``: no
+    smaller program exists, or ``scope``'s name does not parse back to it)."""
+    if rules == 0:
+        return None
+    base = ",".join(part for part in scope.name.split(",") if not part.startswith("total="))
+    text = f"{base},total={rules - 1}"
+    try:
+        parsed = parse_scope(text)
+    except ValueError:
+        return None
+    same = all(
+        getattr(parsed, f.name) == getattr(scope.with_(total=rules - 1), f.name)
+        for f in fields(Scope)
+        if f.name != "name"
+    )
+    return text if same else None
 
 
 def run_exhaustive(
     claims: Sequence[str | Claim],
     scope: Scope,
     max_pairs: int | None = DEFAULT_MAX_PAIRS,
-    max_seconds: float | None = None,
-) -> list[ExhaustiveResult]:
-    """Decide each claim on every (Π, D) of ``scope`` (see the module docstring), in the
-    order of ``claims``. Raises :class:`ScopeTooLarge` before running anything when
-    the scope's estimate exceeds ``max_pairs``; a run that reaches ``max_pairs`` pairs
-    or ``max_seconds`` seconds stops, and the claims not yet decided are ``unknown``."""
+    time_limit: float | None = None,
+    command: str = COMMAND,
+) -> list[ClaimResult]:
+    """Decide each claim (registry names or :class:`Claim` objects) on every input of
+    ``scope`` (see the module docstring), in the order of ``claims``.
+
+    Raises :class:`ScopeTooLarge` before running anything when the scope has more
+    inputs than ``max_pairs`` (``None``: no bound), and :class:`ValueError` for a claim
+    that is :class:`NotEnumerable` (:func:`split` sorts them out first). ``time_limit``
+    seconds bound the whole run, enumeration included: the claims not settled by then
+    are ``unknown``. ``command`` prefixes :attr:`ClaimResult.proof` (a user's claims need
+    their ``--claim-module``).
+    """
+    runnable, skipped = split(claims)
+    if skipped:
+        raise ValueError(skipped[0].text())
     check_budget(scope, max_pairs)
-    chosen = [c if isinstance(c, Claim) else get_claim(c) for c in claims]
-    running = [_Progress(claim) for claim in chosen if enumerable(claim)]
-    alphabet = Alphabet.of(scope)
     start = time.perf_counter()
-    cut = ""
-    shared: Shared = {}
-    bucket = (-1, -1)
-    for pair in pair_numbers(scope):
-        live = [p for p in running if p.found is None]
-        if not live:
-            break
-        if max_seconds is not None and time.perf_counter() - start > max_seconds:
-            cut = f"time budget of {max_seconds:g} s"
-            break
-        if max_pairs is not None and live[0].pairs >= max_pairs:
-            cut = f"budget of {max_pairs} pairs"
-            break
-        if (pair.rules, pair.atoms) != bucket:  # a program's pairs all lie in one bucket
-            bucket = (pair.rules, pair.atoms)
-            shared.clear()
-        sample = pair.sample(alphabet)
-        prime(sample, shared)
-        for progress in live:
-            progress.pairs += 1
-            progress.seen.add(pair.program)
-            began = time.perf_counter()
-            try:
-                found = progress.claim.check(sample)
-            except Exception as error:  # a crash is a finding: the claim is left undecided
-                found = None
-                progress.found = _result(progress, scope, "unknown")
-                reason = f"pair {progress.pairs} raised {type(error).__name__}: {error}"
-                progress.found = _with(progress.found, reason=reason)
-            progress.busy += time.perf_counter() - began
-            if found is not None:
-                verdict: ExhaustiveVerdict = (
-                    "witnessed" if progress.claim.kind == "existential" else "counterexample"
-                )
-                size = (pair.rules, pair.atoms, len(pair.domain))
-                progress.found = _with(
-                    _result(progress, scope, verdict), counterexample=found, size=size
-                )
-    results: dict[str, ExhaustiveResult] = {}
-    for progress in running:
-        if progress.found is not None:
-            results[progress.claim.name] = progress.found
-        elif cut:
-            results[progress.claim.name] = _with(
-                _result(progress, scope, "unknown"), reason=f"the {cut} cut the run"
-            )
+    deadline = None if time_limit is None else start + time_limit
+    alphabet = Alphabet.of(scope)
+    tallies = {claim.name: _Tally(claim) for claim, _kind in runnable}
+    planned: dict[Inputs, tuple[int, int]] = {}
+    for what in Inputs:
+        group = [tallies[c.name] for c, kind in runnable if kind is what]
+        if not group:
+            continue
+        inputs = _listed(scope, what, max_pairs)
+        if what is Inputs.PAIRS:
+            programs = len({pair.program for pair in inputs})
+            make = _pair_maker(alphabet)
+            _decide(group, inputs, make, _pair_size, "pair", deadline)
         else:
-            verdict = "not witnessed" if progress.claim.kind == "existential" else "holds"
-            results[progress.claim.name] = _result(progress, scope, verdict)
+            programs = len(inputs)
+            _decide(
+                group,
+                inputs,
+                lambda p: spec_of(alphabet, p),
+                lambda p: (len(p), sum(alphabet.atoms(i) for i in p)),
+                "program",
+                deadline,
+            )
+        planned[what] = (len(inputs), programs)
+    wall = time.perf_counter() - start
+    total_busy = sum(t.busy for t in tallies.values()) or 1.0
     return [
-        results.get(claim.name)
-        or ExhaustiveResult(claim.name, claim.kind, scope.name, "not enumerable")
-        for claim in chosen
+        _result(tallies[claim.name], kind, scope, planned[kind], wall, total_busy, command)
+        for claim, kind in runnable
     ]
 
 
-def _result(progress: _Progress, scope: Scope, verdict: ExhaustiveVerdict) -> ExhaustiveResult:
-    claim = progress.claim
-    return ExhaustiveResult(
+def _result(
+    tally: _Tally,
+    kind: Inputs,
+    scope: Scope,
+    planned: tuple[int, int],
+    wall: float,
+    total_busy: float,
+    command: str,
+) -> ClaimResult:
+    claim = tally.claim
+    unit: Unit = "pairs" if kind is Inputs.PAIRS else "programs"
+    coverage = Coverage(
+        Mode.EXHAUSTIVE,
+        planned=planned[0],
+        decided=tally.decided,
+        scope=scope.name,
+        programs=planned[1],
+        by_definition=tally.by_definition,
+        hits=int(tally.found is not None),
+        errors=tally.errors,
+        unit=unit,
+    )
+    proof = None
+    if tally.smallest is not None:
+        below = proof_scope(scope, tally.smallest[0])
+        proof = None if below is None else f"{command} --claim {claim.name} --scope '{below}'"
+    return ClaimResult(
         claim.name,
+        claim.title,
         claim.kind,
-        scope.name,
-        verdict,
-        len(progress.seen),
-        progress.pairs,
-        seconds=progress.busy,
+        coverage,
+        tally.found,
+        wall * tally.busy / total_busy,
+        claim.expectation,
+        tally.first_error,
+        scope.describe(),
+        tally.smallest,
+        proof,
     )
 
 
-def _with(result: ExhaustiveResult, **changes: object) -> ExhaustiveResult:
-    return replace(result, **changes)  # type: ignore[arg-type]
+def smallest_text(result: ClaimResult) -> str | None:
+    """What an exhaustive hit's minimality rests on, in one line (``None``: no hit)."""
+    if result.smallest is None or result.coverage.mode is not Mode.EXHAUSTIVE:
+        return None
+    label = "witness" if result.kind == "existential" else "counterexample"
+    rules, atoms, *domain = result.smallest
+    size = f"{rules} rules, {atoms} atoms" + (f", |D| = {domain[0]}" if domain else "")
+    if result.coverage.errors:
+        return f"{result.name}: {label} with {size}; not proven smallest (earlier errors)"
+    if rules == 0:
+        below = "no smaller program exists"
+    elif result.proof is None:
+        below = f"the scope with at most {rules - 1} rules in all holds"
+    else:
+        below = f"nothing smaller exists: {result.proof}"
+    unit = result.coverage.unit[:-1]
+    before = (
+        f"no {unit} before it is one" if label == "witness" else f"every {unit} before it holds"
+    )
+    where = f"scope {result.coverage.scope}"
+    return f"{result.name}: smallest {label} in {where} ({before}): {size}; {below}"
 
 
-def render(results: Sequence[ExhaustiveResult]) -> str:
-    """The verdicts, one line each, each counterexample after its line in clingo syntax."""
-    lines: list[str] = []
-    for result in results:
-        lines.append(result.text())
-        if result.counterexample is not None:
-            lines += [result.counterexample.clingo_text().rstrip(), ""]
-    return "\n".join(lines).rstrip()
-
-
-def verify_scope(
-    names: Sequence[str | Claim],
-    scope: str,
-    max_pairs: int,
-    max_seconds: float | None,
-    output: str,
-) -> str:
-    """``reduction-lab verify --scope``'s report (``output``: ``text`` or ``json``).
-    Raises :class:`ValueError` for an unknown scope and :class:`ScopeTooLarge` for one
-    whose estimate exceeds ``max_pairs`` (the CLI's one-line errors, exit 2)."""
-    parsed = parse_scope(scope)
-    results = run_exhaustive(names, parsed, max_pairs, max_seconds)
-    if output == "json":
-        return json.dumps(
-            {"scope": parsed.describe(), "claims": [r.to_json() for r in results]}, indent=2
-        )
-    return f"scope {parsed.describe()}\n\n{render(results)}"
+__all__ = [
+    "COMMAND",
+    "DEFAULT_MAX_PAIRS",
+    "Inputs",
+    "NotEnumerable",
+    "ScopeTooLarge",
+    "check_budget",
+    "input_kind",
+    "prime",
+    "proof_scope",
+    "run_exhaustive",
+    "smallest_text",
+    "split",
+]

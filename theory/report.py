@@ -54,6 +54,13 @@ class ClaimResult:
     expected: ClaimVerdict = ClaimVerdict.HOLDS
     first_error: str | None = None
     sizes: str = ""
+    smallest: tuple[int, ...] | None = None
+    """An exhaustive run's hit: its (rules, atoms, |D|), or (rules, atoms) for a claim
+    about a program alone."""
+    proof: str | None = None
+    """An exhaustive run's hit: the command whose exhaustive run of the scope with one
+    rule fewer shows that nothing smaller exists (``None``: no smaller program exists,
+    or the scope cannot be named on the command line)."""
 
     @property
     def verdict(self) -> ClaimVerdict:
@@ -102,7 +109,9 @@ class ClaimResult:
             if self.coverage.mode is Mode.EXHAUSTIVE:
                 return (
                     f"{self.name}: expected {expected}, but there is none in "
-                    f"{self.coverage.text()}: the claim's record or the scope is wrong"
+                    f"{self.coverage.text()}: the smallest one lies outside this scope "
+                    "(what a proof of minimality shows, run on the scope just below it), "
+                    "or the claim's record is wrong"
                 )
             return (
                 f"{self.name}: expected {expected}, but none was found in "
@@ -135,7 +144,14 @@ class ClaimResult:
             "expected": str(self.expected),
             "as_expected": self.as_expected and not self.errors,
             "coverage": self.coverage.to_json(),
-        }
+        } | self._exhaustive_json()
+
+    def _exhaustive_json(self) -> dict[str, object]:
+        if self.coverage.mode is not Mode.EXHAUSTIVE:
+            return {}
+        keys = ("rules", "atoms", "domain")
+        smallest = None if self.smallest is None else dict(zip(keys, self.smallest, strict=False))
+        return {"smallest": smallest, "proof": self.proof}
 
 
 def exit_status(results: Iterable[ClaimResult]) -> int:

@@ -14,6 +14,9 @@ verdict itself; :func:`verdict_text` renders both together, so a random run read
 >>> exhaustive = Coverage(Mode.EXHAUSTIVE, planned=40, decided=40, scope="tiny", programs=12)
 >>> verdict_text(ClaimVerdict.HOLDS, exhaustive)
 'holds (exhaustive, scope tiny: 12 programs / 40 pairs)'
+>>> first = Coverage(Mode.EXHAUSTIVE, planned=40, decided=9, scope="tiny", programs=12, hits=1)
+>>> verdict_text(ClaimVerdict.COUNTEREXAMPLE, first)
+'counterexample, smallest in scope tiny (pair 9 of 40; every pair before it holds)'
 >>> cut = Coverage(Mode.RANDOM, planned=200, decided=57, seed=0)
 >>> verdict_text(ClaimVerdict.UNKNOWN, cut)
 'unknown: time limit reached after 57 of 200 random samples (seed 0)'
@@ -27,6 +30,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from enum import StrEnum
+from typing import Literal
 
 
 class ClaimVerdict(StrEnum):
@@ -60,6 +64,9 @@ class Mode(StrEnum):
     FIXED = "fixed"
     """The one input the claim is about (the example Π′)."""
 
+
+Unit = Literal["pairs", "programs"]
+"""What an exhaustive run enumerates: the (Π, D) pairs of a scope, or its programs."""
 
 Z_95 = 1.959963984540054
 """The two-sided 95% quantile of the standard normal distribution."""
@@ -112,7 +119,10 @@ class Coverage:
     the run: ``left`` says how many); ``by_definition`` of the decided ones hold by
     definition (counted, not checked); ``errors`` raised an exception (not decided).
     A random run names its ``seed``; an exhaustive run its ``scope`` and the number of
-    ``programs`` (``planned`` counts the (Π, D) pairs).
+    ``programs``, and ``planned`` counts its inputs, the (Π, D) pairs or (``unit =
+    "programs"``, for a claim about a program alone) the programs. An exhaustive run
+    stops at its first hit, so there ``decided`` (plus ``errors``) is the hit's place in
+    the scope's order.
     """
 
     mode: Mode
@@ -124,6 +134,7 @@ class Coverage:
     by_definition: int = 0
     hits: int = 0
     errors: int = 0
+    unit: Unit = "pairs"
 
     def __post_init__(self) -> None:
         if not 0 <= self.decided + self.errors <= self.planned:
@@ -151,6 +162,8 @@ class Coverage:
         if self.mode is Mode.FIXED:
             return "one fixed input"
         if self.mode is Mode.EXHAUSTIVE:
+            if self.unit == "programs":
+                return f"exhaustive, scope {self.scope}: {self.planned} programs"
             programs = "" if self.programs is None else f"{self.programs} programs / "
             return f"exhaustive, scope {self.scope}: {programs}{self.planned} pairs"
         return f"{self.planned} random samples (seed {self.seed})"
@@ -158,7 +171,8 @@ class Coverage:
     def to_json(self) -> dict[str, object]:
         data: dict[str, object] = {"mode": str(self.mode)}
         if self.mode is Mode.EXHAUSTIVE:
-            data |= {"scope": self.scope, "programs": self.programs, "pairs": self.planned}
+            pairs = self.planned if self.unit == "pairs" else None
+            data |= {"scope": self.scope, "programs": self.programs, "pairs": pairs}
         elif self.mode is Mode.RANDOM:
             data |= {"samples": self.planned, "seed": self.seed}
         data |= {
@@ -189,6 +203,8 @@ def verdict_text(verdict: ClaimVerdict, coverage: Coverage) -> str:
         if coverage.mode is Mode.RANDOM:
             return f"unknown: {why} after {done} of {coverage.text()}"
         return f"unknown: {why} after {done} of {coverage.planned} ({coverage.text()})"
+    if verdict.decisive and coverage.mode is Mode.EXHAUSTIVE:
+        return _first_hit(verdict, coverage)
     if verdict is ClaimVerdict.COUNTEREXAMPLE:
         return f"counterexample ({coverage.hits} of {coverage.decided} failing)"
     if verdict is ClaimVerdict.WITNESSED:
@@ -197,6 +213,25 @@ def verdict_text(verdict: ClaimVerdict, coverage: Coverage) -> str:
     if coverage.mode is Mode.RANDOM:
         return f"{word} on {coverage.text()}"
     return f"{word} ({coverage.text()})"
+
+
+def _first_hit(verdict: ClaimVerdict, coverage: Coverage) -> str:
+    """An exhaustive run's hit: the first in the scope's order (fewest rules, then atoms,
+    then |D|), hence a smallest one, unless an earlier input raised an error."""
+    unit = coverage.unit[:-1]
+    place = f"{unit} {coverage.decided + coverage.errors} of {coverage.planned}"
+    word = "counterexample" if verdict is ClaimVerdict.COUNTEREXAMPLE else "witness"
+    if coverage.errors:
+        return (
+            f"{word} at {place} of scope {coverage.scope}; {coverage.errors} earlier "
+            f"{coverage.unit} raised errors, so it is not proven smallest"
+        )
+    if verdict is ClaimVerdict.WITNESSED:
+        return f"witnessed, smallest in scope {coverage.scope} ({place}; none before it is one)"
+    return (
+        f"counterexample, smallest in scope {coverage.scope} ({place}; every {unit} before "
+        "it holds)"
+    )
 
 
 def expectation_text(verdict: ClaimVerdict) -> str:
@@ -216,6 +251,7 @@ __all__ = [
     "Coverage",
     "HitRate",
     "Mode",
+    "Unit",
     "decide",
     "expectation_text",
     "verdict_text",

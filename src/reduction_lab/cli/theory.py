@@ -7,11 +7,18 @@ the claim records, the failing samples and the seconds it took; then each counte
 one (:func:`~reduction_lab.theory.report.exit_status`): 0 yes, 1 no (a false claim whose
 known counterexample was missed included, or a sample raised an error), 3 when a time
 limit left a claim undecided and nothing else went wrong, 2 on bad usage.
+
+With ``--scope`` the claims are decided on every input of a scope instead
+(:mod:`reduction_lab.theory.exhaustive`): the same table, verdicts that name the scope, a
+counterexample that is the smallest of the scope with the command that proves it, and the
+same exit codes; a claim whose input no scope enumerates is listed apart, and a scope too
+large for ``--max-pairs`` is a usage error.
 """
 
 from __future__ import annotations
 
 import json
+import shlex
 import sys
 
 import click
@@ -22,18 +29,27 @@ from reduction_lab.cli.options import (
     MAX_SECONDS,
     POSITIVE,
     SECONDS,
+    AliasedOption,
     count,
     examples,
     format_option,
     workers_option,
 )
+from reduction_lab.generators.scopes import parse_scope
 from reduction_lab.jobs import Executor, progress_bar
 from reduction_lab.theory.base import DEFAULT_MAX_RULES, Claim
 from reduction_lab.theory.battery import ClaimResult, plan, run_battery
 from reduction_lab.theory.claims import CLAIMS, ClaimModuleError, load_claims
-from reduction_lab.theory.exhaustive import DEFAULT_MAX_PAIRS, verify_scope
+from reduction_lab.theory.exhaustive import (
+    COMMAND,
+    DEFAULT_MAX_PAIRS,
+    ScopeTooLarge,
+    run_exhaustive,
+    smallest_text,
+    split,
+)
 from reduction_lab.theory.report import exit_status
-from reduction_lab.theory.verdicts import expectation_text
+from reduction_lab.theory.verdicts import Mode, expectation_text
 
 
 @main_group.command(
@@ -85,10 +101,15 @@ from reduction_lab.theory.verdicts import expectation_text
 )
 @click.option(
     "--time-limit",
+    "--max-seconds",
+    "time_limit",
+    cls=AliasedOption,
+    hidden_aliases=("--max-seconds",),
     type=SECONDS,
     default=None,
-    help="Stop the whole run after SECONDS (checked between samples); a claim not decided "
-    f"by then is unknown, exit code 3 (more than 0, at most {MAX_SECONDS:g} s).",
+    help="Stop the whole run after SECONDS (checked between samples, or between the inputs "
+    "of a --scope); a claim not decided by then is unknown, exit code 3 (more than 0, at "
+    f"most {MAX_SECONDS:g} s).",
 )
 @workers_option()
 @click.option(
@@ -109,13 +130,7 @@ from reduction_lab.theory.verdicts import expectation_text
     type=POSITIVE,
     default=DEFAULT_MAX_PAIRS,
     show_default=True,
-    help="With --scope: refuse a larger scope, stop (unknown) after this many pairs.",
-)
-@click.option(
-    "--max-seconds",
-    type=float,
-    default=None,
-    help="With --scope: stop (unknown) after this many seconds.",
+    help="With --scope: refuse (exit 2) a scope with more (Π, D) pairs, or programs.",
 )
 @format_option("text", "json")
 @click.pass_context
@@ -131,7 +146,6 @@ def verify_command(
     executor: str | None,
     scope: str | None,
     max_pairs: int,
-    max_seconds: float | None,
     output_format: str,
 ) -> None:
     """Run the theory battery: every claim of the paper on seeded random samples (or, with
@@ -139,10 +153,7 @@ def verify_command(
     claim records."""
     chosen = select(claims, modules)
     if scope is not None:
-        try:
-            click.echo(verify_scope(chosen, scope, max_pairs, max_seconds, output_format))
-        except ValueError as error:  # an unknown scope, or one too large for the budget
-            raise click.UsageError(f"--scope: {error}") from None
+        verify_scope(ctx, chosen, modules, scope, max_pairs, time_limit, output_format)
         return
     total = sum(plan(claim, samples) for claim in chosen)
     where = Executor.parse(executor, workers)
@@ -158,17 +169,69 @@ def verify_command(
             progress=lambda name, done: bar.advance(done, description=name),
             time_limit=time_limit,
         )
+    finish(ctx, results, output_format)
+
+
+def finish(
+    ctx: click.Context,
+    results: list[ClaimResult],
+    output_format: str,
+    head: str = "",
+    extra: dict[str, object] | None = None,
+    tail: list[str] | None = None,
+) -> None:
+    """Print the report (``head`` above the table, ``tail`` below it; ``extra`` JSON
+    fields), one line on stderr per problem, and exit with the run's status."""
     status = exit_status(results)
     if output_format == "json":
-        report = {"claims": [r.to_json() for r in results], "exit_status": status}
-        click.echo(json.dumps(report, indent=2))
+        report = {**(extra or {}), "claims": [r.to_json() for r in results]}
+        click.echo(json.dumps(report | {"exit_status": status}, indent=2))
     else:
-        click.echo(render_table(results))
+        click.echo("\n\n".join(part for part in (head, render_table(results)) if part))
+        if tail:
+            click.echo("\n" + "\n".join(tail))
     for result in results:
         problem = result.problem()
         if problem is not None:
             click.echo(f"reduction-lab verify: {problem}", err=True)
     ctx.exit(status)
+
+
+def verify_scope(
+    ctx: click.Context,
+    chosen: list[Claim],
+    modules: tuple[str, ...],
+    scope: str,
+    max_pairs: int,
+    time_limit: float | None,
+    output_format: str,
+) -> None:
+    """``verify --scope``: the enumerable claims decided on every input of the scope, the
+    others listed as not enumerable; a usage error (exit 2) when the scope is unknown or
+    too large, or when no requested claim is enumerable."""
+    try:
+        parsed = parse_scope(scope)
+    except ValueError as error:
+        raise click.BadParameter(str(error), param_hint="'--scope'") from None
+    runnable, skipped = split(chosen)
+    if not runnable:
+        reasons = "; ".join(s.text() for s in skipped)
+        raise click.UsageError(f"--scope: no requested claim is enumerable ({reasons})")
+    command = " ".join([COMMAND, *(f"--claim-module {shlex.quote(m)}" for m in modules)])
+    try:
+        results = run_exhaustive(
+            [claim for claim, _kind in runnable], parsed, max_pairs, time_limit, command
+        )
+    except ScopeTooLarge as error:
+        raise click.UsageError(f"--scope: {error}") from None
+    finish(
+        ctx,
+        results,
+        output_format,
+        head=f"scope {parsed.describe()}",
+        extra={"scope": parsed.describe(), "not_enumerable": [s.to_json() for s in skipped]},
+        tail=[f"{s.text()} (run it without --scope)" for s in skipped],
+    )
 
 
 def select(names: tuple[str, ...], modules: tuple[str, ...]) -> list[Claim]:
@@ -198,7 +261,9 @@ def select(names: tuple[str, ...], modules: tuple[str, ...]) -> list[Claim]:
 
 def render_table(results: list[ClaimResult]) -> str:
     """The results as a table; the counterexamples follow it in clingo syntax."""
-    rows = [("claim", "samples", "by definition", "verdict", "expected", "seconds")]
+    exhaustive = any(r.coverage.mode is Mode.EXHAUSTIVE for r in results)
+    rows = [("claim", "inputs" if exhaustive else "samples", "by definition", "verdict")]
+    rows[0] += ("expected", "seconds")
     for r in results:
         mark = "" if r.as_expected and not r.errors else "  ✗"
         rows.append(
@@ -225,6 +290,9 @@ def render_table(results: list[ClaimResult]) -> str:
                 f"{r.name}: {label} found (clingo syntax)",
                 r.counterexample.clingo_text().rstrip(),
             ]
+            minimal = smallest_text(r)
+            if minimal is not None:
+                lines.append(minimal)
         if r.errors:
             lines += ["", f"{r.name}: {r.errors} sample(s) raised an error; first: {r.first_error}"]
     return "\n".join(lines)
