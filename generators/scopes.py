@@ -119,6 +119,9 @@ class Scope:
 
 
 def _show(value: object) -> str:
+    """A bound as ``--scope`` writes it (``0/1``, ``false``)."""
+    if isinstance(value, bool):
+        return str(value).lower()
     if isinstance(value, tuple):
         return "/".join(str(v) for v in value)
     return str(value)

@@ -26,8 +26,22 @@ from reduction_lab.generators.enumeration import (
 from reduction_lab.generators.isomorphism import Alphabet, vocabulary
 from reduction_lab.generators.scopes import SCOPES, Scope, parse_scope
 from reduction_lab.herbrand import herbrand_universe
+from reduction_lab.syntax import Program
 from reduction_lab.theory import definitions, loop_admissible_implies_admissible
-from reduction_lab.theory.exhaustive import ScopeTooLarge, prime, run_exhaustive
+from reduction_lab.theory.claims import CLAIMS
+from reduction_lab.theory.custom import program_claim
+from reduction_lab.theory.exhaustive import (
+    Inputs,
+    NotEnumerable,
+    ScopeTooLarge,
+    input_kind,
+    prime,
+    proof_scope,
+    run_exhaustive,
+    smallest_text,
+)
+from reduction_lab.theory.report import EXIT_AS_EXPECTED, EXIT_UNEXPECTED, exit_status
+from reduction_lab.theory.verdicts import ClaimVerdict, Mode
 
 MICRO = SCOPES["tiny"].with_(name="micro", facts=1, rules=1, total=2)
 SCOPES_UNDER_TEST = [SCOPES["tiny"], parse_scope("tiny,constants=3,comparisons=!=/<")]
@@ -187,22 +201,92 @@ def test_the_first_counterexample_is_a_smallest_one() -> None:
     # (3 rules, 6 atoms, |D| = 1; verify --scope small finds it at pair 8844 of 16873).
     scope = parse_scope("small,constraints=false,facts=1")
     [result] = run_exhaustive(["loop-admissible-implies-admissible"], scope)
-    assert result.verdict == "counterexample"
-    assert result.size == (3, 6, 1)
+    assert result.verdict is ClaimVerdict.COUNTEREXAMPLE and result.as_expected
+    assert result.coverage.mode is Mode.EXHAUSTIVE and result.coverage.hits == 1
+    assert result.smallest == (3, 6, 1)
     assert result.counterexample is not None
     assert "not q" in result.counterexample.program
-    assert "total=2" in result.text()
+    place = result.coverage.decided
+    assert f"(pair {place} of {result.coverage.planned}; every pair before it holds)" in (
+        result.verdict_text
+    )
+    assert result.proof == (
+        "reduction-lab verify --claim loop-admissible-implies-admissible "
+        "--scope 'small,constraints=false,facts=1,total=2'"
+    )
+    assert "nothing smaller exists" in (smallest_text(result) or "")
     [below] = run_exhaustive(["loop-admissible-implies-admissible"], scope.with_(total=2))
-    assert below.verdict == "holds" and below.pairs > 100
+    assert below.verdict is ClaimVerdict.HOLDS and below.samples > 100
+    assert below.samples < place  # the scope below is a prefix of the run that found it
+    assert not below.as_expected and "outside this scope" in (below.problem() or "")
+    assert exit_status([result]) == EXIT_AS_EXPECTED and exit_status([below]) == EXIT_UNEXPECTED
 
 
 def test_budgets_give_unknown_and_too_large_is_refused() -> None:
-    [cut] = run_exhaustive(["definitions"], SCOPES["tiny"], max_pairs=None, max_seconds=0.0)
-    assert cut.verdict == "unknown" and "time budget" in cut.text()
+    [cut] = run_exhaustive(["definitions"], SCOPES["tiny"], max_pairs=None, time_limit=0.0)
+    assert cut.verdict is ClaimVerdict.UNKNOWN
+    assert cut.verdict_text.startswith("unknown: time limit reached after 0 of 212")
     with pytest.raises(ScopeTooLarge):
         run_exhaustive(["definitions"], SCOPES["small"], max_pairs=100)
-    [other] = run_exhaustive(["lin-zhao"], SCOPES["tiny"])
-    assert other.verdict == "not enumerable"
+    # The estimate (109 programs) passes a budget of 150; the exact count of pairs does not.
+    assert estimate_programs(SCOPES["tiny"]) <= 150
+    with pytest.raises(ScopeTooLarge, match="more than 150 pairs"):
+        run_exhaustive(["definitions"], SCOPES["tiny"], max_pairs=150)
+    run_exhaustive(["lin-zhao"], SCOPES["tiny"], max_pairs=150)  # 140 programs fit
+    with pytest.raises(ValueError, match="conp-reduction: not enumerable"):
+        run_exhaustive(["conp-reduction"], SCOPES["tiny"])
+
+
+def test_what_each_claim_is_enumerated_over() -> None:
+    kinds = {name: input_kind(claim) for name, claim in CLAIMS.items()}
+    assert kinds["lin-zhao"] is Inputs.PROGRAMS
+    assert kinds["definitions"] is kinds["loop-admissible-not-safe"] is Inputs.PAIRS
+    for name in ("conp-reduction", "example-pi-prime", "skeleton-property"):
+        assert isinstance(kinds[name], NotEnumerable), name
+    assert "3-CNF formula" in kinds["conp-reduction"].text()  # type: ignore[union-attr]
+    assert "planning problem" in kinds["skeleton-property"].text()  # type: ignore[union-attr]
+
+
+def test_a_claim_about_a_program_alone_runs_on_every_program() -> None:
+    [result] = run_exhaustive(["lin-zhao"], SCOPES["tiny"])
+    assert result.verdict is ClaimVerdict.HOLDS
+    assert result.samples == count_programs(SCOPES["tiny"]) == result.coverage.programs
+    assert result.verdict_text == "holds (exhaustive, scope tiny: 140 programs)"
+    assert result.to_json()["coverage"]["pairs"] is None  # type: ignore[index]
+
+
+def few_rules(program: Program, domain: frozenset) -> str | None:
+    return "more than one rule" if len(program.rules) > 1 else None
+
+
+def domain_in_universe(program: Program, domain: frozenset) -> str | None:
+    return None if domain <= herbrand_universe(program) else "D is not a subset of HU(Π)"
+
+
+def test_user_claims_run_exhaustively() -> None:
+    true = program_claim("d-in-hu", "D ⊆ HU(Π) for every pair.", domain_in_universe)
+    false = program_claim(
+        "one-rule", "Π has at most one rule.", few_rules, expected=ClaimVerdict.COUNTEREXAMPLE
+    )
+    holds, fails = run_exhaustive([true, false], SCOPES["tiny"])
+    assert holds.verdict_text == "holds (exhaustive, scope tiny: 140 programs / 212 pairs)"
+    assert fails.verdict is ClaimVerdict.COUNTEREXAMPLE and fails.as_expected
+    assert fails.smallest is not None and fails.smallest[0] == 2
+    assert fails.counterexample is not None and fails.counterexample.program.count("\n") == 2
+    # Every pair before it has at most one rule, so it is the first two-rule pair.
+    first_two = next(
+        i for i, s in enumerate(enumerate_pairs(SCOPES["tiny"])) if len(s.spec.rules) == 2
+    )
+    assert fails.coverage.decided == first_two + 1
+    assert fails.proof is not None and fails.proof.endswith("--scope 'tiny,total=1'")
+
+
+def test_proof_scopes_parse_back_to_the_scope_below() -> None:
+    assert proof_scope(SCOPES["small"], 3) == "small,total=2"
+    assert proof_scope(parse_scope("small,total=3"), 3) == "small,total=2"
+    assert proof_scope(parse_scope("4"), 2) == "4,total=1"
+    assert proof_scope(SCOPES["small"], 0) is None  # the empty program: nothing is smaller
+    assert proof_scope(MICRO, 2) is None  # a name that --scope cannot parse back
 
 
 def test_named_scopes_grow_and_the_estimate_is_a_lower_bound() -> None:

@@ -319,3 +319,99 @@ def test_long_run_batches_add_up_and_a_cut_batch_does_not_count(tmp_path: Path) 
     assert claims["conp-reduction"].verdict == "holds on all samples"
     table = summariser.table(list(claims.values()))
     assert "| `conp-reduction` | 90 | 0 | 1–2, 4 | 0 |" in table
+
+
+def _verify(arguments: list[str]) -> tuple[int, str, str]:
+    """Run ``reduction-lab verify`` as the console script does: (exit code, stdout, stderr)."""
+    _register_commands()
+    result = CliRunner().invoke(main_group, ["verify", *arguments])
+    return result.exit_code, result.stdout, result.stderr
+
+
+def test_verify_scope_prints_the_random_runs_table_and_exits_by_the_records() -> None:
+    code, out, err = _verify(["--scope", "tiny", "--claim", "lin-zhao", "--claim", "definitions"])
+    assert code == 0, out + err
+    assert out.splitlines()[2].split()[:3] == ["claim", "inputs", "by"]  # the random table's
+    assert "holds (exhaustive, scope tiny: 140 programs)" in out
+    assert "holds (exhaustive, scope tiny: 140 programs / 212 pairs)" in out
+    # A claim recorded false that holds in the scope is marked, and verify exits 1.
+    code, out, err = _verify(["--scope", "tiny", "--claim", "loop-admissible-implies-admissible"])
+    assert code == EXIT_UNEXPECTED and "a counterexample  ✗" in out
+    assert "the smallest one lies outside this scope" in err
+    code, out, _err = _verify(["--scope", "tiny", "--claim", "definitions", "--format", "json"])
+    report = json.loads(out)
+    assert report["exit_status"] == code == 0 and report["not_enumerable"] == []
+    coverage = report["claims"][0]["coverage"]
+    assert (coverage["mode"], coverage["scope"], coverage["programs"], coverage["pairs"]) == (
+        "exhaustive",
+        "tiny",
+        140,
+        212,
+    )
+
+
+def test_verify_scope_finds_the_smallest_counterexample_and_its_proof(tmp_path: Path) -> None:
+    scope = "small,constraints=false,facts=1"
+    name = "loop-admissible-implies-admissible"
+    code, out, err = _verify(["--scope", scope, "--claim", name])
+    assert code == 0, out + err
+    assert "counterexample, smallest in scope small,constraints=false,facts=1 (pair" in out
+    proof = f"reduction-lab verify --claim {name} --scope '{scope},total=2'"
+    assert f"3 rules, 6 atoms, |D| = 1; nothing smaller exists: {proof}" in out
+    data = json.loads(_verify(["--scope", scope, "--claim", name, "--format", "json"])[1])
+    assert data["claims"][0]["smallest"] == {"rules": 3, "atoms": 6, "domain": 1}
+    assert data["claims"][0]["proof"] == proof
+
+
+def test_verify_scope_runs_user_claims(tmp_path: Path) -> None:
+    module = tmp_path / "scoped_claims.py"
+    module.write_text(
+        "from reduction_lab.claims import ClaimVerdict, program_claim\n"
+        "from reduction_lab.herbrand import herbrand_universe\n"
+        "def inside(program, domain):\n"
+        "    return None if domain <= herbrand_universe(program) else 'D not in HU'\n"
+        "def one_rule(program, domain):\n"
+        "    return 'two rules' if len(program.rules) > 1 else None\n"
+        "INSIDE = program_claim('d-inside-hu', 's', inside)\n"
+        "ONE = program_claim('one-rule', 's', one_rule, expected=ClaimVerdict.COUNTEREXAMPLE)\n"
+    )
+    arguments = ["--claim-module", str(module), "--scope", "tiny"]
+    code, out, err = _verify([*arguments, "--claim", "d-inside-hu", "--claim", "one-rule"])
+    assert code == 0, out + err
+    assert "holds (exhaustive, scope tiny: 140 programs / 212 pairs)" in out
+    assert "counterexample, smallest in scope tiny" in out
+    assert f"--claim-module {module} --claim one-rule --scope 'tiny,total=1'" in out
+
+
+@pytest.mark.parametrize(
+    ("arguments", "message"),
+    [
+        (["--scope", "tiny", "--max-pairs", "10"], "more than the budget of 10"),
+        (["--scope", "galaxy"], "unknown scope 'galaxy'"),
+        (["--scope", "tiny", "--claim", "conp-reduction"], "no requested claim is enumerable"),
+        (["--scope", "tiny", "--max-seconds", "0"], "--max-seconds"),
+    ],
+)
+def test_verify_scope_bad_usage_is_one_line_exit_2(
+    arguments: list[str], message: str, capsys: pytest.CaptureFixture[str]
+) -> None:
+    from reduction_lab.cli import main
+
+    with pytest.raises(SystemExit) as exit_info:
+        main(["verify", *arguments])
+    assert exit_info.value.code == 2
+    err = capsys.readouterr().err
+    assert message in err and len(err.strip().splitlines()) == 1, err
+
+
+def test_verify_scope_not_enumerable_claims_are_listed_and_a_cut_is_unknown() -> None:
+    code, out, _err = _verify(
+        ["--scope", "tiny", "--claim", "lin-zhao", "--claim", "conp-reduction"]
+    )
+    assert code == 0
+    assert "conp-reduction: not enumerable: its input is a 3-CNF formula" in out
+    assert "conp-reduction  " not in out.split("\n\n")[1]  # not a row of the table
+    # --max-seconds is the old name of --time-limit: one budget for the whole run.
+    for flag in ("--time-limit", "--max-seconds"):
+        code, out, _err = _verify(["--scope", "tiny", "--claim", "definitions", flag, "0.000001"])
+        assert code == EXIT_UNKNOWN and "unknown: time limit reached after 0 of 212" in out

@@ -262,8 +262,8 @@ def select(names: tuple[str, ...], modules: tuple[str, ...]) -> list[Claim]:
 def render_table(results: list[ClaimResult]) -> str:
     """The results as a table; the counterexamples follow it in clingo syntax."""
     exhaustive = any(r.coverage.mode is Mode.EXHAUSTIVE for r in results)
-    rows = [("claim", "inputs" if exhaustive else "samples", "by definition", "verdict")]
-    rows[0] += ("expected", "seconds")
+    inputs = "inputs" if exhaustive else "samples"
+    rows = [("claim", inputs, "by definition", "verdict", "expected", "seconds")]
     for r in results:
         mark = "" if r.as_expected and not r.errors else "  ✗"
         rows.append(
