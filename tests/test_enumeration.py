@@ -40,7 +40,7 @@ from reduction_lab.theory.exhaustive import (
     run_exhaustive,
     smallest_text,
 )
-from reduction_lab.theory.report import EXIT_AS_EXPECTED, EXIT_UNEXPECTED, exit_status
+from reduction_lab.theory.report import EXIT_AS_EXPECTED, exit_status
 from reduction_lab.theory.verdicts import ClaimVerdict, Mode
 
 MICRO = SCOPES["tiny"].with_(name="micro", facts=1, rules=1, total=2)
@@ -218,8 +218,22 @@ def test_the_first_counterexample_is_a_smallest_one() -> None:
     [below] = run_exhaustive(["loop-admissible-implies-admissible"], scope.with_(total=2))
     assert below.verdict is ClaimVerdict.HOLDS and below.samples > 100
     assert below.samples < place  # the scope below is a prefix of the run that found it
-    assert not below.as_expected and "outside this scope" in (below.problem() or "")
-    assert exit_status([result]) == EXIT_AS_EXPECTED and exit_status([below]) == EXIT_UNEXPECTED
+    # The claim records its smallest counterexample's size (3 rules): below it, "holds"
+    # is the expected verdict, so the proof of minimality exits 0.
+    assert below.expected is ClaimVerdict.HOLDS and below.as_expected
+    assert exit_status([result]) == EXIT_AS_EXPECTED == exit_status([below])
+
+
+def test_below_the_recorded_smallest_size_a_false_claim_is_expected_to_hold() -> None:
+    from reduction_lab.theory.claims import get_claim
+
+    false = get_claim("loop-admissible-implies-admissible")
+    remark = get_claim("loop-admissible-not-safe")
+    assert false.expectation_within(2) is ClaimVerdict.HOLDS
+    assert false.expectation_within(3) is ClaimVerdict.COUNTEREXAMPLE
+    assert remark.expectation_within(2) is ClaimVerdict.NOT_WITNESSED
+    assert remark.expectation_within(3) is ClaimVerdict.WITNESSED
+    assert get_claim("definitions").expectation_within(0) is ClaimVerdict.HOLDS
 
 
 def test_budgets_give_unknown_and_too_large_is_refused() -> None:

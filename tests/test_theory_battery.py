@@ -328,15 +328,27 @@ def _verify(arguments: list[str]) -> tuple[int, str, str]:
     return result.exit_code, result.stdout, result.stderr
 
 
-def test_verify_scope_prints_the_random_runs_table_and_exits_by_the_records() -> None:
+def test_verify_scope_prints_the_random_runs_table_and_exits_by_the_records(
+    tmp_path: Path,
+) -> None:
     code, out, err = _verify(["--scope", "tiny", "--claim", "lin-zhao", "--claim", "definitions"])
     assert code == 0, out + err
     assert out.splitlines()[2].split()[:3] == ["claim", "inputs", "by"]  # the random table's
     assert "holds (exhaustive, scope tiny: 140 programs)" in out
     assert "holds (exhaustive, scope tiny: 140 programs / 212 pairs)" in out
-    # A claim recorded false that holds in the scope is marked, and verify exits 1.
+    # Below the recorded size of its smallest counterexample (3 rules) a false claim is
+    # expected to hold, so the proof of minimality exits 0 ...
     code, out, err = _verify(["--scope", "tiny", "--claim", "loop-admissible-implies-admissible"])
-    assert code == EXIT_UNEXPECTED and "a counterexample  ✗" in out
+    assert code == 0 and "holds (exhaustive, scope tiny" in out, out + err
+    # ... and a claim recorded false, with no recorded size, that holds is marked: exit 1.
+    module = tmp_path / "never_false.py"
+    module.write_text(
+        "from reduction_lab.claims import ClaimVerdict, program_claim\n"
+        "NEVER = program_claim('never-false', 's', lambda program, domain: None,\n"
+        "                      expected=ClaimVerdict.COUNTEREXAMPLE)\n"
+    )
+    code, out, err = _verify(["--claim-module", str(module), "--scope", "tiny"])
+    assert code == EXIT_UNEXPECTED and "a counterexample  ✗" in out, out + err
     assert "the smallest one lies outside this scope" in err
     code, out, _err = _verify(["--scope", "tiny", "--claim", "definitions", "--format", "json"])
     report = json.loads(out)

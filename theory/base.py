@@ -109,6 +109,10 @@ class Claim:
     expected: ClaimVerdict | None = None
     """The verdict the claim is known to have; ``None``: holds (universal) or witnessed
     (existential)."""
+    smallest_rules: int | None = None
+    """For a claim known to fail (an existential claim known to be witnessed): the rules,
+    facts included, of its smallest counterexample (witness), as an exhaustive run proved.
+    A scope with fewer rules in all contains none, so there it is expected to hold."""
 
     def __post_init__(self) -> None:
         allowed = _EXPECTABLE[self.kind]
@@ -124,6 +128,16 @@ class Claim:
         if self.expected is not None:
             return self.expected
         return ClaimVerdict.WITNESSED if self.kind == "existential" else ClaimVerdict.HOLDS
+
+    def expectation_within(self, max_rules: int) -> ClaimVerdict:
+        """The verdict expected of an exhaustive run over programs of at most ``max_rules``
+        rules in all: :attr:`expectation`, unless the smallest counterexample (witness) is
+        larger, when the claim holds (is not witnessed) on every such program."""
+        if self.smallest_rules is None or max_rules >= self.smallest_rules:
+            return self.expectation
+        if self.kind == "existential":
+            return ClaimVerdict.NOT_WITNESSED
+        return ClaimVerdict.HOLDS
 
     @property
     def stream(self) -> str:

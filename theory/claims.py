@@ -59,10 +59,20 @@ except ImportError:  # pragma: no cover - only while the planning modules are mi
 KNOWN_FALSE: tuple[str, ...] = ("loop-admissible-implies-admissible", "skeleton-property")
 """The claims of the paper that are false as stated (``docs/theory-findings.md``)."""
 
+SMALLEST_RULES: dict[str, int] = {
+    "loop-admissible-implies-admissible": 3,
+    "loop-admissible-not-safe": 3,
+}
+"""Rules (facts included) of each claim's smallest counterexample or witness, proven by
+``verify --scope small`` finding one with 3 and ``--scope 'small,total=2'`` none
+(``docs/theory-findings.md``)."""
+
 
 def _recorded(claim: Claim) -> Claim:
     if claim.name in KNOWN_FALSE and claim.expected is None:
-        return replace(claim, expected=ClaimVerdict.COUNTEREXAMPLE)
+        claim = replace(claim, expected=ClaimVerdict.COUNTEREXAMPLE)
+    if claim.name in SMALLEST_RULES and claim.smallest_rules is None:
+        claim = replace(claim, smallest_rules=SMALLEST_RULES[claim.name])
     return claim
 
 
@@ -145,4 +155,12 @@ def load_claims(source: str) -> tuple[Claim, ...]:
     return claims
 
 
-__all__ = ["CLAIMS", "KNOWN_FALSE", "ClaimModuleError", "claims_of", "get_claim", "load_claims"]
+__all__ = [
+    "CLAIMS",
+    "KNOWN_FALSE",
+    "SMALLEST_RULES",
+    "ClaimModuleError",
+    "claims_of",
+    "get_claim",
+    "load_claims",
+]

@@ -351,7 +351,7 @@ def _result(
         coverage,
         tally.found,
         wall * tally.busy / total_busy,
-        claim.expectation,
+        claim.expectation_within(scope.max_total),
         tally.first_error,
         scope.describe(),
         tally.smallest,
