@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import subprocess
+import sys
 
 import pytest
 from hypothesis import given
@@ -115,3 +117,52 @@ def test_arbitrary_text_never_gives_a_traceback(tmp_path_factory, text: str) -> 
             main(command)
         except SystemExit as exit_:
             assert exit_.code in (0, 2)
+
+
+# --- inputs the engine refuses in one line ------------------------------------------
+
+
+@pytest.mark.parametrize("command", [["ground"], ["models"], ["check", "--domain", "a"]])
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        ("p(été).\n".encode(), "prog.lp:1:3: lexer error, unexpected 'é'"),
+        (b"p(a).\nq(\xe9).\n", "prog.lp:2:3: byte 0xe9 is not UTF-8"),
+        (("p(" + "f(" * 150 + "a" + ")" * 150 + ").").encode(), "a term nested more than 100"),
+    ],
+)
+def test_bad_program_text_is_one_line_exit_2(
+    run_cli, tmp_path, command: list[str], content: bytes, message: str
+) -> None:
+    path = tmp_path / "prog.lp"
+    path.write_bytes(content)
+    result = run_cli(command[0], str(path), *command[1:])
+    assert result.exit_code == 2
+    assert result.stderr.count("\n") == 1 and message in result.stderr
+    assert "Traceback" not in result.stderr and "PANIC" not in result.stderr
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        (b"p(a).\n q(\xff).\n", "<stdin>:2:4: byte 0xff is not UTF-8"),
+        ("p(été).".encode(), "<stdin>:1:3: lexer error"),
+    ],
+)
+def test_bad_bytes_on_stdin_name_stdin(content: bytes, message: str) -> None:
+    completed = subprocess.run(
+        [sys.executable, "-m", "reduction_lab", "ground", "-"],
+        input=content,
+        capture_output=True,
+        check=False,
+        timeout=60,
+    )
+    stderr = completed.stderr.decode()
+    assert completed.returncode == 2 and stderr.count("\n") == 1 and message in stderr
+
+
+def test_utf8_strings_are_grounded_and_solved(run_cli, write_program) -> None:
+    path = write_program('p("été"). % café\nq(X) :- p(X).\n')
+    result = run_cli("models", path, "--format", "json")
+    assert result.exit_code == 0, result.stderr
+    assert json.loads(result.stdout)["answer_sets"] == [['p("été")', 'q("été")']]

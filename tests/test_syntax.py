@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from reduction_lab.errors import ProgramSyntaxError, ReductionLabError, UnsupportedConstructError
-from reduction_lab.syntax import load_program, parse_program
+from reduction_lab.syntax import MAX_TERM_DEPTH, load_program, parse_program
 
 
 def test_accepts_the_fragment() -> None:
@@ -86,3 +86,56 @@ def test_error_in_second_file_names_that_file(tmp_path) -> None:
 def test_missing_file() -> None:
     with pytest.raises(ReductionLabError, match=r"nope\.lp: no such file"):
         load_program(["nope.lp"])
+
+
+# --- characters, encodings and nesting ------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "column"),
+    [("p(été).", 3), ("p(a). q(ü).", 9), ('p("é"). q(x, ü).', 15), ("p(a) :- é.", 9)],
+)
+def test_non_ascii_outside_strings_is_refused_as_clingo_does(text: str, column: int) -> None:
+    with pytest.raises(ProgramSyntaxError) as raised:
+        parse_program(text, "x.lp")
+    assert str(raised.value).startswith(f"x.lp:1:{column}: lexer error, unexpected '")
+    assert "\n" not in str(raised.value)
+
+
+def test_non_ascii_in_strings_and_comments_is_kept() -> None:
+    program = parse_program('p("été"). % café\n%* ünï %* nested *% *% q("ü\\"x").')
+    assert [str(rule) for rule in program.rules] == ['p("été").', 'q("ü\\"x").']
+
+
+def test_non_utf8_file_names_the_byte_position(tmp_path) -> None:
+    path = tmp_path / "bad.lp"
+    path.write_bytes(b"p(a).\n q(\xff).\n")
+    with pytest.raises(ProgramSyntaxError, match=r"bad\.lp:2:4: byte 0xff is not UTF-8"):
+        load_program([path])
+
+
+def test_non_ascii_file_is_refused_with_its_location(tmp_path) -> None:
+    path = tmp_path / "u.lp"
+    path.write_text("p(a).\np(été).\n", encoding="utf-8")
+    with pytest.raises(ProgramSyntaxError, match=r"u\.lp:2:3: lexer error, unexpected 'é'"):
+        load_program([path])
+
+
+def nested(depth: int) -> str:
+    return "p(" + "f(" * depth + "a" + ")" * depth + ")."
+
+
+def test_terms_up_to_the_depth_limit_are_accepted() -> None:
+    program = parse_program(nested(MAX_TERM_DEPTH), "deep.lp")
+    assert str(program.rules[0]) == nested(MAX_TERM_DEPTH)
+
+
+@pytest.mark.parametrize("depth", [MAX_TERM_DEPTH + 1, 150, 1000])
+def test_deeper_terms_are_refused_with_a_location(depth: int, tmp_path) -> None:
+    expected = rf"deep\.lp:1:\d+: a term nested more than {MAX_TERM_DEPTH} deep"
+    with pytest.raises(UnsupportedConstructError, match=expected):
+        parse_program(nested(depth), "deep.lp")
+    path = tmp_path / "deep.lp"
+    path.write_text(nested(depth))
+    with pytest.raises(UnsupportedConstructError, match=expected):
+        load_program([path])

@@ -12,6 +12,12 @@ clingo syntax. The fragment is
   constraint ``:- p(X), -p(X).``);
 * ``#show`` (accepted and ignored: the engine always works on all atoms).
 
+Programs are UTF-8 text. clingo's identifiers are ASCII, so a non-ASCII character
+outside a string or a comment (``p(été).``) is refused, as clingo refuses it, with a
+:class:`~reduction_lab.errors.ProgramSyntaxError` at its ``file:line:column`` (columns
+count bytes, as clingo's do); so are bytes that are not UTF-8. Terms may be nested at
+most :data:`MAX_TERM_DEPTH` deep (``f(f(...))``): the engine's term walkers recurse.
+
 Everything else (disjunction, body aggregates, conditional literals in bodies,
 double negation, ``#external``, theory atoms, ``#script``, ``#program`` parts
 other than ``base``, optimisation statements, ``@``-functions) is refused with
@@ -41,6 +47,12 @@ from reduction_lab.errors import (
 )
 
 _T = ast.ASTType
+
+MAX_TERM_DEPTH = 100
+"""How deeply terms may be nested (``f(f(a))`` is 2 deep); deeper terms are refused."""
+
+# Term nodes: nesting these is what MAX_TERM_DEPTH counts.
+_TERM_TYPES = frozenset({_T.Function, _T.UnaryOperation, _T.BinaryOperation, _T.Interval, _T.Pool})
 
 # clingo's messages look like "<file>:3:5-7: error: syntax error, unexpected ..."
 _CLINGO_MESSAGE = re.compile(
@@ -79,7 +91,116 @@ def location_of(node: ast.AST) -> SourceLocation:
 
 def parse_program(text: str, name: str = "<string>") -> Program:
     """Parse a program given as text; ``name`` is used in error locations."""
+    check_characters(text, name)
     return _parse([(name, text)])
+
+
+def decode_program(data: bytes, name: str) -> str:
+    """Program bytes as text: UTF-8, else a :class:`ProgramSyntaxError` at the first bad byte.
+
+    >>> decode_program(b"p(a).\\n\\xffq.", "x.lp")
+    Traceback (most recent call last):
+    ...
+    reduction_lab.errors.ProgramSyntaxError: x.lp:2:1: byte 0xff is not UTF-8 ...
+    """
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        start = error.start
+        line_start = data.rfind(b"\n", 0, start) + 1
+        location = SourceLocation(name, data.count(b"\n", 0, start) + 1, start - line_start + 1)
+        raise ProgramSyntaxError(
+            f"byte 0x{data[start]:02x} is not UTF-8 (programs are read as UTF-8)", location
+        ) from None
+
+
+def check_characters(text: str, name: str) -> None:
+    """Refuse a non-ASCII character outside strings, comments and ``#script`` blocks.
+
+    clingo's lexer refuses such a character too, but its message then holds a partial
+    UTF-8 sequence that its Python logger cannot decode; so the engine looks first.
+
+    >>> check_characters('p("été"). % été', "x.lp")
+    >>> check_characters("p(été).", "x.lp")
+    Traceback (most recent call last):
+    ...
+    reduction_lab.errors.ProgramSyntaxError: x.lp:1:3: lexer error, unexpected 'é' ...
+    """
+    if text.isascii():
+        return
+    index = _first_foreign_character(text)
+    if index is None:
+        return
+    line_start = text.rfind("\n", 0, index) + 1
+    line = text.count("\n", 0, index) + 1
+    column = len(text[line_start:index].encode("utf-8", "surrogatepass")) + 1
+    character = text[index]
+    shown = repr(character)[1:-1] if character.isprintable() else f"U+{ord(character):04X}"
+    raise ProgramSyntaxError(
+        f"lexer error, unexpected '{shown}' (clingo's identifiers are ASCII; other "
+        "characters may occur only in strings and comments)",
+        SourceLocation(name, line, column),
+    )
+
+
+def _first_foreign_character(text: str) -> int | None:
+    """The index of the first non-ASCII character that clingo's lexer would read as a token."""
+    index, length, depth = 0, len(text), 0
+    while index < length:
+        character = text[index]
+        if depth:  # inside %* ... *%, which nests
+            if text.startswith("%*", index):
+                depth, index = depth + 1, index + 2
+            elif text.startswith("*%", index):
+                depth, index = depth - 1, index + 2
+            else:
+                index += 1
+        elif text.startswith("%*", index):
+            depth, index = 1, index + 2
+        elif character == "%":
+            end = text.find("\n", index)
+            index = length if end < 0 else end
+        elif character == '"':
+            index += 1
+            while index < length and text[index] not in '"\n':
+                index += 2 if text[index] == "\\" else 1
+            index += 1
+        elif text.startswith("#script", index):
+            end = text.find("#end", index)
+            index = length if end < 0 else end + 4
+        elif not character.isascii():
+            return index
+        else:
+            index += 1
+    return None
+
+
+def check_depth(statement: ast.AST, name: str | None = None) -> None:
+    """Refuse terms nested deeper than :data:`MAX_TERM_DEPTH` (walked without recursion).
+
+    ``name`` replaces clingo's ``<string>`` in the error's location.
+    """
+    stack: list[tuple[ast.AST, int]] = [(statement, 0)]
+    while stack:
+        node, depth = stack.pop()
+        if node.ast_type in _TERM_TYPES:
+            depth += 1
+            if depth > MAX_TERM_DEPTH:
+                location = location_of(node)
+                if name is not None and location.filename == "<string>":
+                    location = SourceLocation(name, location.line, location.column)
+                raise UnsupportedConstructError(
+                    f"a term nested more than {MAX_TERM_DEPTH} deep (the engine's limit)",
+                    location,
+                )
+        if node.ast_type == _T.SymbolicAtom:  # the predicate is not a term
+            depth -= 1
+        for key in node.keys():  # noqa: SIM118 (a clingo AST node, not a dict)
+            value = getattr(node, key)
+            if isinstance(value, ast.AST):
+                stack.append((value, depth))
+            elif isinstance(value, ast.ASTSequence):
+                stack.extend((item, depth) for item in value)
 
 
 def load_program(paths: Sequence[str | Path]) -> Program:
@@ -91,6 +212,7 @@ def load_program(paths: Sequence[str | Path]) -> Program:
             raise ReductionLabError(f"{path}: no such file")
     statements: list[ast.AST] = []
     for path in paths:  # one at a time: clingo would not keep the files' order
+        check_characters(decode_program(_read_bytes(path), str(path)), str(path))
         messages: list[str] = []
         try:
             ast.parse_files(
@@ -102,6 +224,13 @@ def load_program(paths: Sequence[str | Path]) -> Program:
         except RuntimeError:
             raise _syntax_error(messages, str(path)) from None
     return _build(statements, tuple(str(path) for path in paths))
+
+
+def _read_bytes(path: str | Path) -> bytes:
+    try:
+        return Path(path).read_bytes()
+    except OSError as error:
+        raise ReductionLabError(f"{path}: cannot read ({error.strerror})") from None
 
 
 def _collect_into(messages: list[str]) -> Callable[[MessageCode, str], None]:
@@ -129,6 +258,8 @@ def _parse(sources: Iterable[tuple[str, str]]) -> Program:
             )
         except RuntimeError:
             raise _syntax_error(messages, name) from None
+        for statement in collected:
+            check_depth(statement, name)
         statements.extend(_rename_locations(statement, name) for statement in collected)
     return _build(statements, tuple(names))
 
@@ -156,6 +287,7 @@ def _build(statements: list[ast.AST], names: tuple[str, ...]) -> Program:
     rules: list[ast.AST] = []
     definitions: list[ast.AST] = []
     for statement in statements:
+        check_depth(statement)
         kind = statement.ast_type
         if kind == _T.Rule:
             _check_rule(statement)

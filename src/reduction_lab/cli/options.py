@@ -46,7 +46,7 @@ from reduction_lab.errors import ReductionLabError
 from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, ground
 from reduction_lab.herbrand import herbrand_universe, parse_domain
-from reduction_lab.syntax import Program, load_program, parse_program
+from reduction_lab.syntax import Program, decode_program, load_program, parse_program
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -278,7 +278,9 @@ def read_program(files: Iterable[str]) -> Program:
         if path != STDIN and not Path(path).is_file():
             raise ReductionLabError(f"{path}: no such file")
     parts = [
-        parse_program(sys.stdin.read(), STDIN_NAME) if path == STDIN else load_program([path])
+        parse_program(decode_program(sys.stdin.buffer.read(), STDIN_NAME), STDIN_NAME)
+        if path == STDIN
+        else load_program([path])
         for path in paths
     ]
     return Program(
