@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
+import time
+
 import clingo
 import pytest
 from clingo import Function, Number, String
 
 from reduction_lab.errors import DomainError, GroundingLimitError, UnsupportedConstructError
 from reduction_lab.ground_program import GroundRule
-from reduction_lab.grounding import ground
+from reduction_lab.grounding import check_intervals, ground
+from reduction_lab.grounding.estimate import rule_sizes
+from reduction_lab.grounding.plan import plan_rule
 from reduction_lab.herbrand import herbrand_universe, parse_domain
 from reduction_lab.semantics import sorted_answer_sets
 from reduction_lab.syntax import parse_program
@@ -190,3 +194,51 @@ def test_zero_ary_atom_named_like_a_const_is_not_substituted() -> None:
 )
 def test_choice_guards_become_bounds(text: str, expected: str) -> None:
     assert expected in texts(ground(parse_program(text)))
+
+
+# --- the estimate is checked before grounding ----------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "rule_at", "instances"),
+    [
+        ("p(1..100000000).", "1:1", "100000000"),
+        ("p(1..2000000).", "1:1", "2000000"),
+        ("q(X,Y) :- X=1..3000, Y=1..3000.", "1:1", "9000000"),
+        ("#const n=10000000. p(1..n*2).", "1:20", "20000000"),
+        ("{ a(1..2000000) }.", "1:1", "2000001"),
+        ("p(a). p(1..600000). q(1..600000).", "1:21", "600000"),
+    ],
+)
+@pytest.mark.parametrize("mode", ["exact", "clingo"])
+def test_huge_intervals_are_refused_before_grounding(
+    text: str, rule_at: str, instances: str, mode: str
+) -> None:
+    program = parse_program(text, "big.lp")
+    start = time.perf_counter()
+    with pytest.raises(GroundingLimitError) as raised:
+        check_intervals(program)
+    with pytest.raises(GroundingLimitError):
+        ground(program, mode=mode)  # type: ignore[arg-type]
+    assert time.perf_counter() - start < 2
+    message = str(raised.value)
+    assert f"the rule at big.lp:{rule_at}: {instances} instances" in message
+    assert message.endswith("raise --max-ground-rules") and "\n" not in message
+
+
+def test_intervals_within_the_limit_are_grounded() -> None:
+    program = parse_program("#const n=3. p(1..n*2). { q(1..2) }. r(X..X+1) :- p(X).")
+    sizes = rule_sizes(program, [plan_rule(i, rule) for i, rule in enumerate(program.rules)])
+    assert [size.rule for size in sizes] == [6, 1, 1]  # X..X+1 is not sized
+    assert [size.elements for size in sizes] == [(), (2,), ()]
+    check_intervals(program, max_rules=10)  # 6 + (1 + 2) + 1
+    with pytest.raises(GroundingLimitError):
+        check_intervals(program, max_rules=9)
+    assert len(ground(program, mode="clingo", max_rules=100)) == 6 + 1 + 6 * 2
+
+
+def test_exact_mode_counts_domain_assignments_times_intervals() -> None:
+    program = parse_program("p(a;b;c). q(X,1..1000) :- p(X).")
+    with pytest.raises(GroundingLimitError, match=r"1003000 instances over 1003 constants"):
+        ground(program, max_rules=2000)  # |HU(Π)| = 1003, times 1000 interval values
+    assert len(ground(program, [clingo.Function("a")], max_rules=2000)) == 3 + 1000

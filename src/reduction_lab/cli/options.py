@@ -44,7 +44,7 @@ from reduction_lab.cli.params import (
 )
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.ground_program import GroundingMode, GroundProgram
-from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, ground
+from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, check_intervals, ground
 from reduction_lab.herbrand import herbrand_universe, parse_domain
 from reduction_lab.syntax import Program, decode_program, load_program, parse_program
 
@@ -307,8 +307,9 @@ def resolve_domain(
 def ground_from_options(
     files: Iterable[str], domain_text: str | None, mode: GroundingMode, max_rules: int
 ) -> tuple[Program, GroundProgram]:
-    """Π and Π|_D, HU(Π) computed once."""
+    """Π and Π|_D, HU(Π) computed once (after the intervals are sized)."""
     program = read_program(files)
+    check_intervals(program, max_rules)
     universe = herbrand_universe(program)
     domain = resolve_domain(program, domain_text, universe=universe)
     return program, ground(program, universe if domain is None else domain, mode, max_rules)

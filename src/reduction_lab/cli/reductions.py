@@ -29,6 +29,7 @@ from reduction_lab.cli.options import (
     timeout_option,
 )
 from reduction_lab.ground_program import GroundingMode
+from reduction_lab.grounding import check_intervals
 from reduction_lab.herbrand import herbrand_universe, parse_domain
 from reduction_lab.reductions.check import check_instance_interruptibly
 from reduction_lab.reductions.domain_closure import Signature, compute_closure
@@ -140,6 +141,7 @@ def check_command(
     PROG.lp `-` reads the program from standard input.
     """
     program = read_program(files)
+    check_intervals(program, max_rules)
     universe = herbrand_universe(program)
     domain = parse_domain(domain_text, universe)
     report = _run_checks(
@@ -188,6 +190,7 @@ def reduce_command(
     PROG.lp `-` reads the program from standard input.
     """
     program = read_program(files)
+    check_intervals(program, max_rules)
     universe = herbrand_universe(program)
     seed = parse_domain(seed_text, universe, parameter="seed")
     closure = compute_closure(program, seed, list(relations) or None, universe=universe)

@@ -71,14 +71,27 @@ from reduction_lab.grounding.compile import (
     meta_rules,
 )
 from reduction_lab.grounding.decode import decode_atom, identity, read_rules
-from reduction_lab.grounding.plan import check_exact_size, plan_rule
+from reduction_lab.grounding.estimate import check_estimate, rule_sizes
+from reduction_lab.grounding.plan import RulePlan, plan_rule
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.syntax import Program
 
-__all__ = ["DEFAULT_MAX_GROUND_RULES", "ground"]
+__all__ = ["DEFAULT_MAX_GROUND_RULES", "check_intervals", "ground"]
 
 DEFAULT_MAX_GROUND_RULES = 1_000_000
 """Default limit on the size of a ground program (raise with ``--max-ground-rules``)."""
+
+
+def _plans(program: Program) -> list[RulePlan]:
+    return [plan_rule(index, rule) for index, rule in enumerate(program.rules)]
+
+
+def check_intervals(program: Program, max_rules: int = DEFAULT_MAX_GROUND_RULES) -> None:
+    """Refuse, with :class:`GroundingLimitError`, a program whose intervals alone give more
+    than ``max_rules`` rule instances; cheap, and to be called before HU(Π) is computed
+    (which expands every ground interval)."""
+    plans = _plans(program)
+    check_estimate(plans, rule_sizes(program, plans), max_rules)
 
 
 def ground(
@@ -90,15 +103,18 @@ def ground(
     """Π|_D for D = ``domain`` (HU(Π) when ``None``) in the given mode.
 
     Raises :class:`GroundingLimitError` when the ground program would exceed
-    ``max_rules`` rules (in ``exact`` mode this is checked before grounding, from
-    the number of assignments to enumerate).
+    ``max_rules`` rules. This is checked before grounding, and before HU(Π) is
+    computed, from the estimate of :mod:`reduction_lab.grounding.estimate` (interval
+    sizes, and in ``exact`` mode ``|D|^variables``), then again on the rules read back.
     """
     if mode not in ("exact", "clingo"):
         raise ReductionLabError(f"--mode: unknown grounding mode '{mode}' (exact or clingo)")
+    plans = _plans(program)
+    sizes = rule_sizes(program, plans)
+    check_estimate(plans, sizes, max_rules)
     constants = herbrand_universe(program) if domain is None else frozenset(domain)
-    plans = [plan_rule(index, rule) for index, rule in enumerate(program.rules)]
     if mode == "exact":
-        check_exact_size(plans, len(constants), max_rules)
+        check_estimate(plans, sizes, max_rules, len(constants))
     needs_facts = mode == "clingo" or any(
         element.positive or element.negative for plan in plans for element in plan.elements
     )

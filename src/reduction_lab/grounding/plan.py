@@ -12,8 +12,8 @@ program of :mod:`reduction_lab.grounding.compile` is built from:
 * a choice rule's elements keep their own local variables, assigned per element, and
   its guards become the bounds of the ground choice rule.
 
-:func:`check_exact_size` counts the assignments ``exact`` mode enumerates,
-``|D|^(number of guarded variables)`` per rule and element, before any is made.
+:mod:`reduction_lab.grounding.estimate` counts, from a plan, the assignments grounding
+would enumerate, before any is made.
 """
 
 from __future__ import annotations
@@ -24,10 +24,10 @@ from dataclasses import dataclass
 
 from clingo import ast
 
-from reduction_lab.errors import GroundingLimitError, UnsupportedConstructError
+from reduction_lab.errors import UnsupportedConstructError
 from reduction_lab.syntax import location_of
 
-__all__ = ["Element", "RulePlan", "check_exact_size", "plan_rule"]
+__all__ = ["Element", "RulePlan", "plan_rule"]
 
 _T = ast.ASTType
 _CMP = ast.ComparisonOperator
@@ -44,6 +44,7 @@ class Element:
     positive: tuple[ast.AST, ...]
     negative: tuple[ast.AST, ...]
     builtins: tuple[str, ...]
+    intervals: tuple[ast.AST, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -63,6 +64,9 @@ class RulePlan:
     elements: tuple[Element, ...]
     lower: str | None
     upper: str | None
+    intervals: tuple[ast.AST, ...] = ()
+    """The intervals ``l..u`` of the rule outside its choice elements (each bound by a
+    fresh variable of ``bindings``)."""
 
 
 class _Fresh:
@@ -75,14 +79,21 @@ class _Fresh:
 
 
 def _replace_terms(
-    node: ast.AST, fresh: _Fresh, bindings: list[str], anonymous: list[str]
+    node: ast.AST,
+    fresh: _Fresh,
+    bindings: list[str],
+    anonymous: list[str],
+    intervals: list[ast.AST] | None = None,
 ) -> ast.AST:
-    """Replace intervals by fresh variables (recording ``V = l..u``) and ``_`` by fresh names."""
+    """Replace intervals by fresh variables (recording ``V = l..u``, and the interval in
+    ``intervals``) and ``_`` by fresh names."""
 
     class Replacer(ast.Transformer):
         def visit_Interval(self, term: ast.AST) -> ast.AST:
             name = fresh()
             bindings.append(f"{name} = {term}")
+            if intervals is not None:
+                intervals.append(term)
             return ast.Variable(term.location, name)
 
         def visit_Variable(self, term: ast.AST) -> ast.AST:
@@ -142,14 +153,17 @@ def plan_rule(index: int, rule: ast.AST) -> RulePlan:
     _check_no_anonymous_in_negative(rule.body)
     bindings: list[str] = []
     anonymous: list[str] = []
-    body = [_replace_terms(literal, fresh, bindings, anonymous) for literal in rule.body]
+    intervals: list[ast.AST] = []
+    body = [_replace_terms(literal, fresh, bindings, anonymous, intervals) for literal in rule.body]
     positive, negative, builtins = _split_body(body)
     lower = upper = None
     elements: list[Element] = []
     if head.ast_type == _T.Aggregate:
-        left = head.left_guard and _replace_terms(head.left_guard.term, fresh, bindings, anonymous)
+        left = head.left_guard and _replace_terms(
+            head.left_guard.term, fresh, bindings, anonymous, intervals
+        )
         right = head.right_guard and _replace_terms(
-            head.right_guard.term, fresh, bindings, anonymous
+            head.right_guard.term, fresh, bindings, anonymous, intervals
         )
         lower, upper = _bounds(head, left, right)
         global_nodes = [*body, *(term for term in (left, right) if term is not None)]
@@ -158,9 +172,13 @@ def plan_rule(index: int, rule: ast.AST) -> RulePlan:
             _check_no_anonymous_in_negative(element.condition)
             local_bindings: list[str] = []
             local_anonymous: list[str] = []
-            atom = _replace_terms(element.literal.atom, fresh, local_bindings, local_anonymous)
+            local_intervals: list[ast.AST] = []
+            atom = _replace_terms(
+                element.literal.atom, fresh, local_bindings, local_anonymous, local_intervals
+            )
             condition = [
-                _replace_terms(c, fresh, local_bindings, local_anonymous) for c in element.condition
+                _replace_terms(c, fresh, local_bindings, local_anonymous, local_intervals)
+                for c in element.condition
             ]
             c_positive, c_negative, c_builtins = _split_body(condition)
             local = [v for v in _variables([atom, *condition]) if v not in global_variables]
@@ -174,6 +192,7 @@ def plan_rule(index: int, rule: ast.AST) -> RulePlan:
                     positive=tuple(c_positive),
                     negative=tuple(c_negative),
                     builtins=tuple(c_builtins),
+                    intervals=tuple(local_intervals),
                 )
             )
         head_atom = None
@@ -181,7 +200,7 @@ def plan_rule(index: int, rule: ast.AST) -> RulePlan:
         variables = global_variables
     else:
         head_atom = (
-            _replace_terms(head.atom, fresh, bindings, anonymous)
+            _replace_terms(head.atom, fresh, bindings, anonymous, intervals)
             if head.atom.ast_type == _T.SymbolicAtom
             else None
         )
@@ -202,6 +221,7 @@ def plan_rule(index: int, rule: ast.AST) -> RulePlan:
         elements=tuple(elements),
         lower=lower,
         upper=upper,
+        intervals=tuple(intervals),
     )
 
 
@@ -238,20 +258,3 @@ def _bounds(
         lower = low.format(f"({term})") if low is not None else lower
         upper = up.format(f"({term})") if up is not None else upper
     return lower, upper
-
-
-def check_exact_size(plans: list[RulePlan], domain_size: int, max_rules: int) -> None:
-    """Raise :class:`GroundingLimitError` when ``exact`` mode would enumerate more than
-    ``max_rules`` assignments over ``domain_size`` constants."""
-    total = 0
-    for plan in plans:
-        total += domain_size ** len(plan.guarded_variables)
-        for element in plan.elements:
-            total += domain_size ** (len(plan.guarded_variables) + len(element.guarded_variables))
-        if total > max_rules:
-            raise GroundingLimitError(
-                f"exact grounding over {domain_size} constants would enumerate more than "
-                f"{max_rules} rule instances (rule at {location_of(plan.source)} alone has "
-                f"{len(plan.guarded_variables)} variables); use --mode clingo or raise "
-                f"--max-ground-rules"
-            )
