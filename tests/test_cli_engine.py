@@ -166,3 +166,22 @@ def test_utf8_strings_are_grounded_and_solved(run_cli, write_program) -> None:
     result = run_cli("models", path, "--format", "json")
     assert result.exit_code == 0, result.stderr
     assert json.loads(result.stdout)["answer_sets"] == [['p("été")', 'q("été")']]
+
+
+@pytest.mark.parametrize("command", [["check", "--domain", "a"], ["ground"], ["models"]])
+def test_engine_commands_do_not_import_the_heavy_libraries(tmp_path, command: list[str]) -> None:
+    path = tmp_path / "p.lp"
+    path.write_text("p(a).\n")
+    arguments = [command[0], str(path), *command[1:]]
+    script = (
+        "import atexit, sys\n"
+        "heavy = ('sympy', 'hypothesis', 'rich', 'dask')\n"
+        "atexit.register(lambda: print(*[m for m in heavy if m in sys.modules], file=sys.stderr))\n"
+        "from reduction_lab.cli import main\n"
+        f"main({arguments!r})\n"
+    )
+    completed = subprocess.run(
+        [sys.executable, "-c", script], capture_output=True, text=True, check=False, timeout=60
+    )
+    assert completed.returncode in (0, 1), completed.stderr
+    assert completed.stderr.strip() == ""

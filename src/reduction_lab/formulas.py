@@ -26,8 +26,8 @@ from __future__ import annotations
 
 from collections.abc import Collection, Iterable
 from functools import cached_property
+from typing import TYPE_CHECKING
 
-import sympy
 from clingo import Symbol
 from pysat.card import CardEnc, EncType
 from pysat.formula import CNF, IDPool
@@ -35,16 +35,23 @@ from pysat.formula import CNF, IDPool
 from reduction_lab.ground_program import GroundProgram, GroundRule
 from reduction_lab.loops import external_supports
 
+if TYPE_CHECKING:
+    import sympy
+
 Clause = list[int]
 
 
 def atom_symbol(atom: Symbol) -> sympy.Symbol:
     """The sympy symbol of a ground atom (named by its clingo text)."""
+    import sympy  # here, not at the top: only the sympy forms need it, and it is slow
+
     return sympy.Symbol(str(atom))
 
 
 def body_sympy(rule: GroundRule) -> sympy.Basic:
     """body(r) as a sympy conjunction (``true`` for an empty body)."""
+    import sympy  # here, not at the top: only the sympy forms need it, and it is slow
+
     literals = [atom_symbol(a) for a in rule.positive]
     literals += [sympy.Not(atom_symbol(a)) for a in rule.negative]
     return sympy.And(*literals)
@@ -52,6 +59,8 @@ def body_sympy(rule: GroundRule) -> sympy.Basic:
 
 def loop_formula_sympy(loop: Collection[Symbol], program: GroundProgram) -> sympy.Basic:
     """LF(L, Π) as a sympy expression."""
+    import sympy  # here, not at the top: only the sympy forms need it, and it is slow
+
     premise = sympy.And(*(atom_symbol(a) for a in sorted(loop)))
     supports = sympy.Or(*(body_sympy(r) for r in external_supports(loop, program)))
     return sympy.Implies(premise, supports, evaluate=False)
@@ -161,6 +170,8 @@ class Encoding:
 
 def completion_sympy(program: GroundProgram) -> sympy.Basic:
     """Clark's completion as a sympy formula (for small programs and tests)."""
+    import sympy  # here, not at the top: only the sympy forms need it, and it is slow
+
     conjuncts: list[sympy.Basic] = []
     for rule in program.rules:
         body = body_sympy(rule)
@@ -180,6 +191,8 @@ def completion_sympy(program: GroundProgram) -> sympy.Basic:
 
 def _cardinality(atoms: list[sympy.Symbol], lower: int | None, upper: int | None) -> sympy.Basic:
     from itertools import combinations
+
+    import sympy  # here, not at the top: only the sympy forms need it, and it is slow
 
     options = []
     for size in range(len(atoms) + 1):

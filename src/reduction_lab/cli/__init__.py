@@ -8,6 +8,7 @@ never a traceback.
 
 from __future__ import annotations
 
+import importlib
 import sys
 
 import click
@@ -32,9 +33,38 @@ def _register_commands() -> None:
     )
 
 
+_COMMAND_MODULES = {
+    "ground": "engine",
+    "graph": "engine",
+    "loops": "engine",
+    "models": "engine",
+    "demo": "engine",
+    "check": "reductions",
+    "reduce": "reductions",
+    "eval": "evaluation",
+    "plan": "planning",
+    "verify": "theory",
+    "vh": "vh",
+}
+"""The module that defines each command: a run imports only its command's module."""
+
+
+def _register_command_of(argv: list[str]) -> None:
+    """Register the command ``argv`` names, or every command when it names none we know
+    (``--help``, a typo: click then lists them all)."""
+    name = next((argument for argument in argv if not argument.startswith("-")), None)
+    module = _COMMAND_MODULES.get(name or "")
+    if module is None:
+        _register_commands()
+        return
+    importlib.import_module(f"reduction_lab.cli.{module}")
+    if name not in main_group.commands:  # a command moved: fall back to all of them
+        _register_commands()
+
+
 def main(argv: list[str] | None = None) -> None:
     """Entry point of the console script."""
-    _register_commands()
+    _register_command_of(sys.argv[1:] if argv is None else argv)
     try:
         exit_code = main_group.main(args=argv, prog_name="reduction-lab", standalone_mode=False)
     except click.exceptions.Abort:

@@ -278,9 +278,7 @@ def read_program(files: Iterable[str]) -> Program:
         if path != STDIN and not Path(path).is_file():
             raise ReductionLabError(f"{path}: no such file")
     parts = [
-        parse_program(decode_program(sys.stdin.buffer.read(), STDIN_NAME), STDIN_NAME)
-        if path == STDIN
-        else load_program([path])
+        parse_program(_read_stdin(), STDIN_NAME) if path == STDIN else load_program([path])
         for path in paths
     ]
     return Program(
@@ -288,6 +286,14 @@ def read_program(files: Iterable[str]) -> Program:
         tuple(definition for part in parts for definition in part.definitions),
         tuple(STDIN_NAME if path == STDIN else path for path in paths),
     )
+
+
+def _read_stdin() -> str:
+    """Standard input as UTF-8 text (its bytes decoded here, so that bad ones are named)."""
+    buffer = getattr(sys.stdin, "buffer", None)
+    if buffer is None:  # a text stream without bytes (a test's StringIO)
+        return sys.stdin.read()
+    return decode_program(buffer.read(), STDIN_NAME)
 
 
 def resolve_domain(

@@ -90,9 +90,10 @@ def rule_sizes(program: Program, plans: Sequence[RulePlan]) -> list[RuleSize]:
 def estimated_instances(plan: RulePlan, size: RuleSize, domain_size: int = 1) -> int:
     """The estimate of the module docstring for one rule over ``domain_size`` constants."""
     guarded = len(plan.guarded_variables)
-    total = size.rule * domain_size**guarded
+    total: int = size.rule * math.prod([domain_size] * guarded)
     for element, product in zip(plan.elements, size.elements, strict=True):
-        total += size.rule * product * domain_size ** (guarded + len(element.guarded_variables))
+        variables = guarded + len(element.guarded_variables)
+        total += size.rule * product * math.prod([domain_size] * variables)
     return total
 
 
