@@ -44,9 +44,9 @@ from reduction_lab.cli.params import (
 )
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.ground_program import GroundingMode, GroundProgram
-from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, ground
+from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, check_intervals, ground
 from reduction_lab.herbrand import herbrand_universe, parse_domain
-from reduction_lab.syntax import Program, load_program, parse_program
+from reduction_lab.syntax import Program, decode_program, load_program, parse_program
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -278,7 +278,7 @@ def read_program(files: Iterable[str]) -> Program:
         if path != STDIN and not Path(path).is_file():
             raise ReductionLabError(f"{path}: no such file")
     parts = [
-        parse_program(sys.stdin.read(), STDIN_NAME) if path == STDIN else load_program([path])
+        parse_program(_read_stdin(), STDIN_NAME) if path == STDIN else load_program([path])
         for path in paths
     ]
     return Program(
@@ -286,6 +286,14 @@ def read_program(files: Iterable[str]) -> Program:
         tuple(definition for part in parts for definition in part.definitions),
         tuple(STDIN_NAME if path == STDIN else path for path in paths),
     )
+
+
+def _read_stdin() -> str:
+    """Standard input as UTF-8 text (its bytes decoded here, so that bad ones are named)."""
+    buffer = getattr(sys.stdin, "buffer", None)
+    if buffer is None:  # a text stream without bytes (a test's StringIO)
+        return sys.stdin.read()
+    return decode_program(buffer.read(), STDIN_NAME)
 
 
 def resolve_domain(
@@ -305,8 +313,9 @@ def resolve_domain(
 def ground_from_options(
     files: Iterable[str], domain_text: str | None, mode: GroundingMode, max_rules: int
 ) -> tuple[Program, GroundProgram]:
-    """Π and Π|_D, HU(Π) computed once."""
+    """Π and Π|_D, HU(Π) computed once (after the intervals are sized)."""
     program = read_program(files)
+    check_intervals(program, max_rules)
     universe = herbrand_universe(program)
     domain = resolve_domain(program, domain_text, universe=universe)
     return program, ground(program, universe if domain is None else domain, mode, max_rules)
