@@ -228,3 +228,24 @@ def test_bad_replay_files_are_one_line_errors(tmp_path: Path, content: str, mess
     assert "\n" not in str(error.value)
     with pytest.raises(ReductionLabError, match="does not exist"):
         ss.ReplaySource(tmp_path / "missing.jsonl")
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        (
+            b'{"instance": "a", "output": "[WALK] <a> (1)"}\n{"instance": "\xff"}\n',
+            ":2:15: not UTF-8",
+        ),
+        (b'{"instance": "a", "output": "[WALK] <\x00> (1)"}\n', ":1:38: a binary file"),
+    ],
+)
+def test_a_replay_file_that_is_not_text_is_an_error_at_its_line(
+    tmp_path: Path, content: bytes, message: str
+) -> None:
+    path = tmp_path / "replay.jsonl"
+    path.write_bytes(content)
+    with pytest.raises(ReductionLabError) as error:
+        ss.ReplaySource(path)
+    assert str(error.value).startswith(str(path)) and message in str(error.value)
+    assert "\n" not in str(error.value)

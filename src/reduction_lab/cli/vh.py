@@ -90,10 +90,11 @@ def instances_command(
     out: Path,
 ) -> None:
     """Map programs onto scenes with VirtualHome's check_script; keep executable ones."""
-    from reduction_lab.virtualhome import data, instances
+    from reduction_lab.virtualhome import agreement, data, instances
 
     located = data.resolve_data_dir(data_dir)
     chosen = _scenes(located, scenes)
+    agreement.configure_simulator(located)  # a bad resource file: an error, not N failures
     programs = instances.select_programs(data.load_programs(located), sample, seed)
     if not out.parent.exists():
         raise ReductionLabError(f"--out: directory {out.parent} does not exist")

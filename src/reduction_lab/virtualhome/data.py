@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
+from reduction_lab.virtualhome import files
 
 ENV_VAR = "REDUCTION_LAB_DATA_DIR"
 DEFAULT_DIR = Path("..") / "shared" / "virtualhome"
@@ -96,14 +97,47 @@ def _first_dir(root: Path, names: tuple[str, ...]) -> Path | None:
 
 
 def load_scene(data: DataDir, scene: int) -> dict[str, Any]:
-    """The scene graph ``TrimmedTestScene<scene>`` in VirtualHome's ``{nodes, edges}`` form."""
+    """The scene graph ``TrimmedTestScene<scene>`` in VirtualHome's ``{nodes, edges}`` form.
+
+    A file that is not a scene graph (nodes with an integer ``id`` and a ``class_name``,
+    edges with ``from_id``, ``relation_type`` and ``to_id``) is an error naming it.
+    """
     path = data.scene_path(scene)
     if not path.is_file():
         raise ReductionLabError(f"{path} does not exist", parameter="scene", value=scene)
-    graph = _read_json(path)
-    if not isinstance(graph, dict) or "nodes" not in graph or "edges" not in graph:
-        raise ReductionLabError(f"{path}: not a scene graph (needs 'nodes' and 'edges')")
+    graph = files.read_json(path)
+    problem = scene_graph_problem(graph)
+    if problem is not None:
+        raise ReductionLabError(f"{path}: not a scene graph ({problem})")
     return {"nodes": graph["nodes"], "edges": graph["edges"]}
+
+
+_NODE_FIELDS = (("id", int), ("class_name", str))
+_EDGE_FIELDS = (("from_id", int), ("relation_type", str), ("to_id", int))
+
+
+def scene_graph_problem(graph: Any) -> str | None:
+    """What makes ``graph`` not a VirtualHome scene graph, or ``None`` when it is one.
+
+    >>> scene_graph_problem({"nodes": [{"id": 1, "class_name": "kitchen"}], "edges": []})
+    >>> scene_graph_problem({"nodes": [{"id": "1", "class_name": "kitchen"}], "edges": []})
+    "node 0: 'id' is not an integer"
+    """
+    if not isinstance(graph, dict) or "nodes" not in graph or "edges" not in graph:
+        return "needs 'nodes' and 'edges'"
+    for key, fields in (("nodes", _NODE_FIELDS), ("edges", _EDGE_FIELDS)):
+        if not isinstance(graph[key], list):
+            return f"'{key}' is not a list"
+        for index, record in enumerate(graph[key]):
+            what = f"{key[:-1]} {index}"
+            if not isinstance(record, dict):
+                return f"{what} is not an object"
+            for name, kind in fields:
+                value = record.get(name)
+                if not isinstance(value, kind) or isinstance(value, bool):
+                    article = "an integer" if kind is int else "a string"
+                    return f"{what}: {name!r} is not {article}"
+    return None
 
 
 def load_programs(data: DataDir) -> list[Program]:
@@ -122,24 +156,23 @@ def load_programs(data: DataDir) -> list[Program]:
 
 
 def _programs_from_jsonl(path: Path) -> Iterator[Program]:
-    with path.open(encoding="utf-8") as handle:
-        for number, line in enumerate(handle, start=1):
-            if not line.strip():
-                continue
-            try:
-                record = json.loads(line)
-                yield Program(
-                    id=str(record["id"]),
-                    title=str(record.get("title", "")),
-                    description=str(record.get("description", "")),
-                    script=tuple(str(s) for s in record["script"]),
-                    precond_json=json.dumps(record.get("precond", [])),
-                )
-            except (json.JSONDecodeError, KeyError, TypeError) as error:
-                raise ReductionLabError(
-                    f"not a program record ({type(error).__name__}: {error})",
-                    SourceLocation(str(path), number, 1),
-                ) from error
+    for number, line in files.iter_lines(path):
+        if not line.strip():
+            continue
+        try:
+            record = json.loads(line)
+            yield Program(
+                id=str(record["id"]),
+                title=str(record.get("title", "")),
+                description=str(record.get("description", "")),
+                script=tuple(str(s) for s in record["script"]),
+                precond_json=json.dumps(record.get("precond", [])),
+            )
+        except (json.JSONDecodeError, KeyError, TypeError) as error:
+            raise ReductionLabError(
+                f"not a program record ({type(error).__name__}: {error})",
+                SourceLocation(str(path), number, 1),
+            ) from error
 
 
 def _release_root(root: Path) -> Path | None:
@@ -157,17 +190,5 @@ def _programs_from_release(root: Path) -> Iterator[Program]:
         description = lines[1].strip() if len(lines) > 1 else ""
         script = tuple(line.strip() for line in lines[2:] if line.strip().startswith("["))
         precond_path = root / "initstate" / subset / f"{stem}.json"
-        precond = _read_json(precond_path) if precond_path.is_file() else []
+        precond = files.read_json(precond_path) if precond_path.is_file() else []
         yield Program(f"{subset}/{stem}", title, description, script, json.dumps(precond))
-
-
-def _read_json(path: Path) -> Any:
-    try:
-        with path.open(encoding="utf-8") as handle:
-            return json.load(handle)
-    except json.JSONDecodeError as error:
-        raise ReductionLabError(
-            f"invalid JSON: {error.msg}", SourceLocation(str(path), error.lineno, error.colno)
-        ) from error
-    except OSError as error:
-        raise ReductionLabError(f"{path}: cannot read ({error.strerror})") from error

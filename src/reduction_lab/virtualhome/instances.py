@@ -10,7 +10,6 @@ does not depend on order or parallelism; nor on the string-hash seed
 
 from __future__ import annotations
 
-import gzip
 import hashlib
 import json
 import random
@@ -20,11 +19,11 @@ from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
 from functools import cached_property
 from pathlib import Path
-from typing import IO, Any, cast
+from typing import Any
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
 from reduction_lab.jobs import Executor, run
-from reduction_lab.virtualhome import data, simulator
+from reduction_lab.virtualhome import data, files, simulator
 from reduction_lab.virtualhome.data import DataDir, Program
 from reduction_lab.virtualhome.scene import SceneGraph
 
@@ -201,6 +200,7 @@ def generate(
         if scene not in data.SCENES:
             raise ReductionLabError("the scenes are 1 to 6", parameter="scene", value=scene)
         data.load_scene(located, scene)  # fail early on a missing scene file
+    simulator.configure(located.resources_dir)  # and on a bad resource file
     programs = select_programs(data.load_programs(located), limit, seed)
     jobs = ((program, scene, seed) for scene in scenes for program in programs)
     yield from run(
@@ -212,31 +212,29 @@ def generate(
     )
 
 
-def _open(path: Path, mode: str) -> IO[str]:
-    # Two graphs of ~6,500 relations make an instance ~0.7 MB; `.gz` files are gzipped.
-    if path.suffix == ".gz":
-        return cast(IO[str], gzip.open(path, mode + "t", encoding="utf-8"))
-    return path.open(mode, encoding="utf-8")
-
-
 def write_jsonl(instances: Iterable[Instance], path: Path) -> int:
-    """Write instances one JSON object a line (gzipped if ``path`` ends in .gz)."""
+    """Write instances one JSON object a line (gzipped if ``path`` ends in .gz).
+
+    A file that cannot be written is an error naming it, and leaves no file behind.
+    """
     count = 0
-    with _open(path, "w") as handle:
+    with files.writing(path) as handle:
         for instance in instances:
             handle.write(json.dumps(instance.to_json(), separators=(",", ":")) + "\n")
             count += 1
     return count
 
 
-def iter_jsonl(path: Path) -> Iterator[Instance]:
-    """Read an instances file written by :func:`write_jsonl`, one instance at a time."""
+def _existing(path: Path) -> Path:
     if not path.is_file():
         raise ReductionLabError(f"{path} does not exist", parameter="instances")
-    with _open(path, "r") as handle:
-        for number, line in enumerate(handle, start=1):
-            if not line.strip():
-                continue
+    return path
+
+
+def iter_jsonl(path: Path) -> Iterator[Instance]:
+    """Read an instances file written by :func:`write_jsonl`, one instance at a time."""
+    for number, line in files.iter_lines(_existing(path)):
+        if line.strip():
             yield _parse_record(line, path, number)
 
 
@@ -256,24 +254,19 @@ def read_jsonl(path: Path) -> list[Instance]:
 
 
 def count_jsonl(path: Path) -> int:
-    """The number of instances in a file (without parsing them)."""
-    if not path.is_file():
-        raise ReductionLabError(f"{path} does not exist", parameter="instances")
-    with _open(path, "r") as handle:
-        return sum(1 for line in handle if line.strip())
+    """The number of instances in a file (without parsing them; the whole file is read,
+    so a file that is not UTF-8 or a truncated gzip file is an error before any work)."""
+    return sum(1 for _, line in files.iter_lines(_existing(path)) if line.strip())
 
 
 def find_instance(path: Path, instance_id: str) -> Instance | None:
     """The instance with ``instance_id``, parsing only that line."""
-    if not path.is_file():
-        raise ReductionLabError(f"{path} does not exist", parameter="instances")
     needle = '"id":' + json.dumps(instance_id)
-    with _open(path, "r") as handle:
-        for number, line in enumerate(handle, start=1):
-            if needle in line[:400] or needle.replace(":", ": ") in line[:400]:
-                instance = _parse_record(line, path, number)
-                if instance.id == instance_id:
-                    return instance
+    for number, line in files.iter_lines(_existing(path)):
+        if needle in line[:400] or needle.replace(":", ": ") in line[:400]:
+            instance = _parse_record(line, path, number)
+            if instance.id == instance_id:
+                return instance
     return None
 
 

@@ -28,6 +28,7 @@ _RESOURCE_FILES = {
     "load_object_placing": "object_script_placing.json",
     "load_properties_data": "properties_data.json",
 }
+_PLACING = "object_script_placing.json"  # lists of {destination, relation, room}
 
 
 @dataclass(frozen=True)
@@ -170,16 +171,21 @@ def _enum_value(member: Any) -> Any:
 
 
 def configure(resources_dir: Path) -> dict[str, types.ModuleType]:
-    """Import the executor and point its resource loaders at ``resources_dir``."""
+    """Import the executor and point its resource loaders at ``resources_dir``.
+
+    Each resource file is read first with the wheel's own loader; one that is missing,
+    not JSON or not of the shape the executor reads is an error naming it (else every
+    preparation would fail on it alike).
+    """
     global _configured_resources, _name_equivalence, _unity2script
     modules = _import_evolving_graph()
     resources_dir = resources_dir.resolve()
     if _configured_resources == resources_dir:
         return modules
-    for loader, file_name in _RESOURCE_FILES.items():
-        path = resources_dir / file_name
-        if not path.is_file():
-            raise ReductionLabError(f"{path}: resource file of the simulator not found")
+    paths = {loader: resources_dir / name for loader, name in _RESOURCE_FILES.items()}
+    for loader, path in paths.items():
+        check_resource(path, getattr(modules["utils"], loader))
+    for loader, path in paths.items():
         # WORKAROUND 3: the wheel does not ship virtualhome/resources/, and the
         # loaders join their default `file_name` to the package directory. An
         # absolute default makes os.path.join return it unchanged.
@@ -187,6 +193,32 @@ def configure(resources_dir: Path) -> dict[str, types.ModuleType]:
     _configured_resources = resources_dir
     _name_equivalence = _unity2script = None
     return modules
+
+
+def check_resource(path: Path, loader: Any = None) -> None:
+    """Refuse a resource file of the simulator that is missing, not UTF-8 JSON, not an
+    object of lists, or (given the wheel's ``loader``) one that the loader rejects."""
+    from reduction_lab.virtualhome import files
+
+    if not path.is_file():
+        raise ReductionLabError(f"{path}: resource file of the simulator not found")
+    value = files.read_json(path)
+    element = dict if path.name == _PLACING else str
+    if not isinstance(value, dict) or not all(
+        isinstance(v, list) and all(isinstance(x, element) for x in v) for v in value.values()
+    ):
+        kind = "objects" if element is dict else "strings"
+        raise ReductionLabError(
+            f"{path}: not a resource file of the simulator (expected an object of lists of {kind})"
+        )
+    if loader is None:
+        return
+    try:
+        loader(str(path))
+    except Exception as error:  # the wheel's own KeyError on an unknown property, ...
+        raise ReductionLabError(
+            f"{path}: not a resource file of the simulator ({type(error).__name__}: {error})"
+        ) from None
 
 
 def available() -> str | None:

@@ -1,6 +1,7 @@
 """Recorded LLM outputs: a JSONL file, one object a line, ``{"instance": ID, "output":
 TEXT}`` (the model's raw answer) or ``{"instance": ID, "plan": [LINE, ...]}``; an
-optional ``"model"`` is reported.
+optional ``"model"`` is reported. The file is UTF-8 (gzipped when its name ends in
+``.gz``); a line that is not is an error naming it.
 """
 
 from __future__ import annotations
@@ -14,6 +15,7 @@ from reduction_lab.skeletons.sources.rough import (
     InitialPlan,
     parse_initial_plan,
 )
+from reduction_lab.virtualhome import files
 from reduction_lab.virtualhome.instances import Instance
 
 
@@ -25,10 +27,9 @@ class ReplaySource:
         if not self.path.is_file():
             raise ReductionLabError(f"replay file {self.path} does not exist")
         self._records: dict[str, tuple[str, str | None]] = {}
-        with self.path.open(encoding="utf-8") as handle:
-            for number, line in enumerate(handle, start=1):
-                if line.strip():
-                    self._read(line, number)
+        for number, line in files.iter_lines(self.path):
+            if line.strip():
+                self._read(line, number)
 
     def _read(self, line: str, number: int) -> None:
         where = SourceLocation(str(self.path), number, 1)

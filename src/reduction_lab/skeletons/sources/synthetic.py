@@ -6,7 +6,6 @@ CI and the offline benchmarks use it.
 from __future__ import annotations
 
 import hashlib
-import json
 import random
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass, field, replace
@@ -23,6 +22,7 @@ from reduction_lab.skeletons.sources.rough import (
     ground_truth,
     scene_classes,
 )
+from reduction_lab.virtualhome import files
 from reduction_lab.virtualhome.instances import Instance
 from reduction_lab.virtualhome.scripts import ScriptLine
 
@@ -156,13 +156,12 @@ class NoiseVocabulary:
     @staticmethod
     def from_resources(resources_dir: Path) -> NoiseVocabulary:
         """From VirtualHome's ``properties_data.json`` and ``class_name_equivalence.json``."""
-        try:
-            properties = json.loads((resources_dir / "properties_data.json").read_text())
-            equivalence = json.loads((resources_dir / "class_name_equivalence.json").read_text())
-        except (OSError, json.JSONDecodeError) as error:
-            raise ReductionLabError(
-                f"cannot read VirtualHome's resource files in {resources_dir}: {error}"
-            ) from error
+        from reduction_lab.virtualhome.simulator import check_resource
+
+        for name in ("properties_data.json", "class_name_equivalence.json"):
+            check_resource(resources_dir / name)
+        properties = files.read_json(resources_dir / "properties_data.json")
+        equivalence = files.read_json(resources_dir / "class_name_equivalence.json")
         synonyms: dict[str, set[str]] = {}
         for name, others in equivalence.items():
             group = {name, *others}

@@ -1,0 +1,134 @@
+"""Reading and writing the planner's input files, every failure one line naming the file.
+
+Text is UTF-8: a byte that is not is an error at ``file:line:col`` (the column counted
+in characters), never a ``UnicodeDecodeError``, and the bytes are never echoed. A NUL
+byte marks a binary file. A name ending in ``.gz`` is gzip: a file that is not gzip, or
+a gzip stream cut short, is an error naming the file (Python's ``EOFError`` for a
+truncated stream would otherwise read as an interrupt). A file written with
+:func:`writing` is removed when the writing fails, so no half-written file is left.
+
+>>> decode_text("wash\\ncafé\\n".encode(), "plan.txt")
+'wash\\ncafé\\n'
+>>> decode_text(b"find(2)\\nwash(\\xff)\\n", "plan.txt")
+Traceback (most recent call last):
+reduction_lab.errors.ReductionLabError: plan.txt:2:6: not UTF-8 text (byte 0xff)
+"""
+
+from __future__ import annotations
+
+import gzip
+import json
+import zlib
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+from typing import IO, Any, BinaryIO, cast
+
+from reduction_lab.errors import ReductionLabError, SourceLocation
+
+
+def _location(data: bytes, offset: int, filename: str, first_line: int) -> SourceLocation:
+    """The line and column (1-based, the column in characters) of byte ``offset``."""
+    start = data.rfind(b"\n", 0, offset) + 1
+    line = first_line + data.count(b"\n", 0, start)
+    column = len(data[start:offset].decode("utf-8", errors="replace")) + 1
+    return SourceLocation(filename, line, column)
+
+
+def decode_text(data: bytes, filename: str, first_line: int = 1) -> str:
+    """``data`` as UTF-8 text; an undecodable or NUL byte is an error at its line and column.
+
+    ``first_line`` is the line number of ``data``'s first line (for one line of a file).
+    """
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        where = _location(data, error.start, filename, first_line)
+        raise ReductionLabError(f"not UTF-8 text (byte 0x{data[error.start]:02x})", where) from None
+    nul = data.find(b"\0")
+    if nul >= 0:
+        where = _location(data, nul, filename, first_line)
+        raise ReductionLabError("a binary file, not text (a NUL byte)", where)
+    return text
+
+
+def _cannot(path: Path, verb: str, error: OSError) -> ReductionLabError:
+    return ReductionLabError(f"{path}: cannot {verb} ({error.strerror or error})")
+
+
+def read_text(path: Path) -> str:
+    """The whole file as UTF-8 text (:func:`decode_text`)."""
+    try:
+        data = Path(path).read_bytes()
+    except OSError as error:
+        raise _cannot(path, "read", error) from None
+    return decode_text(data, str(path))
+
+
+def read_json(path: Path) -> Any:
+    """The JSON value of a file; invalid JSON is an error at its line and column."""
+    text = read_text(path)
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as error:
+        where = SourceLocation(str(path), error.lineno, error.colno)
+        raise ReductionLabError(f"invalid JSON: {error.msg}", where) from None
+
+
+def _open_binary(path: Path) -> BinaryIO:
+    if path.suffix == ".gz":
+        return cast(BinaryIO, gzip.open(path, "rb"))
+    return path.open("rb")
+
+
+def iter_lines(path: Path) -> Iterator[tuple[int, str]]:
+    """``(line number, line)`` of a text file (gunzipped when its name ends in ``.gz``),
+    each line decoded as UTF-8 on its own, so that an error names its line."""
+    path = Path(path)
+    number = 0
+    try:
+        with _open_binary(path) as handle:
+            for number, raw in enumerate(handle, start=1):
+                yield number, decode_text(raw, str(path), number)
+    except gzip.BadGzipFile as error:
+        if str(error).startswith("Not a gzipped file"):  # the file's bytes are not echoed
+            raise ReductionLabError(f"{path}: not a gzip file, though named .gz") from None
+        raise ReductionLabError(f"{path}: a damaged gzip file ({error})") from None
+    except EOFError:
+        raise ReductionLabError(
+            f"{path}: a truncated gzip file (its compressed data ends in line {number + 1})"
+        ) from None
+    except zlib.error as error:
+        raise ReductionLabError(f"{path}: a damaged gzip file ({error})") from None
+    except OSError as error:
+        raise _cannot(path, "read", error) from None
+
+
+def _open_for_writing(path: Path) -> IO[str]:
+    # The caller closes it in its own `with`, after the open has been checked.
+    if path.suffix == ".gz":
+        return cast(IO[str], gzip.open(path, "wt", encoding="utf-8"))
+    return path.open("w", encoding="utf-8")
+
+
+@contextmanager
+def writing(path: Path) -> Iterator[IO[str]]:
+    """A text file open for writing (gzipped when its name ends in ``.gz``).
+
+    Failing to open or write it is an error naming it; on any error (not an interrupt,
+    which keeps what was written) the file is removed, so none is left half-written.
+    """
+    path = Path(path)
+    try:
+        handle = _open_for_writing(path)
+    except OSError as error:
+        raise _cannot(path, "write", error) from None
+    try:
+        with handle:
+            yield handle
+    except OSError as error:
+        path.unlink(missing_ok=True)
+        raise _cannot(path, "write", error) from None
+    except Exception:
+        path.unlink(missing_ok=True)
+        raise
