@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
-from reduction_lab.errors import ReductionLabError
+from reduction_lab.errors import ReductionLabError, SourceLocation
 from reduction_lab.skeletons.language import (
     Act,
     Item,
@@ -33,9 +33,10 @@ def resolve_script_objects(
 
     ``classes`` maps the graph's node ids to class names and ``id_mapping`` the
     program's (class, instance number) to node ids; the rule is
-    :func:`reduction_lab.virtualhome.scripts.to_node_ids` (``(n)`` is node n when node n is
-    of that class, else instance n of the class or of one of ``aliases(class)``, the
-    names VirtualHome's preparation may have renamed it to). Items that are not script lines
+    :func:`reduction_lab.virtualhome.scripts.to_node_ids`: ``(n)`` is node n when node n
+    is of that class or of one of ``aliases(class)`` (the names VirtualHome's preparation
+    may have renamed it to), else instance n of the class or of an alias; when neither
+    is there it is an error, never another class's node. Items that are not script lines
     (``find(2)``, fluents) already name node ids and stay. Errors name the item's file
     (or flag), line and column.
     """
@@ -48,7 +49,9 @@ def resolve_script_objects(
         try:
             (line,) = to_node_ids([item.source.line], classes, id_mapping, where.filename, aliases)
         except ReductionLabError as error:
-            raise error.relocated(where) from None
+            # the error's column is within the item's text: count it from the item's start
+            column = where.column + (error.location.column - 1 if error.location else 0)
+            raise error.relocated(SourceLocation(where.filename, where.line, column)) from None
         (act,) = skeleton_from_script([line]).items
         return act
 

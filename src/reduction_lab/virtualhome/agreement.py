@@ -19,7 +19,7 @@ from typing import Any
 
 from reduction_lab import jobs
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.virtualhome import simulator, world_model
+from reduction_lab.virtualhome import files, simulator, world_model
 from reduction_lab.virtualhome.data import DataDir
 from reduction_lab.virtualhome.instances import Instance
 from reduction_lab.virtualhome.scripts import ScriptLine, format_script, parse_script, to_node_ids
@@ -346,8 +346,12 @@ class ExecuteResult:
 
 
 def execute_file(instance: Instance, path: Path) -> ExecuteResult:
-    """Run the script in ``path`` (node-id or class-instance form) on the instance."""
-    text = path.read_text(encoding="utf-8", errors="replace")
+    """Run the script in ``path`` (node-id or class-instance form) on the instance.
+
+    The file is UTF-8 text (:func:`reduction_lab.virtualhome.files.read_text`: a binary
+    file is an error naming it, its bytes never echoed).
+    """
+    text = files.read_text(path)
     lines = parse_script(text, filename=str(path))
     if not lines:
         raise ReductionLabError(f"{path}: no script lines")

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
 
@@ -70,11 +70,16 @@ _PARAM = re.compile(r"\s*<(?P<name>[^<>]+?)>\s*\((?P<number>[0-9]+(?:\.[0-9]+)?)
 
 @dataclass(frozen=True)
 class ScriptObject:
-    """``<name> (number)``; ``node`` is the node id when the line says it (``(1.27)``)."""
+    """``<name> (number)``; ``node`` is the node id when the line says it (``(1.27)``).
+
+    ``column`` is where the object starts in its line (1-based), for errors; it takes no
+    part in comparisons.
+    """
 
     name: str
     number: int
     node: int | None = None
+    column: int | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -83,6 +88,7 @@ class ScriptLine:
 
     action: str
     objects: tuple[ScriptObject, ...]
+    lineno: int | None = field(default=None, compare=False, repr=False)  # in its file
 
     def node_ids(self) -> tuple[int, ...]:
         """The node ids of a node-id line."""
@@ -125,19 +131,25 @@ def parse_line(text: str, filename: str = "<script>", line: int = 1) -> ScriptLi
                 f"malformed object {remainder.strip()!r}: expected '<class> (id)'",
                 SourceLocation(filename, line, column),
             )
-        number = param.group("number")
+        number, name = param.group("number"), param.group("name")
+        column = offset + param.start("name")  # the '<' before the name, 1-based
+        if not name.isprintable():
+            raise ReductionLabError(
+                f"malformed object <{name!r}>: a class name is printable text",
+                SourceLocation(filename, line, column),
+            )
         if "." in number:
             instance, node = number.split(".")
-            objects.append(ScriptObject(_class(param.group("name")), int(instance), int(node)))
+            objects.append(ScriptObject(_class(name), int(instance), int(node), column))
         else:
-            objects.append(ScriptObject(_class(param.group("name")), int(number)))
+            objects.append(ScriptObject(_class(name), int(number), None, column))
         position = param.end()
     if len(objects) != ACTION_ARITY[action]:
         raise ReductionLabError(
             f"[{action}] takes {ACTION_ARITY[action]} object(s), got {len(objects)}",
             SourceLocation(filename, line, 1),
         )
-    return ScriptLine(action, tuple(objects))
+    return ScriptLine(action, tuple(objects), line)
 
 
 def _class(name: str) -> str:
@@ -178,38 +190,58 @@ def to_node_ids(
 ) -> tuple[ScriptLine, ...]:
     """Resolve every object to a node id of the graph whose classes are ``classes``.
 
-    ``<cup> (1.27)`` is node 27. ``<cup> (27)`` is node 27 when node 27 exists and is a
-    cup; otherwise it is instance 27 of class cup (or of one of ``aliases("cup")``, the
-    names VirtualHome's preparation may have renamed it to), looked up in
-    ``id_mapping``, the instance's mapping from the program's objects to nodes.
+    ``<cup> (1.27)`` is node 27. ``<cup> (27)`` is node 27 when node 27 is a cup (or of
+    one of ``aliases("cup")``, the names VirtualHome's preparation may have renamed it
+    to); otherwise it is instance 27 of class cup (or of an alias), looked up in
+    ``id_mapping``, the instance's mapping from the program's objects to nodes. When
+    neither is there the line is an error at the object's line and column: a number is
+    never taken as a node of another class.
+
+    >>> classes = {1: "bathroom", 417: "computer"}
+    >>> line = parse_line("[SWITCHON] <computer> (417)")
+    >>> to_node_ids([line], classes, {})[0].format()
+    '[SWITCHON] <computer> (417)'
+    >>> try:
+    ...     to_node_ids([parse_line("[FIND] <unicorn> (1)")], classes, {})
+    ... except ReductionLabError as error:
+    ...     print(error)
+    <script>:1:8: object <unicorn> (1) is neither node 1 (a <bathroom>) nor instance 1 of
+    <unicorn> among the task's objects
     """
     resolved = []
-    for number, line in enumerate(lines, start=1):
+    for index, line in enumerate(lines, start=1):
         objects = []
         for obj in line.objects:
+            where = SourceLocation(filename, line.lineno or index, obj.column or 1)
             node = obj.node
             if node is None:
-                names = [obj.name, *aliases(obj.name)]
-                mapped = [
-                    id_mapping[(n, obj.number)] for n in names if (n, obj.number) in id_mapping
-                ]
-                if classes.get(obj.number) == obj.name:
-                    node = obj.number
-                elif mapped:
-                    node = mapped[0]
-                elif obj.number in classes:
-                    node = obj.number
-                else:
-                    raise ReductionLabError(
-                        f"object <{obj.name}> ({obj.number}) is neither a node id of the "
-                        "graph nor an instance of the task's objects",
-                        SourceLocation(filename, number, 1),
-                    )
+                node = _resolve(obj, classes, id_mapping, [obj.name, *aliases(obj.name)], where)
             if node not in classes:
                 raise ReductionLabError(
-                    f"object id {node} (<{obj.name}>) is not in the graph",
-                    SourceLocation(filename, number, 1),
+                    f"object id {node} (<{obj.name}>) is not in the graph", where
                 )
-            objects.append(ScriptObject(classes[node], obj.number, node))
-        resolved.append(ScriptLine(line.action, tuple(objects)))
+            objects.append(ScriptObject(classes[node], obj.number, node, obj.column))
+        resolved.append(ScriptLine(line.action, tuple(objects), line.lineno))
     return tuple(resolved)
+
+
+def _resolve(
+    obj: ScriptObject,
+    classes: Mapping[int, str],
+    id_mapping: Mapping[tuple[str, int], int],
+    names: list[str],
+    where: SourceLocation,
+) -> int:
+    """The node of ``<name> (n)``: node n if it is of one of ``names``, else instance n."""
+    if classes.get(obj.number) in names:
+        return obj.number
+    for name in names:
+        if (name, obj.number) in id_mapping:
+            return id_mapping[(name, obj.number)]
+    found = classes.get(obj.number)
+    node = f"node {obj.number} (a <{found}>)" if found is not None else f"node {obj.number}"
+    raise ReductionLabError(
+        f"object <{obj.name}> ({obj.number}) is neither {node} nor instance {obj.number} "
+        f"of <{obj.name}> among the task's objects",
+        where,
+    )
