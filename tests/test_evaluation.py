@@ -402,3 +402,12 @@ def test_error_rows_are_retried_when_resuming(instances_file: Path, tmp_path: Pa
     rows_after = store.read_results(out / "results.jsonl")
     assert sorted(r.instance for r in rows_after) == sorted([first.id, second.id])
     assert {r.status for r in rows_after} == {Status.SOLVED}
+
+
+def test_cli_out_that_is_a_file_says_so(run_cli, tmp_path: Path, instances_file: Path) -> None:
+    out = tmp_path / "results.txt"
+    out.write_text("mine\n", encoding="utf-8")
+    result = run_cli("eval", "--instances", str(instances_file), "--out", str(out), "--limit", "1")
+    assert result.exit_code == 2, result
+    assert result.stderr.strip() == f"reduction-lab: error: --out {out}: is a file, not a directory"
+    assert out.read_text(encoding="utf-8") == "mine\n"

@@ -235,10 +235,10 @@ def test_skeleton_script_lines_joined_by_semicolons_or_newlines(
     [
         ("[WALK] <kitchen> (1); [FIND] <cup>", ("--skeleton:1:30:", "malformed object")),
         ("[WALK] <kitchen> (1); [FIND]", ("--skeleton:1:23:", "[FIND] takes 1 object")),
-        ("find(4); [GRAB] <cup> (77)", ("--skeleton:1:10:", "<cup> (77)")),
-        ("find(4)\\n[GRAB] <cup> (77)", ("--skeleton:2:1:", "<cup> (77)")),
+        ("find(4); [GRAB] <cup> (77)", ("--skeleton:1:17:", "<cup> (77)")),
+        ("find(4)\\n[GRAB] <cup> (77)", ("--skeleton:2:8:", "<cup> (77)")),
         ("find(4); [JUMP] <cup> (1)", ("--skeleton:1:11:", "unknown action [JUMP]")),
-        ("   ", ("--skeleton", "empty")),
+        ("   ", ("--skeleton: the skeleton has no items",)),
     ],
 )
 def test_malformed_skeleton_text_is_one_line_with_the_position(
@@ -318,3 +318,74 @@ def test_an_impossible_step_on_a_real_scene_is_unsolvable_at_once(run_cli, scene
     record = json.loads(result.stdout)
     assert record["status"] == "unsolvable" and record["ended"] == "precheck"
     assert f"skeleton item 1 pour({room},{room}): [POUR] is never applicable" in record["reason"]
+
+
+@pytest.mark.parametrize(
+    ("skeleton", "where", "found"),
+    [
+        ("[FIND] <unicorn> (1)", "--skeleton:1:8:", "node 1 (a <character>)"),
+        ("[SWITCHON] <mouse> (7)", "--skeleton:1:12:", "node 7 (a <lamp>)"),
+        ("find(4); [GRAB] <unicorn> (4)", "--skeleton:1:17:", "node 4 (a <cup>)"),
+    ],
+)
+def test_a_script_object_is_never_taken_as_a_node_of_another_class(
+    run_cli, home_file: str, skeleton: str, where: str, found: str
+) -> None:
+    result = run_cli(
+        "plan", "--instance", "builtin/home", "--instances", home_file, "--skeleton", skeleton
+    )  # fmt: skip
+    assert_clean_error(result, where, found, "among the task's objects")
+    assert result.stdout == ""
+
+
+@pytest.mark.parametrize("skeleton", ["", ";;;", "[]", "% x", "  \n ; % y", '{"plan": []}'])
+def test_a_skeleton_without_items_is_one_error_whatever_its_form(
+    run_cli, home_file: str, skeleton: str
+) -> None:
+    result = run_cli(
+        "plan", "--instance", "builtin/home", "--instances", home_file, "--skeleton", skeleton
+    )  # fmt: skip
+    assert_clean_error(result)
+    assert result.stderr == "reduction-lab: error: --skeleton: the skeleton has no items\n"
+
+
+def test_skeleton_files_that_are_empty_binary_or_missing(
+    run_cli, home_file: str, tmp_path: Path
+) -> None:
+    def plan(skeleton: str):  # type: ignore[no-untyped-def]
+        return run_cli(
+            "plan", "--instance", "builtin/home", "--instances", home_file, "--skeleton", skeleton
+        )  # fmt: skip
+
+    empty = tmp_path / "empty.txt"
+    empty.write_text("% nothing yet\n", encoding="utf-8")
+    assert_clean_error(plan(str(empty)), f"{empty}: the skeleton has no items")
+    binary = tmp_path / "plan.txt"
+    binary.write_bytes(b"find(4)\nwash(\xff\xfe)\n")
+    result = plan(str(binary))
+    assert_clean_error(result, f"{binary}:2:6: not UTF-8 text (byte 0xff)")
+    assert "codec" not in result.stderr
+    assert_clean_error(plan("/nonexistent"), "/nonexistent: no such file")
+    assert_clean_error(plan(str(tmp_path / "missing.txt")), "missing.txt: no such file")
+
+
+def test_demo_prints_json_with_format_json(run_cli) -> None:
+    result = run_cli("plan", "--demo", "--format", "json")
+    assert result.exit_code == 0, result.stderr
+    record = json.loads(result.stdout)
+    assert record["wash_listing"]["as_printed"] == ["occurs(find(2),1)", "occurs(wash(2),2)"]
+    assert record["wash_listing"]["encoded"] == record["wash_listing"]["as_printed"]
+    results = record["home"]["results"]
+    assert [r["variant"] for r in results] == ["full", "-S", "-R", "-S-R"]
+    assert all(r["status"] == "solved" and r["length"] == len(r["plan"]) for r in results)
+    assert record["home"]["domain_size"] == {"reduced": 8, "full": 12}
+    text = run_cli("plan", "--demo")
+    assert text.exit_code == 0 and "== A built-in home" in text.stdout
+    assert "|D*| 8/12" in text.stdout
+
+
+def test_an_instances_file_that_is_not_utf8_is_one_line(run_cli, tmp_path: Path) -> None:
+    path = tmp_path / "bad.jsonl"
+    path.write_bytes(b'{"id": "a\xff"}\n')
+    result = run_cli("plan", "--instance", "a", "--instances", str(path))
+    assert_clean_error(result, f"{path}:1:10: not UTF-8 text (byte 0xff)")

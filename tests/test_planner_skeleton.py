@@ -29,7 +29,7 @@ from reduction_lab.skeletons.language import (
     satisfies,
     skeleton_from_script,
 )
-from reduction_lab.skeletons.parsing import parse_skeleton
+from reduction_lab.skeletons.parsing import parse_skeleton, require_items
 from reduction_lab.skeletons.resolution import resolve_script_objects
 from reduction_lab.virtualhome.scripts import parse_script
 
@@ -130,8 +130,9 @@ def test_script_objects_resolve_through_the_names_the_preparation_renamed_them_t
     classes = {1: "character", 42: "television"}
     mapping = {("television", 1): 42}
     skeleton = parse_skeleton("[SWITCHON] <tv> (1)", "--skeleton")
-    without = resolve_script_objects(skeleton, classes, mapping)
-    assert [a.term() for a in without.actions()] == ["switchon(1)"]  # node 1, as a node id
+    # without the aliases <tv> (1) is neither node 1 (the character) nor a tv of the task
+    with pytest.raises(ReductionLabError, match=r"--skeleton:1:12: object <tv> \(1\)"):
+        resolve_script_objects(skeleton, classes, mapping)
     aliases = {"tv": ["television"]}
     resolved = resolve_script_objects(skeleton, classes, mapping, lambda n: aliases.get(n, []))
     assert [a.term() for a in resolved.actions()] == ["switchon(42)"]
@@ -160,7 +161,34 @@ def test_unresolvable_script_objects_name_the_item() -> None:
     skeleton = parse_skeleton("find(4); [GRAB] <cup> (77)", "--skeleton")
     with pytest.raises(ReductionLabError) as raised:
         resolve_script_objects(skeleton, {4: "cup"}, {})
-    assert str(raised.value).startswith("--skeleton:1:10: object <cup> (77)")
+    # the column is the object's, inside the item that starts at column 10
+    assert str(raised.value).startswith("--skeleton:1:17: object <cup> (77)")
+
+
+@pytest.mark.parametrize(
+    ("text", "column", "found"),
+    [
+        ("[FIND] <unicorn> (1)", 8, "node 1 (a <character>)"),
+        ("find(4); [SWITCHON] <mouse> (7)", 21, "node 7 (a <lamp>)"),
+        ('["[GRAB] <cup> (4)", "[FIND] <unicorn> (5)"]', 8, "node 5 (a <fridge>)"),
+    ],
+)
+def test_a_script_object_of_another_class_than_its_node_is_an_error(
+    text: str, column: int, found: str
+) -> None:
+    # (n) is node n only when node n is of that class; never silently another object
+    classes = {1: "character", 4: "cup", 5: "fridge", 7: "lamp"}
+    with pytest.raises(ReductionLabError) as raised:
+        resolve_script_objects(parse_skeleton(text, "--skeleton"), classes, {("cup", 1): 4})
+    assert str(raised.value).startswith(f"--skeleton:1:{column}: object <")
+    assert found in str(raised.value)
+
+
+@pytest.mark.parametrize("text", ["", "   ", ";;;", "[]", "% x", "# x\n;\n", '{"plan": []}'])
+def test_a_skeleton_without_items_is_refused_whatever_its_form(text: str) -> None:
+    with pytest.raises(ReductionLabError, match=r"^--skeleton: the skeleton has no items$"):
+        require_items(parse_skeleton(text, "--skeleton"), "--skeleton")
+    assert require_items(parse_skeleton("find(2)")).flat() == (Act("FIND", (2,)),)
 
 
 def test_a_fluent_item_alone_is_not_json() -> None:

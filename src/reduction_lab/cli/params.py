@@ -174,8 +174,10 @@ def _looks_like_path(value: str) -> bool:
 
 
 class SkeletonSpec(click.ParamType):
-    """A skeleton plan given as text or as FILE: an existing file is read; a value that
-    looks like a path but names no file is "no such file", not a malformed item."""
+    """A skeleton plan given as text or as FILE: an existing file is read (as UTF-8; a
+    byte that is not is an error at its line and column); a value that looks like a path
+    but names no file is "no such file", not a malformed item. Blank text is passed on:
+    a skeleton without items is refused where it is parsed, whatever its form."""
 
     name = "skeleton"
 
@@ -185,26 +187,25 @@ class SkeletonSpec(click.ParamType):
     def convert(
         self, value: Any, param: click.Parameter | None, ctx: click.Context | None
     ) -> SkeletonSource:
+        from reduction_lab.virtualhome import files
+
         if isinstance(value, SkeletonSource):
             return value
         text = str(value)
+        flag = param.opts[0] if param is not None and param.opts else "--skeleton"
         path = Path(text)
+        if not text.strip():
+            return SkeletonSource(text, flag)
         if path.is_file():
             try:
-                content = path.read_text(encoding="utf-8")
-            except (OSError, UnicodeDecodeError) as error:
-                self.fail(f"{text}: cannot read: {error}", param, ctx)
-            source = SkeletonSource(content, text)
-        elif path.exists():
+                return SkeletonSource(files.read_text(path), text)
+            except ReductionLabError as error:
+                self.fail(str(error), param, ctx)
+        if path.exists():
             self.fail(f"{text}: not a file", param, ctx)
-        elif _looks_like_path(text):
+        if _looks_like_path(text):
             self.fail(f"{text}: no such file", param, ctx)
-        else:
-            flag = param.opts[0] if param is not None and param.opts else "--skeleton"
-            source = SkeletonSource(text.replace("\\n", "\n"), flag)
-        if not source.text.strip():
-            self.fail(f"{source.filename}: the skeleton is empty", param, ctx)
-        return source
+        return SkeletonSource(text.replace("\\n", "\n"), flag)
 
 
 SKELETON = SkeletonSpec()

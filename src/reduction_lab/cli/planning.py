@@ -37,15 +37,16 @@ def _read_skeleton(
     ``find(2)``, script lines ``[FIND] <cup> (5)``, fluents, subtasks, or JSON). The
     ``<class> (n)`` objects of script lines are resolved against the instance (node ids
     or the program's instance numbers); action terms name node ids. Errors name the
-    file, or ``--skeleton`` for text, with line and column.
+    file, or ``--skeleton`` for text, with line and column; a skeleton without items
+    (blank, only ``;`` or comments, ``[]``) is an error whatever its form.
     """
     from functools import partial
 
     from reduction_lab.planning import planner as pipeline
-    from reduction_lab.skeletons.parsing import parse_skeleton
+    from reduction_lab.skeletons.parsing import parse_skeleton, require_items
     from reduction_lab.skeletons.resolution import resolve_for_instance
 
-    parsed = parse_skeleton(source.text, source.filename)
+    parsed = require_items(parse_skeleton(source.text, source.filename), source.filename)
     aliases = partial(pipeline.script_aliases, environment=environment)
     return resolve_for_instance(parsed, instance, aliases)
 
@@ -126,7 +127,8 @@ def _text(result: PlanResult) -> str:
 @click.option(
     "--demo",
     is_flag=True,
-    help="Plan the paper's wash example and a built-in home (no data needed).",
+    help="Plan the paper's wash example and a built-in home (no data needed); "
+    "with --format json, the demo's plans and results as one JSON object.",
 )
 def plan_command(
     instance_id: str | None,
@@ -153,7 +155,10 @@ def plan_command(
     located = environment.detect(data_dir)
 
     if demo:
-        home.run(click.echo, located)
+        if output_format == "json":
+            click.echo(json.dumps(home.demo_record(located), indent=2))
+        else:
+            home.run(click.echo, located)
         return
     if instance_id is None or instances_file is None:
         raise click.UsageError("--instance and --instances are required (or --demo)")

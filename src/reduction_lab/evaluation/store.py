@@ -103,6 +103,8 @@ def exclusive(out: Path) -> Iterator[None]:
     """Hold ``out/.lock`` for the run: a second run on the same ``--out`` is refused
     (two writers would duplicate rows). The kernel releases the lock however the
     process ends."""
+    if out.exists() and not out.is_dir():
+        raise ReductionLabError("is a file, not a directory", parameter="out", value=out)
     try:
         out.mkdir(parents=True, exist_ok=True)
         descriptor = os.open(out / LOCK, os.O_RDWR | os.O_CREAT, 0o644)

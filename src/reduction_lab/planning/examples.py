@@ -180,51 +180,77 @@ def home_instance() -> Instance:
     )
 
 
-def _actions(outcome: incremental.Outcome) -> str:
-    return " ".join(f"occurs({a},{t})." for t, a in enumerate(outcome.actions, start=1))
+def _occurs(atoms: list[str]) -> str:
+    return " ".join(f"{atom}." for atom in atoms)
 
 
-def run(echo: Callable[[str], object], environment: Environment) -> None:
-    """Print the planner demo through ``echo`` (part of ``reduction-lab demo``); the
-    simulator certifies the plans when ``environment`` has it."""
+def demo_record(environment: Environment) -> dict[str, Any]:
+    """What the planner demo computes, as JSON (``plan --demo --format json``): the
+    Listing's answer as printed and with the encoded skeleton, then the built-in home's
+    skeleton, D* and one :meth:`PlanResult.to_json` per planner variant."""
     from reduction_lab.planning import planner as pipeline
     from reduction_lab.planning import reducer
     from reduction_lab.planning.goal import ground_truth_skeleton
     from reduction_lab.planning.variants import PLANNER_VARIANTS
 
-    echo('== The paper\'s Listing "ASP Encoding for wash and find" ==')
-    listing = solve_wash_listing()
-    echo(f"as printed (goal(p,t) with T1<=T2, T2<=t): {_actions(listing)}")
-    encoded = solve_wash_encoded()
-    echo(f"skeleton {WASH_SKELETON!r}, chained encoding:   {_actions(encoded)}")
-    echo("")
+    def occurs(outcome: incremental.Outcome) -> list[str]:
+        return [f"occurs({a},{t})" for t, a in enumerate(outcome.actions, start=1)]
+
     instance = home_instance()
     skeleton = parse_skeleton(HOME_SKELETON)
     domain = reducer.reduce_domain(instance.initial, skeleton.objects())
     classes = instance.initial.classes()
-    echo(f"== A built-in home: {instance.title.lower()} ==")
-    echo(f"skeleton: {skeleton}")
+    return {
+        "wash_listing": {
+            "skeleton": WASH_SKELETON,
+            "as_printed": occurs(solve_wash_listing()),
+            "encoded": occurs(solve_wash_encoded()),
+        },
+        "home": {
+            "instance": instance.id,
+            "title": instance.title,
+            "skeleton": str(skeleton),
+            "ground_truth_skeleton": str(ground_truth_skeleton(instance)),
+            "domain": [f"{classes[i]}({i})" for i in sorted(domain.domain)],
+            "domain_size": {"reduced": domain.size, "full": domain.full},
+            "results": [
+                pipeline.plan_instance(
+                    instance, skeleton, variant=variant, environment=environment, timeout=30.0
+                ).to_json()
+                for variant in PLANNER_VARIANTS
+            ],
+        },
+    }
+
+
+def run(echo: Callable[[str], object], environment: Environment) -> None:
+    """Print the planner demo through ``echo`` (part of ``reduction-lab demo``); the
+    simulator certifies the plans when ``environment`` has it."""
+    record = demo_record(environment)
+    wash, home = record["wash_listing"], record["home"]
+    echo('== The paper\'s Listing "ASP Encoding for wash and find" ==')
+    echo(f"as printed (goal(p,t) with T1<=T2, T2<=t): {_occurs(wash['as_printed'])}")
+    echo(f"skeleton {WASH_SKELETON!r}, chained encoding:   {_occurs(wash['encoded'])}")
+    echo("")
+    echo(f"== A built-in home: {home['title'].lower()} ==")
+    echo(f"skeleton: {home['skeleton']}")
     echo(
         f"ground-truth skeleton (preparatory steps of the script removed): "
-        f"{ground_truth_skeleton(instance)}"
+        f"{home['ground_truth_skeleton']}"
     )
-    echo(
-        f"D* = {{{', '.join(f'{classes[i]}({i})' for i in sorted(domain.domain))}}} "
-        f"({domain.size} of {domain.full} nodes)"
-    )
-    for variant in PLANNER_VARIANTS:
-        result = pipeline.plan_instance(
-            instance, skeleton, variant=variant, environment=environment, timeout=30.0
-        )
-        certified = {True: "yes", False: "NO", None: "not checked"}
+    size = home["domain_size"]
+    echo(f"D* = {{{', '.join(home['domain'])}}} ({size['reduced']} of {size['full']} nodes)")
+    certified = {True: "yes", False: "NO", None: "not checked"}
+    for result in home["results"]:
+        checks = result["certified"]
         echo("")
         echo(
-            f"-- {variant}: {result.status}, {result.length} steps, |D*| "
-            f"{result.domain_reduced}/{result.domain_full}, {result.ground_rules} ground "
-            f"rules, certified: full program {certified[result.certified_full_program]}, "
-            f"simulator {certified[result.certified_simulator]} --"
+            f"-- {result['variant']}: {result['status']}, {result['length']} steps, |D*| "
+            f"{result['domain_size']['reduced']}/{result['domain_size']['full']}, "
+            f"{result['ground_rules']} ground rules, certified: full program "
+            f"{certified[checks['full_program']]}, simulator {certified[checks['simulator']]} --"
         )
-        for line in result.plan:
+        for line in result["plan"]:
             echo(f"  {line}")
-        if result.reason:
-            echo(f"  ({result.reason})")
+        if result["reason"]:
+            echo(f"  ({result['reason']})")

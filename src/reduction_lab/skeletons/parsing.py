@@ -53,6 +53,20 @@ def parse_skeleton(
     return _from_json(source, filename)
 
 
+def require_items(skeleton: Skeleton, filename: str = "<skeleton>") -> Skeleton:
+    """``skeleton``, refused when its plan has no items (blank text, only separators or
+    comments, ``[]``): a skeleton plan P = p_1; ...; p_n has at least one item, and an
+    empty one would constrain nothing (the planner would answer with an empty plan).
+
+    >>> require_items(parse_skeleton("% nothing; here", "plan.txt"), "plan.txt")
+    Traceback (most recent call last):
+    reduction_lab.errors.ReductionLabError: plan.txt: the skeleton has no items
+    """
+    if not skeleton.items:
+        raise ReductionLabError(f"{filename}: the skeleton has no items")
+    return skeleton
+
+
 def _looks_like_json(text: str) -> bool:
     """A JSON list or object, not a script line ``[WALK] ...`` or a fluent item ``{f}``."""
     if text.startswith("["):
