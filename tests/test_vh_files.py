@@ -260,3 +260,15 @@ def test_vh_execute_runs_a_script_whose_objects_are_their_nodes(
     )
     assert result.exit_code == 0, result.stderr
     assert "executable: all 2 lines ran" in result.stdout
+
+
+def test_an_instance_record_whose_graph_is_not_a_scene_graph_names_its_line(
+    run_cli, tmp_path: Path, home_lines: bytes
+) -> None:
+    record = json.loads(home_lines)
+    record["id"] = "broken"
+    record["final_graph"] = {"nodes": [{"id": "1", "class_name": "cup"}], "edges": []}
+    content = home_lines + json.dumps(record).encode() + b"\n"
+    path = _instances_file(tmp_path, "two.jsonl", content)
+    result = run_cli("plan", "--instances", path, "--instance", "broken")
+    assert_one_line_error(result, "two.jsonl:2:1: not an instance record (final_graph: node 0:")

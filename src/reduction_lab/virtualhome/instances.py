@@ -239,13 +239,18 @@ def iter_jsonl(path: Path) -> Iterator[Instance]:
 
 
 def _parse_record(line: str, path: Path, number: int) -> Instance:
+    where = SourceLocation(str(path), number, 1)
     try:
-        return Instance.from_json(json.loads(line))
+        instance = Instance.from_json(json.loads(line))
     except (json.JSONDecodeError, KeyError, TypeError, ValueError) as error:
         raise ReductionLabError(
-            f"not an instance record ({type(error).__name__}: {error})",
-            SourceLocation(str(path), number, 1),
+            f"not an instance record ({type(error).__name__}: {error})", where
         ) from error
+    for name, graph in (("init_graph", instance.init_graph), ("final_graph", instance.final_graph)):
+        problem = data.scene_graph_problem(graph)
+        if problem is not None:
+            raise ReductionLabError(f"not an instance record ({name}: {problem})", where)
+    return instance
 
 
 def read_jsonl(path: Path) -> list[Instance]:
