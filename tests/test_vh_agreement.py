@@ -174,7 +174,7 @@ def test_cli_execute_reports_the_first_failing_line(
     ("script", "message"),
     [
         ("[Fly] <kitchen> (1)\n", "bad.txt:1:2: unknown action [Fly]"),
-        ("[Walk] <kitchen> (99999)\n", "bad.txt:1:1:"),
+        ("[Walk] <kitchen> (99999)\n", "bad.txt:1:8: object <kitchen> (99999) is neither"),
         ("[Walk] <kitchen>\n", "bad.txt:1:8: malformed object '<kitchen>'"),
         ("[StandUp] <kitchen> (1)\n", "bad.txt:1:1: [STANDUP] takes 0 object(s), got 1"),
     ],
