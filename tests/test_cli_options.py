@@ -98,8 +98,9 @@ def test_skeleton_spec_text_file_and_missing_file(tmp_path: Path) -> None:
     for missing in (str(tmp_path / "nope.txt"), "plans/wash", "wash.json"):
         with pytest.raises(click.BadParameter, match="no such file"):
             convert(SKELETON, missing)
-    with pytest.raises(click.BadParameter, match="empty"):
-        convert(SKELETON, "  ")
+    # Blank text passes on: "the skeleton has no items" is decided once, after parsing,
+    # for "", ";;;", "[]" and "% x" alike (tests/test_planner_cli.py).
+    assert convert(SKELETON, "  ") == SkeletonSource("  ", "--skeleton")
 
 
 @pytest.mark.parametrize("value", ["dask://sched:8786", "dask://10.0.0.1:1"])
