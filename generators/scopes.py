@@ -27,11 +27,27 @@ rules in all ≤ 2; body ≤ 2 literals, ≤ 1 variables; negation; comparisons 
 >>> parse_scope("huge")
 Traceback (most recent call last):
 ValueError: unknown scope 'huge' (one of tiny, small, medium, or an integer k)
+
+:func:`parse_any_scope` also reads the scopes of the claims about other inputs: 3-CNF
+formulas (:mod:`~reduction_lab.generators.enumerate_cnf`, ``cnf-tiny``, ...) and planning
+problems (:mod:`~reduction_lab.generators.enumerate_planning`, ``plan-tiny``, ...):
+
+>>> parse_any_scope("cnf-small,clauses=3").describe()
+'cnf-small,clauses=3: formulas over ≤ 3 variables, ≤ 3 clauses of min(3, v) literals'
+>>> parse_any_scope("plan-small").name
+'plan-small'
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, fields, replace
+
+from reduction_lab.generators.enumerate_cnf import CNF_SCOPES, CnfScope, parse_cnf_scope
+from reduction_lab.generators.enumerate_planning import (
+    PLAN_SCOPES,
+    PlanScope,
+    parse_plan_scope,
+)
 
 COMPARISONS = ("!=", "=", "<", "<=", ">", ">=")
 ORDER_COMPARISONS = frozenset({"<", "<=", ">", ">="})
@@ -169,3 +185,25 @@ def parse_scope(text: str) -> Scope:
             raise ValueError(f"unknown scope bound {key!r} (one of {', '.join(types)})")
         changes[key] = _parse_value(types[key], value)
     return base.with_(**changes)
+
+
+AnyScope = Scope | CnfScope | PlanScope
+"""A scope of programs, of 3-CNF formulas or of planning problems."""
+
+
+def parse_any_scope(text: str) -> AnyScope:
+    """A scope of any input: ``cnf-*`` (:data:`~reduction_lab.generators.enumerate_cnf.
+    CNF_SCOPES`) and ``plan-*`` (:data:`~reduction_lab.generators.enumerate_planning.
+    PLAN_SCOPES`) with their ``,field=value`` overrides, else :func:`parse_scope`."""
+    head, *overrides = [part.strip() for part in text.split(",")]
+    if head in CNF_SCOPES:
+        return parse_cnf_scope(head, overrides)
+    if head in PLAN_SCOPES:
+        return parse_plan_scope(head, overrides)
+    try:
+        return parse_scope(text)
+    except ValueError as error:
+        if not str(error).startswith("unknown scope '"):
+            raise
+        names = ", ".join([*SCOPES, *CNF_SCOPES, *PLAN_SCOPES])
+        raise ValueError(f"unknown scope {head!r} (one of {names}, or an integer k)") from None

@@ -62,9 +62,13 @@ KNOWN_FALSE: tuple[str, ...] = ("loop-admissible-implies-admissible", "skeleton-
 SMALLEST_RULES: dict[str, int] = {
     "loop-admissible-implies-admissible": 3,
     "loop-admissible-not-safe": 3,
+    "skeleton-property": 1,
 }
-"""Rules (facts included) of each claim's smallest counterexample or witness, proven by
-``verify --scope small`` finding one with 3 and ``--scope 'small,total=2'`` none
+"""The first component of the size of each claim's smallest counterexample or witness:
+for a claim about (Π, D), the rules of Π (facts included), proven by ``verify --scope
+small`` finding one with 3 and ``--scope 'small,total=2'`` none; for a planning claim, the
+horizon (the order of :mod:`~reduction_lab.generators.enumerate_planning`), proven by
+``--scope plan-tiny`` finding one at horizon 1 and ``--scope 'plan-tiny,horizon=0'`` none
 (``docs/theory-findings.md``)."""
 
 

@@ -15,8 +15,13 @@ What a claim is about decides what is enumerated (:func:`input_kind`):
   every program (:func:`~reduction_lab.generators.enumeration.pair_numbers`);
 * a claim about a program alone (Theorem 1, :mod:`~reduction_lab.theory.lin_zhao`) runs
   on every program (:func:`~reduction_lab.generators.enumeration.program_numbers`);
-* a claim about something else (a 3-CNF formula, a planning problem, the one program
-  Π′ of the paper) is :class:`NotEnumerable`, with the reason.
+* a claim about a 3-CNF formula (the coNP-hardness reduction) runs on every formula of
+  a ``cnf-*`` scope (:mod:`~reduction_lab.generators.enumerate_cnf`), and a claim about a
+  planning problem (Properties 1 and 2) on every problem of a ``plan-*`` scope
+  (:mod:`~reduction_lab.generators.enumerate_planning`);
+* a claim about the one program Π′ of the paper, or about an input of another type, is
+  :class:`NotEnumerable`, with the reason; so is a claim whose inputs are not those the
+  given scope enumerates (:func:`split`).
 
 A claim's verdict says what was covered: ``holds (exhaustive, scope S: N programs / M
 pairs)``; the first counterexample met, which is a smallest one of the scope since every
@@ -32,22 +37,38 @@ cut the run first. A scope with more inputs than ``max_pairs`` is refused
 >>> [first] = run_exhaustive(["lin-zhao"], SCOPES["tiny"])
 >>> first.verdict_text
 'holds (exhaustive, scope tiny: 140 programs)'
->>> print(input_kind(get_claim("conp-reduction")).text())
-conp-reduction: not enumerable: its input is a 3-CNF formula, not a program of the fragment
+>>> input_kind(get_claim("conp-reduction"))
+<Inputs.FORMULAS: 'formulas'>
+>>> [(skipped.name, skipped.reason[:51])] = split(["conp-reduction"], SCOPES["tiny"])[1]
+>>> skipped.name, skipped.reason[:51]
+('conp-reduction', 'its input is a 3-CNF formula, not a program of the ')
 """
 
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, fields
 from enum import StrEnum
+from functools import partial
 from itertools import islice
 from typing import Any
 
 from clingo import Symbol
 
 from reduction_lab.generators.domains import ProgramWithDomain
+from reduction_lab.generators.enumerate_cnf import (
+    CNF_SCOPES,
+    CnfScope,
+    formula_numbers,
+    formula_size,
+)
+from reduction_lab.generators.enumerate_planning import (
+    PLAN_SCOPES,
+    PlanScope,
+    problem_numbers,
+    problem_size,
+)
 from reduction_lab.generators.enumeration import (
     Pair,
     estimate_programs,
@@ -56,16 +77,19 @@ from reduction_lab.generators.enumeration import (
     spec_of,
 )
 from reduction_lab.generators.isomorphism import Alphabet
-from reduction_lab.generators.scopes import Scope, parse_scope
+from reduction_lab.generators.planning import PlanningProblem
+from reduction_lab.generators.sat_reduction import Formula
+from reduction_lab.generators.scopes import SCOPES, AnyScope, Scope, parse_any_scope
 from reduction_lab.generators.specs import ProgramSpec
 from reduction_lab.ground_program import GroundProgram
 from reduction_lab.grounding import ground
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.reductions.instance import ReductionInstance
 from reduction_lab.syntax import Program
-from reduction_lab.theory.base import DEFAULT_MAX_RULES, Claim, Counterexample
+from reduction_lab.theory.base import DEFAULT_MAX_RULES, Claim
 from reduction_lab.theory.claims import get_claim
 from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, Case
+from reduction_lab.theory.exhaustive_loop import Tally, decide_all, smallest_text
 from reduction_lab.theory.report import ClaimResult
 from reduction_lab.theory.verdicts import Coverage, Mode, Unit
 
@@ -85,6 +109,32 @@ class Inputs(StrEnum):
     """A program Π and a set D ⊆ HU(Π) (a :class:`ProgramWithDomain`)."""
     PROGRAMS = "programs"
     """A program alone (a :class:`~reduction_lab.generators.specs.ProgramSpec`)."""
+    FORMULAS = "formulas"
+    """A CNF formula (a :class:`~reduction_lab.generators.sat_reduction.Formula`)."""
+    PROBLEMS = "problems"
+    """A planning problem (a :class:`~reduction_lab.generators.planning.PlanningProblem`)."""
+
+
+INPUT_TEXT = {
+    Inputs.PAIRS: "a program of the fragment with a domain",
+    Inputs.PROGRAMS: "a program of the fragment",
+    Inputs.FORMULAS: "a 3-CNF formula",
+    Inputs.PROBLEMS: "a planning problem",
+}
+
+
+def scope_inputs(scope: AnyScope) -> tuple[Inputs, ...]:
+    """What a scope enumerates."""
+    if isinstance(scope, CnfScope):
+        return (Inputs.FORMULAS,)
+    if isinstance(scope, PlanScope):
+        return (Inputs.PROBLEMS,)
+    return (Inputs.PAIRS, Inputs.PROGRAMS)
+
+
+def _scopes_of(kind: Inputs) -> str:
+    names = {Inputs.FORMULAS: CNF_SCOPES, Inputs.PROBLEMS: PLAN_SCOPES}.get(kind, SCOPES)
+    return ", ".join(names)
 
 
 @dataclass(frozen=True)
@@ -120,6 +170,10 @@ def input_kind(claim: Claim) -> Inputs | NotEnumerable:
         return Inputs.PAIRS
     if isinstance(drawn, ProgramSpec):
         return Inputs.PROGRAMS
+    if isinstance(drawn, Formula):
+        return Inputs.FORMULAS
+    if isinstance(drawn, PlanningProblem):
+        return Inputs.PROBLEMS
     kind = type(drawn).__name__
     return NotEnumerable(
         claim.name,
@@ -127,10 +181,29 @@ def input_kind(claim: Claim) -> Inputs | NotEnumerable:
     )
 
 
-def split(claims: Sequence[str | Claim]) -> tuple[list[tuple[Claim, Inputs]], list[NotEnumerable]]:
-    """The claims a scope enumerates (with their inputs) and the others, in order."""
+def fit(claim: Claim, scope: AnyScope) -> Inputs | NotEnumerable:
+    """What ``scope`` enumerates for ``claim``, or why it enumerates nothing for it (its
+    input is not enumerable, or is of another type than the scope's)."""
+    kind = input_kind(claim)
+    accepted = scope_inputs(scope)
+    if isinstance(kind, NotEnumerable) or kind in accepted:
+        return kind
+    unit = Inputs.PROGRAMS if Inputs.PROGRAMS in accepted else accepted[0]
+    reason = (
+        f"its input is {INPUT_TEXT[kind]}, not {INPUT_TEXT[unit]} "
+        f"(scopes {_scopes_of(kind)} enumerate {kind})"
+    )
+    return NotEnumerable(claim.name, reason)
+
+
+def split(
+    claims: Sequence[str | Claim], scope: AnyScope | None = None
+) -> tuple[list[tuple[Claim, Inputs]], list[NotEnumerable]]:
+    """The claims ``scope`` enumerates (with their inputs) and the others, in order
+    (``None``: a scope of programs)."""
+    where: AnyScope = SCOPES["tiny"] if scope is None else scope
     chosen = [c if isinstance(c, Claim) else get_claim(c) for c in claims]
-    kinds = [(claim, input_kind(claim)) for claim in chosen]
+    kinds = [(claim, fit(claim, where)) for claim in chosen]
     runnable = [(c, k) for c, k in kinds if isinstance(k, Inputs)]
     return runnable, [k for _c, k in kinds if isinstance(k, NotEnumerable)]
 
@@ -146,8 +219,16 @@ def check_budget(scope: Scope, max_pairs: int | None) -> None:
         )
 
 
-def _listed(scope: Scope, what: Inputs, max_pairs: int | None) -> list[Any]:
-    numbers = pair_numbers(scope) if what is Inputs.PAIRS else program_numbers(scope)
+def _numbers(scope: AnyScope, what: Inputs) -> Iterator[Any]:
+    if isinstance(scope, CnfScope):
+        return formula_numbers(scope)
+    if isinstance(scope, PlanScope):
+        return problem_numbers(scope)
+    return pair_numbers(scope) if what is Inputs.PAIRS else program_numbers(scope)
+
+
+def _listed(scope: AnyScope, what: Inputs, max_pairs: int | None) -> list[Any]:
+    numbers = _numbers(scope, what)
     listed = list(numbers if max_pairs is None else islice(numbers, max_pairs + 1))
     if max_pairs is not None and len(listed) > max_pairs:
         raise ScopeTooLarge(
@@ -179,48 +260,8 @@ def prime(sample: ProgramWithDomain, shared: Shared) -> Case:
     return case
 
 
-@dataclass
-class _Tally:
-    claim: Claim
-    decided: int = 0
-    errors: int = 0
-    by_definition: int = 0
-    busy: float = 0.0
-    found: Counterexample | None = None
-    smallest: tuple[int, ...] | None = None
-    first_error: str | None = None
-
-
-def _decide(
-    tallies: list[_Tally],
-    inputs: list[Any],
-    make: Callable[[Any], object],
-    size: Callable[[Any], tuple[int, ...]],
-    unit: str,
-    deadline: float | None,
-) -> None:
-    """Decide every input in order for the claims not yet settled, each claim stopping at
-    its first hit (counterexample or witness), all of them at the deadline."""
-    for index, item in enumerate(inputs):
-        live = [t for t in tallies if t.found is None]
-        if not live or (deadline is not None and time.perf_counter() >= deadline):
-            return
-        sample = make(item)
-        for tally in live:
-            began = time.perf_counter()
-            try:
-                outcome = tally.claim.evaluate(sample)
-            except Exception as error:  # a crash is a finding: counted, the run goes on
-                tally.errors += 1
-                message = f"{unit} {index + 1}: {type(error).__name__}: {error}"
-                tally.first_error = tally.first_error or message
-                continue
-            finally:
-                tally.busy += time.perf_counter() - began
-            tally.decided += 1
-            tally.by_definition += outcome.by_definition
-            if outcome.counterexample is not None:
-                tally.found, tally.smallest = outcome.counterexample, size(item)
+def _program_size(alphabet: Alphabet, program: tuple[int, ...]) -> tuple[int, int]:
+    return (len(program), sum(alphabet.atoms(i) for i in program))
 
 
 def _pair_size(pair: Pair) -> tuple[int, int, int]:
@@ -244,29 +285,35 @@ def _pair_maker(alphabet: Alphabet) -> Callable[[Pair], ProgramWithDomain]:
     return make
 
 
-def proof_scope(scope: Scope, rules: int) -> str | None:
-    """The scope ``S,total=k-1`` whose exhaustive run shows that no counterexample of
-    ``scope`` has fewer than ``rules`` rules, as ``--scope`` takes it (``None``: no
-    smaller program exists, or ``scope``'s name does not parse back to it)."""
-    if rules == 0:
+FIRST_BOUND = {Scope: "total", CnfScope: "clauses", PlanScope: "horizon"}
+"""The bound of each kind of scope on the first component of its order: rules in all,
+clauses, the horizon."""
+
+
+def proof_scope(scope: AnyScope, first: int) -> str | None:
+    """The scope ``S,total=k-1`` (``clauses=``, ``horizon=`` for formulas and planning
+    problems: :data:`FIRST_BOUND`) whose exhaustive run shows that no counterexample of
+    ``scope`` is smaller than one whose size begins with ``first``, as ``--scope`` takes
+    it (``None``: nothing smaller exists, or ``scope``'s name does not parse back to it)."""
+    if first == 0:
         return None
-    base = ",".join(part for part in scope.name.split(",") if not part.startswith("total="))
-    text = f"{base},total={rules - 1}"
+    bound = FIRST_BOUND[type(scope)]
+    base = ",".join(part for part in scope.name.split(",") if not part.startswith(f"{bound}="))
+    text = f"{base},{bound}={first - 1}"
     try:
-        parsed = parse_scope(text)
+        parsed = parse_any_scope(text)
     except ValueError:
         return None
-    same = all(
-        getattr(parsed, f.name) == getattr(scope.with_(total=rules - 1), f.name)
-        for f in fields(Scope)
-        if f.name != "name"
+    below = scope.with_(**{bound: first - 1})
+    same = type(parsed) is type(below) and all(
+        getattr(parsed, f.name) == getattr(below, f.name) for f in fields(below) if f.name != "name"
     )
     return text if same else None
 
 
 def run_exhaustive(
     claims: Sequence[str | Claim],
-    scope: Scope,
+    scope: AnyScope,
     max_pairs: int | None = DEFAULT_MAX_PAIRS,
     time_limit: float | None = None,
     command: str = COMMAND,
@@ -281,31 +328,35 @@ def run_exhaustive(
     are ``unknown``. ``command`` prefixes :attr:`ClaimResult.proof` (a user's claims need
     their ``--claim-module``).
     """
-    runnable, skipped = split(claims)
+    runnable, skipped = split(claims, scope)
     if skipped:
         raise ValueError(skipped[0].text())
-    check_budget(scope, max_pairs)
+    if isinstance(scope, Scope):
+        check_budget(scope, max_pairs)
     start = time.perf_counter()
     deadline = None if time_limit is None else start + time_limit
-    alphabet = Alphabet.of(scope)
-    tallies = {claim.name: _Tally(claim) for claim, _kind in runnable}
+    tallies = {claim.name: Tally(claim) for claim, _kind in runnable}
+    alphabet = Alphabet.of(scope) if isinstance(scope, Scope) else None
     planned: dict[Inputs, tuple[int, int]] = {}
     for what in Inputs:
         group = [tallies[c.name] for c, kind in runnable if kind is what]
         if not group:
             continue
         inputs = _listed(scope, what, max_pairs)
-        if what is Inputs.PAIRS:
+        programs = len(inputs)
+        if isinstance(scope, CnfScope):
+            decide_all(group, inputs, lambda f: f, formula_size, "formula", deadline)
+        elif isinstance(scope, PlanScope):
+            decide_all(group, inputs, lambda p: p, problem_size, "problem", deadline)
+        elif what is Inputs.PAIRS and alphabet is not None:
             programs = len({pair.program for pair in inputs})
-            make = _pair_maker(alphabet)
-            _decide(group, inputs, make, _pair_size, "pair", deadline)
-        else:
-            programs = len(inputs)
-            _decide(
+            decide_all(group, inputs, _pair_maker(alphabet), _pair_size, "pair", deadline)
+        elif alphabet is not None:
+            decide_all(
                 group,
                 inputs,
-                lambda p: spec_of(alphabet, p),
-                lambda p: (len(p), sum(alphabet.atoms(i) for i in p)),
+                partial(spec_of, alphabet),
+                partial(_program_size, alphabet),
                 "program",
                 deadline,
             )
@@ -319,16 +370,16 @@ def run_exhaustive(
 
 
 def _result(
-    tally: _Tally,
+    tally: Tally,
     kind: Inputs,
-    scope: Scope,
+    scope: AnyScope,
     planned: tuple[int, int],
     wall: float,
     total_busy: float,
     command: str,
 ) -> ClaimResult:
     claim = tally.claim
-    unit: Unit = "pairs" if kind is Inputs.PAIRS else "programs"
+    unit: Unit = kind.value  # type: ignore[assignment]
     coverage = Coverage(
         Mode.EXHAUSTIVE,
         planned=planned[0],
@@ -359,29 +410,6 @@ def _result(
     )
 
 
-def smallest_text(result: ClaimResult) -> str | None:
-    """What an exhaustive hit's minimality rests on, in one line (``None``: no hit)."""
-    if result.smallest is None or result.coverage.mode is not Mode.EXHAUSTIVE:
-        return None
-    label = "witness" if result.kind == "existential" else "counterexample"
-    rules, atoms, *domain = result.smallest
-    size = f"{rules} rules, {atoms} atoms" + (f", |D| = {domain[0]}" if domain else "")
-    if result.coverage.errors:
-        return f"{result.name}: {label} with {size}; not proven smallest (earlier errors)"
-    if rules == 0:
-        below = "no smaller program exists"
-    elif result.proof is None:
-        below = f"the scope with at most {rules - 1} rules in all holds"
-    else:
-        below = f"nothing smaller exists: {result.proof}"
-    unit = result.coverage.unit[:-1]
-    before = (
-        f"no {unit} before it is one" if label == "witness" else f"every {unit} before it holds"
-    )
-    where = f"scope {result.coverage.scope}"
-    return f"{result.name}: smallest {label} in {where} ({before}): {size}; {below}"
-
-
 __all__ = [
     "COMMAND",
     "DEFAULT_MAX_PAIRS",
@@ -389,10 +417,12 @@ __all__ = [
     "NotEnumerable",
     "ScopeTooLarge",
     "check_budget",
+    "fit",
     "input_kind",
     "prime",
     "proof_scope",
     "run_exhaustive",
+    "scope_inputs",
     "smallest_text",
     "split",
 ]

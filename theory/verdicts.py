@@ -65,8 +65,9 @@ class Mode(StrEnum):
     """The one input the claim is about (the example Π′)."""
 
 
-Unit = Literal["pairs", "programs"]
-"""What an exhaustive run enumerates: the (Π, D) pairs of a scope, or its programs."""
+Unit = Literal["pairs", "programs", "formulas", "problems"]
+"""What an exhaustive run enumerates: the (Π, D) pairs of a scope, its programs, its CNF
+formulas or its planning problems."""
 
 Z_95 = 1.959963984540054
 """The two-sided 95% quantile of the standard normal distribution."""
@@ -162,8 +163,8 @@ class Coverage:
         if self.mode is Mode.FIXED:
             return "one fixed input"
         if self.mode is Mode.EXHAUSTIVE:
-            if self.unit == "programs":
-                return f"exhaustive, scope {self.scope}: {self.planned} programs"
+            if self.unit != "pairs":
+                return f"exhaustive, scope {self.scope}: {self.planned} {self.unit}"
             programs = "" if self.programs is None else f"{self.programs} programs / "
             return f"exhaustive, scope {self.scope}: {programs}{self.planned} pairs"
         return f"{self.planned} random samples (seed {self.seed})"

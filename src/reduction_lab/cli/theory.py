@@ -35,7 +35,7 @@ from reduction_lab.cli.options import (
     format_option,
     workers_option,
 )
-from reduction_lab.generators.scopes import parse_scope
+from reduction_lab.generators.scopes import parse_any_scope
 from reduction_lab.jobs import Executor, progress_bar
 from reduction_lab.theory.base import DEFAULT_MAX_RULES, Claim
 from reduction_lab.theory.battery import ClaimResult, plan, run_battery
@@ -210,10 +210,10 @@ def verify_scope(
     others listed as not enumerable; a usage error (exit 2) when the scope is unknown or
     too large, or when no requested claim is enumerable."""
     try:
-        parsed = parse_scope(scope)
+        parsed = parse_any_scope(scope)
     except ValueError as error:
         raise click.BadParameter(str(error), param_hint="'--scope'") from None
-    runnable, skipped = split(chosen)
+    runnable, skipped = split(chosen, parsed)
     if not runnable:
         reasons = "; ".join(s.text() for s in skipped)
         raise click.UsageError(f"--scope: no requested claim is enumerable ({reasons})")
