@@ -17,6 +17,8 @@ import pytest
 from clingo import Function
 
 from reduction_lab.generators.domains import ProgramWithDomain
+from reduction_lab.generators.enumerate_cnf import CNF_SCOPES
+from reduction_lab.generators.enumerate_planning import PLAN_SCOPES
 from reduction_lab.generators.enumeration import (
     count_programs,
     enumerate_pairs,
@@ -39,6 +41,7 @@ from reduction_lab.theory.exhaustive import (
     proof_scope,
     run_exhaustive,
     smallest_text,
+    split,
 )
 from reduction_lab.theory.report import EXIT_AS_EXPECTED, exit_status
 from reduction_lab.theory.verdicts import ClaimVerdict, Mode
@@ -255,10 +258,17 @@ def test_what_each_claim_is_enumerated_over() -> None:
     kinds = {name: input_kind(claim) for name, claim in CLAIMS.items()}
     assert kinds["lin-zhao"] is Inputs.PROGRAMS
     assert kinds["definitions"] is kinds["loop-admissible-not-safe"] is Inputs.PAIRS
-    for name in ("conp-reduction", "example-pi-prime", "skeleton-property"):
-        assert isinstance(kinds[name], NotEnumerable), name
-    assert "3-CNF formula" in kinds["conp-reduction"].text()  # type: ignore[union-attr]
-    assert "planning problem" in kinds["skeleton-property"].text()  # type: ignore[union-attr]
+    assert isinstance(kinds["example-pi-prime"], NotEnumerable)
+    assert kinds["conp-reduction"] is Inputs.FORMULAS
+    for name in ("skeleton-property", "skeleton-property-repaired", "planning-reduction-property"):
+        assert kinds[name] is Inputs.PROBLEMS, name
+    # A scope of another input type leaves the claim out, with a one-line reason.
+    [skipped] = split(["conp-reduction"], SCOPES["tiny"])[1]
+    assert "3-CNF formula, not a program" in skipped.text()
+    [other] = split(["lin-zhao"], CNF_SCOPES["cnf-tiny"])[1]
+    assert "not a 3-CNF formula" in other.text() and "\n" not in other.text()
+    runnable, none = split(["skeleton-property"], PLAN_SCOPES["plan-tiny"])
+    assert [kind for _c, kind in runnable] == [Inputs.PROBLEMS] and not none
 
 
 def test_a_claim_about_a_program_alone_runs_on_every_program() -> None:
