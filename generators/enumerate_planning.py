@@ -42,7 +42,11 @@ from itertools import combinations, permutations, product
 from reduction_lab.generators.planning import OBJECT_NAMES, ROBOT, Action, PlanningProblem
 
 Relation = tuple[str, str, str]
-Key = tuple[object, ...]
+Fluent = tuple[str, str]
+World = tuple[tuple[str, ...], tuple[Relation, ...], tuple[Fluent, ...]]
+"""Containers, relations and initial fluents."""
+Key = tuple[tuple[str, ...], tuple[Relation, ...], tuple[Fluent, ...], tuple[Action, ...], int]
+"""A problem's parts, compared to find the least of its renamings."""
 
 
 @dataclass(frozen=True)
@@ -87,7 +91,7 @@ PLAN_SCOPES: dict[str, PlanScope] = {
 ``docs/theory-findings.md``)."""
 
 
-def _worlds(objects: tuple[str, ...], facts: int) -> Iterator[tuple[Key, Key, Key]]:
+def _worlds(objects: tuple[str, ...], facts: int) -> Iterator[World]:
     """(containers, relations, initial fluents) of the shape with ≤ ``facts`` facts."""
     for size in range(len(objects)):
         for containers in combinations(objects, size):
@@ -119,26 +123,20 @@ def _worlds(objects: tuple[str, ...], facts: int) -> Iterator[tuple[Key, Key, Ke
                             )
 
 
-def _actions(objects: tuple[str, ...], containers: Key) -> list[Action]:
+def _actions(objects: tuple[str, ...], containers: tuple[str, ...]) -> list[Action]:
     names = ("find", "grab", "put", "wash")
     acts = [(a, o) for o in objects for a in names]
-    return sorted(acts + [("open", str(c)) for c in containers])
+    return sorted(acts + [("open", c) for c in containers])
 
 
-def _rename(key: Key, mapping: dict[str, str]) -> Key:
+def _rename(key: Key, m: dict[str, str]) -> Key:
     """A key with every object name mapped (the robot and the fluent names are kept)."""
-
-    def term(value: object) -> object:
-        if isinstance(value, tuple):
-            return tuple(term(v) for v in value)
-        return mapping.get(value, value) if isinstance(value, str) else value
-
     containers, relations, initial, skeleton, horizon = key
     return (
-        tuple(sorted(term(containers))),  # type: ignore[call-overload]
-        tuple(sorted(term(relations))),  # type: ignore[call-overload]
-        tuple(sorted(term(initial))),  # type: ignore[call-overload]
-        term(skeleton),
+        tuple(sorted(m[c] for c in containers)),
+        tuple(sorted((r, m.get(a, a), m[b]) for r, a, b in relations)),
+        tuple(sorted((f, m[o]) for f, o in initial)),
+        tuple((a, m[o]) for a, o in skeleton),
         horizon,
     )
 
@@ -146,8 +144,7 @@ def _rename(key: Key, mapping: dict[str, str]) -> Key:
 def is_canonical(objects: tuple[str, ...], key: Key) -> bool:
     """Whether ``key`` is the least of its images under renamings of ``objects``."""
     for perm in permutations(objects):
-        mapping = dict(zip(objects, perm, strict=True))
-        if _rename(key, mapping) < key:  # type: ignore[operator]
+        if _rename(key, dict(zip(objects, perm, strict=True))) < key:
             return False
     return True
 
@@ -178,7 +175,7 @@ def problem_numbers(scope: PlanScope, reduce: bool = True) -> Iterator[PlanningP
                             relations,
                             initial,
                             skeleton,
-                            horizon,  # type: ignore[arg-type]
+                            horizon,
                         )
                         found.append((problem_size(problem), key, problem))
     found.sort(key=lambda item: (item[0], repr(item[1])))

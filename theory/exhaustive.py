@@ -39,7 +39,7 @@ cut the run first. A scope with more inputs than ``max_pairs`` is refused
 'holds (exhaustive, scope tiny: 140 programs)'
 >>> input_kind(get_claim("conp-reduction"))
 <Inputs.FORMULAS: 'formulas'>
->>> [(skipped.name, skipped.reason[:51])] = split(["conp-reduction"], SCOPES["tiny"])[1]
+>>> [skipped] = split(["conp-reduction"], SCOPES["tiny"])[1]
 >>> skipped.name, skipped.reason[:51]
 ('conp-reduction', 'its input is a 3-CNF formula, not a program of the ')
 """
@@ -133,8 +133,9 @@ def scope_inputs(scope: AnyScope) -> tuple[Inputs, ...]:
 
 
 def _scopes_of(kind: Inputs) -> str:
-    names = {Inputs.FORMULAS: CNF_SCOPES, Inputs.PROBLEMS: PLAN_SCOPES}.get(kind, SCOPES)
-    return ", ".join(names)
+    if kind is Inputs.FORMULAS:
+        return ", ".join(CNF_SCOPES)
+    return ", ".join(PLAN_SCOPES if kind is Inputs.PROBLEMS else SCOPES)
 
 
 @dataclass(frozen=True)
@@ -379,7 +380,13 @@ def _result(
     command: str,
 ) -> ClaimResult:
     claim = tally.claim
-    unit: Unit = kind.value  # type: ignore[assignment]
+    units: dict[Inputs, Unit] = {
+        Inputs.PAIRS: "pairs",
+        Inputs.PROGRAMS: "programs",
+        Inputs.FORMULAS: "formulas",
+        Inputs.PROBLEMS: "problems",
+    }
+    unit = units[kind]
     coverage = Coverage(
         Mode.EXHAUSTIVE,
         planned=planned[0],
