@@ -138,3 +138,22 @@ def test_skeleton_property_smallest_counterexample_and_its_proof() -> None:
     [repaired] = run_exhaustive(["skeleton-property-repaired"], PLAN_SCOPES["plan-tiny"])
     assert repaired.verdict is ClaimVerdict.HOLDS
     assert get_claim("skeleton-property").expectation_within(0) is ClaimVerdict.HOLDS
+
+
+def _verify(arguments: list[str]) -> tuple[int, str]:
+    from click.testing import CliRunner
+
+    from reduction_lab.cli import _register_commands, main_group
+
+    _register_commands()
+    result = CliRunner().invoke(main_group, ["verify", *arguments])
+    return result.exit_code, result.stdout
+
+
+def test_verify_takes_the_cnf_and_plan_scopes_and_leaves_out_the_other_inputs() -> None:
+    code, out = _verify(["--scope", "cnf-tiny", "--claim", "conp-reduction", "--claim", "lin-zhao"])
+    assert code == 0, out
+    assert "holds (exhaustive, scope cnf-tiny: 9 formulas)" in out
+    assert "lin-zhao: not enumerable: its input is a program of the fragment, not a 3-CNF" in out
+    code, out = _verify(["--scope", "plan-tiny,horizon=0", "--claim", "skeleton-property"])
+    assert code == 0 and "holds (exhaustive, scope plan-tiny,horizon=0: 100 problems)" in out
