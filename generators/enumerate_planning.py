@@ -85,10 +85,15 @@ class PlanScope:
 
 PLAN_SCOPES: dict[str, PlanScope] = {
     "plan-tiny": PlanScope("plan-tiny", 1, 2, 2, 2),
-    "plan-small": PlanScope("plan-small", 2, 1, 2, 2),
+    "plan-small": PlanScope("plan-small", 2, 1, 2, 1),
+    "plan-medium": PlanScope("plan-medium", 2, 1, 2, 2),
 }
-"""The named planning scopes, smallest first (counts in the module docstring and
-``docs/theory-findings.md``)."""
+"""The named planning scopes, smallest first: 300, 2244 and 3366 problems (4368 and 6552
+without the reduction by renaming the objects, for ``plan-small`` and ``plan-medium``).
+Property 2's check takes about 0.3 s on each problem whose D* is not HU(Π*) (300 of
+``plan-tiny``'s are, by definition; 1000 of ``plan-small``'s and 1500 of
+``plan-medium``'s are not), so ``plan-small`` takes about 5 minutes on one core and
+``plan-medium`` about 9 on the shared machine."""
 
 
 def _worlds(objects: tuple[str, ...], facts: int) -> Iterator[World]:

@@ -113,7 +113,7 @@ def plan_class(problem: PlanningProblem) -> tuple[object, ...]:
 
 
 def test_plan_scopes_have_one_problem_per_class_of_the_plain_enumeration() -> None:
-    for name, expected in (("plan-tiny", (300, 300)), ("plan-small", (3366, 6552))):
+    for name, expected in (("plan-tiny", (300, 300)), ("plan-small", (2244, 4368))):
         scope = PLAN_SCOPES[name]
         reduced = list(enumerate_problems(scope))
         assert (len(reduced), count_problems(scope, reduce=False)) == expected
