@@ -74,7 +74,11 @@ def test_clingo_count_is_32_bit() -> None:
 
 def test_models_count_above_clingo_int_is_a_usage_error(run_cli, write_program) -> None:
     result = run_cli("models", write_program(PI_PRIME), "-n", str(CLINGO_INT_MAX + 1))
-    assert result.exit_code == 2 and "'-n'" in result.stderr and "Traceback" not in result.stderr
+    assert (
+        result.exit_code == 2
+        and "reduction-lab: error: -n: " in result.stderr
+        and "Traceback" not in result.stderr
+    )
 
 
 def test_property_list() -> None:

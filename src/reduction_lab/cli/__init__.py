@@ -2,21 +2,37 @@
 
 The root group lives in :mod:`reduction_lab.cli.group`; each family of commands
 lives in its own module and registers itself on it; this module assembles them
-and :func:`main` turns every user error into one line on stderr and exit code 2,
-never a traceback.
+and :func:`main` turns every user error into one line on stderr,
+``reduction-lab: error: WHERE: WHAT``, and exit code 2, never a traceback. The exit
+codes of every command are tabled in ``docs/commands.md`` ("Exit codes").
+
+>>> from reduction_lab.cli.options import ERROR_PREFIX
+>>> ERROR_PREFIX
+'reduction-lab: error: '
 """
 
 from __future__ import annotations
 
+import os
 import sys
+from typing import NoReturn
 
 import click
 
 from reduction_lab.cli.group import main_group
-from reduction_lab.cli.options import error_text
+from reduction_lab.cli.options import ERROR_PREFIX, error_text, usage_error_text
 from reduction_lab.errors import ReductionLabError
 
-__all__ = ["main", "main_group"]
+__all__ = ["EXIT_INTERRUPTED", "EXIT_PIPE", "EXIT_USAGE", "main", "main_group"]
+
+EXIT_USAGE = 2
+"""Bad usage or bad input: one line on stderr."""
+
+EXIT_INTERRUPTED = 130
+"""Ctrl-C or SIGTERM (128 + SIGINT, as a shell reports it)."""
+
+EXIT_PIPE = 141
+"""The reader of stdout went away (128 + SIGPIPE); nothing more is printed."""
 
 
 def _register_commands() -> None:
@@ -32,29 +48,58 @@ def _register_commands() -> None:
     )
 
 
+def _fail(text: str) -> NoReturn:
+    click.echo(f"{ERROR_PREFIX}{text}", err=True)
+    sys.exit(EXIT_USAGE)
+
+
+def _interrupted() -> NoReturn:
+    click.echo("reduction-lab: interrupted", err=True)
+    sys.exit(EXIT_INTERRUPTED)
+
+
+def _broken_pipe() -> NoReturn:
+    # Python would print "Exception ignored ... BrokenPipeError" when flushing at exit.
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
+    sys.exit(EXIT_PIPE)
+
+
+def _run(argv: list[str]) -> int:
+    """The command's exit code; click's own error handling is left out (it adds usage
+    lines, and turns ``EOFError`` into an interruption), errors are rendered by
+    :func:`main`."""
+    try:
+        with main_group.make_context("reduction-lab", argv) as ctx:
+            code = main_group.invoke(ctx)
+    except click.exceptions.Exit as done:
+        return done.exit_code
+    return code if isinstance(code, int) else 0
+
+
 def main(argv: list[str] | None = None) -> None:
-    """Entry point of the console script."""
+    """Entry point of the console script: run the command, render errors in one style."""
     _register_commands()
     try:
-        exit_code = main_group.main(args=argv, prog_name="reduction-lab", standalone_mode=False)
-    except click.exceptions.Abort:
-        click.echo("reduction-lab: interrupted", err=True)
-        sys.exit(130)
+        exit_code = _run(sys.argv[1:] if argv is None else list(argv))
     except click.exceptions.NoArgsIsHelpError as error:
         click.echo(error.ctx.get_help() if error.ctx else str(error))
         sys.exit(0)
     except click.UsageError as error:
-        # One line, like every other error (click's default adds usage lines).
-        command = error.ctx.command_path if error.ctx else "reduction-lab"
-        click.echo(f"{command}: error: {error.format_message()}", err=True)
-        sys.exit(2)
+        _fail(usage_error_text(error))
     except click.ClickException as error:
-        click.echo(f"reduction-lab: error: {error.format_message()}", err=True)
-        sys.exit(2)
+        _fail(" ".join(error.format_message().split()))
     except ReductionLabError as error:
-        click.echo(f"reduction-lab: error: {error_text(error)}", err=True)
-        sys.exit(2)
-    except KeyboardInterrupt:
-        click.echo("reduction-lab: interrupted", err=True)
-        sys.exit(130)
-    sys.exit(exit_code if isinstance(exit_code, int) else 0)
+        _fail(error_text(error))
+    except (KeyboardInterrupt, click.exceptions.Abort):
+        _interrupted()
+    except EOFError as error:
+        # A reader that met the end of its input too early (a truncated .gz).
+        _fail(f"the input ended early ({error or 'end of file'})")
+    except BrokenPipeError:
+        _broken_pipe()
+    except OSError as error:
+        # The system refused a file operation (read-only file system, permission denied).
+        where = f"{error.filename}: " if error.filename else ""
+        _fail(f"{where}{error.strerror or error}")
+    sys.exit(exit_code)
