@@ -15,26 +15,29 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from fuzz_support import (
-    HOME,
-    PLANNER_SIDE,
-    THEORY,
-    budget,
+from fuzz_inputs import (
+    damaged_deflate,
     deep_term,
-    fuzz,
     gzip_bytes,
     huge_interval,
     is_utf8,
-    known,
     nesting,
     numbers,
-    pending,
-    pin,
     program_bytes,
     small_work,
     text_bytes,
     widest_interval,
     words,
+)
+from fuzz_support import (
+    HOME,
+    PLANNER_SIDE,
+    THEORY,
+    budget,
+    fuzz,
+    known,
+    pending,
+    pin,
 )
 from hypothesis import example, given
 from hypothesis import strategies as st
@@ -215,12 +218,16 @@ def instance_files() -> st.SearchStrategy[tuple[str, bytes]]:
 @given(command=st.sampled_from(sorted(PLANNER)), file=instance_files())
 @example("plan", ("i.jsonl.gz", b"not gzip\n"))
 @example("plan", ("i.jsonl.gz", GZ[: len(GZ) // 2]))
+@example("plan", pin(("i.jsonl.gz", GZ[:10] + bytes(20)))).xfail(
+    **known("a damaged deflate stream gives zlib.error", PLANNER_SIDE)
+)
 @example("plan", ("i.jsonl", LATIN_HOME)).xfail(**known("UnicodeDecodeError", PLANNER_SIDE))
 @example("vh agree", ("i.jsonl", LATIN_HOME)).xfail(**known("UnicodeDecodeError", PLANNER_SIDE))
 @example("vh execute", ("i.jsonl", LATIN_HOME)).xfail(**known("UnicodeDecodeError", PLANNER_SIDE))
 @example("eval", ("i.jsonl", LATIN_HOME)).xfail(**known("UnicodeDecodeError", PLANNER_SIDE))
 def test_instances_files(command: str, file: tuple[str, bytes]) -> None:
     pending("non-utf8-files", not is_utf8(file[1]) and not file[0].endswith(".gz"), file)
+    pending("damaged-gzip", file[0].endswith(".gz") and damaged_deflate(file[1]), file)
     with _new_dir() as directory:
         path = _write(Path(directory), *file)
         fuzz(_planner_argv(command, Path(directory), path), command, _outputs(command, path.parent))

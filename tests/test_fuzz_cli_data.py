@@ -13,6 +13,10 @@ from pathlib import Path
 import click
 import pytest
 from conftest import virtualhome_data_or_skip
+from fuzz_inputs import (
+    is_utf8,
+    text_bytes,
+)
 from fuzz_support import (
     BOUND_SECONDS,
     ERROR_PREFIX,
@@ -23,12 +27,10 @@ from fuzz_support import (
     assert_clean,
     budget,
     fuzz,
-    is_utf8,
     known,
     pending,
     pin,
     run,
-    text_bytes,
 )
 from hypothesis import example, given
 from hypothesis import strategies as st
@@ -52,7 +54,7 @@ def _damaged_copy(source: Path, target: Path, damaged: str, content: bytes) -> P
     return target
 
 
-@budget(4)
+@budget(4, long=10)
 @given(damaged=st.sampled_from(DATA_FILES), content=text_bytes())
 @example("programs.jsonl", pin(b'{"id": "\xff"}\n')).xfail(
     **known("non-UTF-8 programs.jsonl gives UnicodeDecodeError", PLANNER_SIDE)
