@@ -252,19 +252,7 @@ HOME = _home_bytes()
 """The built-in home as an instances file (no VirtualHome data needed)."""
 
 
-PENDING: dict[str, str] = {
-    "non-ascii-to-clingo": "non-ASCII text given to clingo (a program, --domain, --seed) "
-    f"gives UnicodeDecodeError and clingo's PANIC [{THEORY}]",
-    "huge-intervals": "an interval of a million or more is expanded before "
-    f"--max-ground-rules is checked (minutes, gigabytes) [{THEORY}]",
-    "deep-terms": f"function terms nested more than 100 deep give a RecursionError [{THEORY}]",
-    "scene-file-leaves-out": "vh instances with a damaged scene file exits 2 but leaves an "
-    f"empty --out file (found by this battery) [{PLANNER_SIDE}]",
-    "damaged-gzip": "a .gz whose deflate data is damaged (not cut short) gives zlib.error, "
-    f"a traceback (the class of the issue's BadGzipFile) [{PLANNER_SIDE}]",
-    "non-utf8-files": "non-UTF-8 bytes in an instances, replay, programs.jsonl or scene file "
-    f"give UnicodeDecodeError [{PLANNER_SIDE}]",
-}
+PENDING: dict[str, str] = {}
 """Input classes of the issue that fail today and are fixed elsewhere: drawn cases of
 these classes are rejected (their pinned examples are strict xfails); delete an entry
 once its fix is merged, and the battery draws that class again."""

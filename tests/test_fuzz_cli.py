@@ -31,11 +31,8 @@ from fuzz_inputs import (
 )
 from fuzz_support import (
     HOME,
-    PLANNER_SIDE,
-    THEORY,
     budget,
     fuzz,
-    known,
     pending,
     pin,
 )
@@ -79,16 +76,12 @@ ETE = pin("p(été).\n".encode())
 @budget(45)
 @given(command=st.sampled_from(sorted(ENGINE)), program=program_bytes(), stdin=st.booleans())
 @example("ground", deep_term(100).encode(), False)
-@example("ground", ETE, False).xfail(**known("p(été). gives clingo's PANIC", THEORY))
-@example("models", ETE, False).xfail(**known("p(été). gives clingo's PANIC", THEORY))
-@example("check", ETE, True).xfail(**known("p(été). gives clingo's PANIC", THEORY))
-@example("ground", pin(deep_term(150).encode()), False).xfail(**known("RecursionError", THEORY))
-@example("ground", pin(huge_interval(10**8).encode()), False).xfail(
-    **known("p(1..100000000). is expanded before --max-ground-rules", THEORY)
-)
-@example("check", pin(huge_interval(2 * 10**6).encode()), False).xfail(
-    **known("p(1..2000000). takes a minute to reach the rule limit", THEORY)
-)
+@example("ground", ETE, False)
+@example("models", ETE, False)
+@example("check", ETE, True)
+@example("ground", pin(deep_term(150).encode()), False)
+@example("ground", pin(huge_interval(10**8).encode()), False)
+@example("check", pin(huge_interval(2 * 10**6).encode()), False)
 def test_programs(command: str, program: bytes, stdin: bool) -> None:
     pending("non-ascii-to-clingo", not program.isascii(), program)
     pending("deep-terms", nesting(program) > 100, program)
@@ -218,13 +211,11 @@ def instance_files() -> st.SearchStrategy[tuple[str, bytes]]:
 @given(command=st.sampled_from(sorted(PLANNER)), file=instance_files())
 @example("plan", ("i.jsonl.gz", b"not gzip\n"))
 @example("plan", ("i.jsonl.gz", GZ[: len(GZ) // 2]))
-@example("plan", pin(("i.jsonl.gz", GZ[:10] + bytes(20)))).xfail(
-    **known("a damaged deflate stream gives zlib.error", PLANNER_SIDE)
-)
-@example("plan", ("i.jsonl", LATIN_HOME)).xfail(**known("UnicodeDecodeError", PLANNER_SIDE))
-@example("vh agree", ("i.jsonl", LATIN_HOME)).xfail(**known("UnicodeDecodeError", PLANNER_SIDE))
-@example("vh execute", ("i.jsonl", LATIN_HOME)).xfail(**known("UnicodeDecodeError", PLANNER_SIDE))
-@example("eval", ("i.jsonl", LATIN_HOME)).xfail(**known("UnicodeDecodeError", PLANNER_SIDE))
+@example("plan", pin(("i.jsonl.gz", GZ[:10] + bytes(20))))
+@example("plan", ("i.jsonl", LATIN_HOME))
+@example("vh agree", ("i.jsonl", LATIN_HOME))
+@example("vh execute", ("i.jsonl", LATIN_HOME))
+@example("eval", ("i.jsonl", LATIN_HOME))
 def test_instances_files(command: str, file: tuple[str, bytes]) -> None:
     pending("non-utf8-files", not is_utf8(file[1]) and not file[0].endswith(".gz"), file)
     pending("damaged-gzip", file[0].endswith(".gz") and damaged_deflate(file[1]), file)
@@ -292,9 +283,7 @@ def test_planner_numeric_flags(home_file: Path, case: tuple[str, str], value: st
     value=st.one_of(words(), st.just("replay:{file}")),
     replay=text_bytes(),
 )
-@example("--skeletons", "replay:{file}", pin(b"\xff\xfe{}")).xfail(
-    **known("a non-UTF-8 replay file gives UnicodeDecodeError", PLANNER_SIDE)
-)
+@example("--skeletons", "replay:{file}", pin(b"\xff\xfe{}"))
 def test_eval_text_flags(home_file: Path, flag: str, value: str, replay: bytes) -> None:
     if flag == "--executor" and value.startswith("dask://"):
         value = "dask:/" + value[len("dask://") :]  # test_unreachable_dask_scheduler

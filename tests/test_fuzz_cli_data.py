@@ -56,15 +56,9 @@ def _damaged_copy(source: Path, target: Path, damaged: str, content: bytes) -> P
 
 @budget(4, long=10)
 @given(damaged=st.sampled_from(DATA_FILES), content=text_bytes())
-@example("programs.jsonl", pin(b'{"id": "\xff"}\n')).xfail(
-    **known("non-UTF-8 programs.jsonl gives UnicodeDecodeError", PLANNER_SIDE)
-)
-@example(DATA_FILES[1], pin(b"{ p(X) }.")).xfail(
-    **known("exit 2 leaves an empty --out file (found by this battery)", PLANNER_SIDE)
-)
-@example(DATA_FILES[1], pin(b"{\xff}")).xfail(
-    **known("a non-UTF-8 scene file gives UnicodeDecodeError", PLANNER_SIDE)
-)
+@example("programs.jsonl", pin(b'{"id": "\xff"}\n'))
+@example(DATA_FILES[1], pin(b"{ p(X) }."))
+@example(DATA_FILES[1], pin(b"{\xff}"))
 def test_vh_instances_on_damaged_data(damaged: str, content: bytes) -> None:
     pending("non-utf8-files", not is_utf8(content), content)
     pending("scene-file-leaves-out", damaged == DATA_FILES[1], content)
@@ -76,11 +70,6 @@ def test_vh_instances_on_damaged_data(damaged: str, content: bytes) -> None:
         fuzz([*argv, "--out", str(out)], "vh instances", outputs=(out,))
 
 
-@pytest.mark.xfail(
-    strict=True,
-    raises=AssertionError,
-    **{"reason": known("a corrupt properties_data.json is exit 0", PLANNER_SIDE)["reason"]},
-)
 def test_a_corrupt_resource_file_is_an_error() -> None:
     source = virtualhome_data_or_skip().root
     with tempfile.TemporaryDirectory(prefix="fuzz-") as name:
@@ -207,7 +196,6 @@ PINNED_MESSAGES = [
     pytest.param(
         ["eval", "--instances", "{home}", "--out", "{file}"],
         "not a directory",
-        marks=pytest.mark.xfail(strict=True, reason=f"'File exists' [{PLANNER_SIDE}]"),
         id="eval out file",
     ),
     pytest.param(
@@ -221,14 +209,12 @@ PINNED_MESSAGES = [
             "[FIND] <unicorn> (1)",
         ],
         "--skeleton",
-        marks=pytest.mark.xfail(strict=True, reason=f"class mismatch taken [{PLANNER_SIDE}]"),
         id="skeleton class mismatch",
     ),
 ] + [
     pytest.param(
         ["plan", "--instances", "{home}", "--instance", "builtin/home", "--skeleton", empty],
         "--skeleton",
-        marks=pytest.mark.xfail(strict=True, reason=f"solved empty [{PLANNER_SIDE}]"),
         id=f"empty skeleton {empty!r}",
     )
     for empty in (";;;", "[]", "% x")
@@ -253,7 +239,6 @@ def test_pinned_messages(argv: list[str], fragment: str, tmp_path: Path) -> None
     assert outcome.code == 2 and fragment in outcome.stderr, outcome.stderr
 
 
-@pytest.mark.xfail(strict=True, reason=f"prints text [{PLANNER_SIDE}]")
 def test_plan_demo_json_is_json() -> None:
     outcome = run(["plan", "--demo", "--format", "json"])
     json.loads(outcome.stdout)

@@ -32,8 +32,8 @@ from collections.abc import Iterable
 import clingo
 from clingo import Symbol, SymbolType, ast
 
-from reduction_lab.errors import DomainError
-from reduction_lab.syntax import Program
+from reduction_lab.errors import DomainError, ProgramSyntaxError
+from reduction_lab.syntax import Program, check_characters
 
 _T = ast.ASTType
 
@@ -158,6 +158,14 @@ def herbrand_universe(program: Program) -> frozenset[Symbol]:
     return frozenset(universe)
 
 
+def _has_foreign_character(text: str) -> bool:
+    try:
+        check_characters(text, "<term>")
+    except ProgramSyntaxError:
+        return True
+    return False
+
+
 def parse_domain(
     text: str, universe: frozenset[Symbol], parameter: str = "domain"
 ) -> frozenset[Symbol]:
@@ -172,6 +180,12 @@ def parse_domain(
     """
     if not text.strip():
         raise DomainError("the domain is empty (give at least one constant)", parameter=parameter)
+    if _has_foreign_character(text):  # clingo's logger would panic on its message
+        raise DomainError(
+            f"cannot parse {text!a} as comma-separated constants (constants are ASCII; "
+            "other characters may occur only in strings)",
+            parameter=parameter,
+        )
     try:
         parsed = clingo.parse_term(f"({text},)", logger=lambda _code, _message: None)
     except RuntimeError:
