@@ -36,14 +36,8 @@ from reduction_lab.reductions.instance import ReductionInstance
 from reduction_lab.syntax import Program, parse_program
 from reduction_lab.theory.base import Counterexample, atoms_text, program_size
 
-SHAPE_NAMES: tuple[str, ...] = (
-    "uniform",
-    "positive",
-    "negative",
-    "support-gap",
-    "loop-gap",
-    "cycle-gap",
-)
+SHAPE_NAMES: tuple[str, ...] = tuple(SHAPES)
+"""The round robin of a run's samples: the registered shapes, structural then directed."""
 STRUCTURAL_SHAPE_NAMES: tuple[str, ...] = SHAPE_NAMES[:3]
 """The round robin before the directed shapes (``--shapes structural`` of the bench)."""
 PROGRAM_SIZES = (
