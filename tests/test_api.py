@@ -45,7 +45,8 @@ def test_a_false_claim_is_reported_false_with_a_shrunk_counterexample(tmp_path: 
     run = _run("-m", "pytest", "-q", "-p", "no:cacheprovider", "test_false_claim.py", cwd=tmp_path)
     assert run.returncode == 1, run.stdout + run.stderr
     assert "2 failed" in run.stdout
-    assert "Failing test case" in run.stdout  # hypothesis's shrunk example
+    # hypothesis's shrunk example ("Falsifying example" before 6.15x, "Failing test case" after)
+    assert "Falsifying example" in run.stdout or "Failing test case" in run.stdout
     assert "Π|_D has" in run.stdout  # the claim's own account of what failed
 
 

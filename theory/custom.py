@@ -34,7 +34,11 @@ from reduction_lab.generators.programs import ProgramShape
 from reduction_lab.generators.shapes import resolve_shape
 from reduction_lab.syntax import Program
 from reduction_lab.theory.base import Claim, Counterexample, Kind, atoms_text, program_size
-from reduction_lab.theory.common import PROGRAM_DOMAIN_FAMILY, sample_program_with_domain
+from reduction_lab.theory.common import (
+    PROGRAM_DOMAIN_FAMILY,
+    PROGRAM_DOMAIN_SIZES,
+    sample_program_with_domain,
+)
 from reduction_lab.theory.skeleton_property import PLANNING_SIZES
 from reduction_lab.theory.skeleton_property import sample as sample_planning_problem
 from reduction_lab.theory.verdicts import ClaimVerdict
@@ -43,8 +47,6 @@ Found = Counterexample | str | None
 """What a user's check returns: a counterexample, what went wrong, or ``None`` (holds)."""
 ProgramCheck = Callable[[Program, frozenset[Symbol]], Found]
 PlanningCheck = Callable[[PlanningProblem], Found]
-
-PROGRAM_SIZES = "the battery's random (Π, D): three biases, ≤ K rules, ≤ 3 constants"
 
 
 @dataclass(frozen=True)
@@ -123,7 +125,7 @@ def program_claim(
             sample=sample_program_with_domain,
             check=OnProgram(check),
             kind=kind,
-            sizes=PROGRAM_SIZES,
+            sizes=PROGRAM_DOMAIN_SIZES,
             family=PROGRAM_DOMAIN_FAMILY,
             expected=expected,
         )
