@@ -231,9 +231,9 @@ def _log(outcome: Outcome, command: str, failure: str | None) -> None:
         log.write(json.dumps(record) + "\n")
 
 
-THEORY = "the theory engine's inputs (syntax, grounding), fixed in parallel"
-PLANNER_SIDE = "the planner-side inputs (virtualhome, skeletons, planning), fixed in parallel"
-JOBS = "the Dask executor's connection (jobs), fixed in parallel"
+THEORY = "the theory engine's inputs (syntax, grounding), not yet fixed"
+PLANNER_SIDE = "the planner-side inputs (virtualhome, skeletons, planning), not yet fixed"
+JOBS = "the jobs module (verify, the Dask connection), not yet fixed"
 
 
 def known(reason: str, owner: str) -> dict[str, object]:
