@@ -22,16 +22,15 @@ every leaf is a loop and the delay between two loops is polynomial.
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterable, Iterator
+from collections.abc import Collection, Iterable, Iterator, Mapping
 
-import networkx as nx
 from clingo import Symbol
 
-from reduction_lab.dependency_graph import strongly_connected_components
+from reduction_lab.dependency_graph import Digraph, strongly_connected_components
 from reduction_lab.ground_program import GroundProgram, GroundRule
 
 
-def is_loop(graph: nx.DiGraph, atoms: Collection[Symbol]) -> bool:
+def is_loop(graph: Digraph, atoms: Collection[Symbol]) -> bool:
     """Whether ``atoms`` is a loop: non-empty and inducing a strongly connected subgraph."""
     atoms = frozenset(atoms)
     if not atoms or not all(atom in graph for atom in atoms):
@@ -41,7 +40,7 @@ def is_loop(graph: nx.DiGraph, atoms: Collection[Symbol]) -> bool:
 
 
 def _reach(
-    adjacency: nx.classes.coreviews.AdjacencyView,
+    adjacency: Mapping[Symbol, Iterable[Symbol]],
     allowed: frozenset[Symbol],
     start: Symbol,
 ) -> set[Symbol]:
@@ -56,13 +55,11 @@ def _reach(
     return seen
 
 
-def _scc_of(graph: nx.DiGraph, allowed: frozenset[Symbol], start: Symbol) -> frozenset[Symbol]:
+def _scc_of(graph: Digraph, allowed: frozenset[Symbol], start: Symbol) -> frozenset[Symbol]:
     return frozenset(_reach(graph.succ, allowed, start) & _reach(graph.pred, allowed, start))
 
 
-def loops_in_component(
-    graph: nx.DiGraph, component: Iterable[Symbol]
-) -> Iterator[frozenset[Symbol]]:
+def loops_in_component(graph: Digraph, component: Iterable[Symbol]) -> Iterator[frozenset[Symbol]]:
     """Every loop inside one SCC of G_Π, each once."""
     order = sorted(component)
     for position, first in enumerate(order):
@@ -72,7 +69,7 @@ def loops_in_component(
 
 
 def _extend(
-    graph: nx.DiGraph, included: frozenset[Symbol], allowed: frozenset[Symbol]
+    graph: Digraph, included: frozenset[Symbol], allowed: frozenset[Symbol]
 ) -> Iterator[frozenset[Symbol]]:
     scc = _scc_of(graph, allowed, next(iter(included)))
     if not included <= scc:
@@ -86,7 +83,7 @@ def _extend(
     yield from _extend(graph, included, scc - {atom})
 
 
-def enumerate_loops(graph: nx.DiGraph, limit: int | None = None) -> Iterator[frozenset[Symbol]]:
+def enumerate_loops(graph: Digraph, limit: int | None = None) -> Iterator[frozenset[Symbol]]:
     """Every loop of G_Π (singletons included), lazily, SCC by SCC; at most ``limit``."""
     count = 0
     for component in strongly_connected_components(graph):
@@ -98,7 +95,7 @@ def enumerate_loops(graph: nx.DiGraph, limit: int | None = None) -> Iterator[fro
 
 
 def count_loops(
-    graph: nx.DiGraph, component: Iterable[Symbol], limit: int | None = None
+    graph: Digraph, component: Iterable[Symbol], limit: int | None = None
 ) -> tuple[int, bool]:
     """The number of loops inside an SCC, and whether the count is complete (under ``limit``)."""
     count = 0

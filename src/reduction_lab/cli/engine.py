@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 import click
+from clingo import Symbol
 
 from reduction_lab import demo as demo_module
 from reduction_lab.cli.group import main_group
@@ -23,6 +24,7 @@ from reduction_lab.cli.options import (
     symbols,
 )
 from reduction_lab.dependency_graph import (
+    DependencyGraph,
     dependency_graph,
     is_nontrivial,
     strongly_connected_components,
@@ -113,7 +115,7 @@ def graph_command(
             click.echo("{" + ", ".join(symbols(component)) + "}")
 
 
-def _dot(graph: object, components: list[frozenset]) -> str:
+def _dot(graph: DependencyGraph, components: list[frozenset[Symbol]]) -> str:
     def quote(atom: object) -> str:
         return '"' + str(atom).replace("\\", "\\\\").replace('"', '\\"') + '"'
 
@@ -125,9 +127,9 @@ def _dot(graph: object, components: list[frozenset]) -> str:
             f'    {quote(atom)} [style=filled, fillcolor="#f5a623"];' for atom in sorted(component)
         ]
         lines.append("  }")
-    for atom in sorted(graph.nodes):  # type: ignore[attr-defined]
+    for atom in sorted(graph.nodes):
         lines.append(f"  {quote(atom)};")
-    for head, body in sorted(graph.edges):  # type: ignore[attr-defined]
+    for head, body in sorted(graph.edges):
         lines.append(f"  {quote(head)} -> {quote(body)};")
     lines.append("}")
     return "\n".join(lines) + "\n"

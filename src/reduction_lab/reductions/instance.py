@@ -11,10 +11,9 @@ from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import cached_property
 
-import networkx as nx
 from clingo import Symbol
 
-from reduction_lab.dependency_graph import dependency_graph
+from reduction_lab.dependency_graph import DependencyGraph, dependency_graph
 from reduction_lab.errors import DomainError
 from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, ground
@@ -34,12 +33,12 @@ class ReductionInstance:
     reduced: GroundProgram
 
     @cached_property
-    def full_graph(self) -> nx.DiGraph:
+    def full_graph(self) -> DependencyGraph:
         """G_Π, the positive dependency graph of Π|_HU(Π)."""
         return dependency_graph(self.full)
 
     @cached_property
-    def reduced_graph(self) -> nx.DiGraph:
+    def reduced_graph(self) -> DependencyGraph:
         """The positive dependency graph of Π|_D (G_Π itself when Π|_D is Π|_HU(Π))."""
         if self.reduced is self.full:
             return self.full_graph

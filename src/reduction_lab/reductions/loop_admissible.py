@@ -27,12 +27,19 @@ from __future__ import annotations
 from collections.abc import Callable
 from enum import StrEnum
 
-import networkx as nx
 from clingo import Symbol
 from pysat.formula import IDPool
 from pysat.solvers import Solver
 
-from reduction_lab.dependency_graph import is_nontrivial, strongly_connected_components
+from reduction_lab.dependency_graph import (
+    DependencyGraph,
+    Digraph,
+    induced,
+    is_nontrivial,
+    is_strongly_connected,
+    source_and_sink_components,
+    strongly_connected_components,
+)
 from reduction_lab.formulas import Encoding
 from reduction_lab.ground_program import GroundProgram
 from reduction_lab.loops import external_supports, is_loop
@@ -202,8 +209,8 @@ def _conflict(
 
 
 def _missing_reduced_loop(
-    full_graph: nx.DiGraph,
-    reduced_graph: nx.DiGraph,
+    full_graph: Digraph,
+    reduced_graph: Digraph,
     component: frozenset[Symbol],
     anchors: list[Symbol],
     budget: Budget,
@@ -228,29 +235,23 @@ def _missing_reduced_loop(
     clauses.append([part[v] for v in sorted(component)])
     clauses.append([rest[v] for v in sorted(component)])
     clauses.append([inside[h] for h in anchors])
-    for u, w in reduced_graph.subgraph(component).edges:
+    for u, w in induced(reduced_graph, component).edges:
         if u != w:
             clauses.append([-part[u], -inside[w], part[w]])
-    full_sub = full_graph.subgraph(component)
+    full_sub = induced(full_graph, component)
     with Solver(name=CHECK_SAT_BACKEND, bootstrap_with=clauses) as solver:
         while solve_within(solver, [], budget):
             model = set(solver.get_model())
             loop = frozenset(v for v in component if inside[v] in model)
-            induced = full_graph.subgraph(loop)
-            if nx.is_strongly_connected(induced):
+            if is_strongly_connected(full_sub.subgraph(loop)):
                 return loop
-            condensation = nx.condensation(induced)
-            groups: dict[int, set[Symbol]] = {}
-            for atom, index in condensation.graph["mapping"].items():
-                groups.setdefault(index, set()).add(atom)
-            for index in condensation.nodes:
-                side = frozenset(groups[index])
-                if condensation.out_degree(index) == 0:
-                    doors = {w for t in side for w in full_sub.successors(t)} - side
-                    _add_cut(solver, pool, inside, component, side, doors)
-                if condensation.in_degree(index) == 0:
-                    doors = {w for t in side for w in full_sub.predecessors(t)} - side
-                    _add_cut(solver, pool, inside, component, side, doors)
+            sources, sinks = source_and_sink_components(full_sub, loop)
+            for side in sinks:
+                doors = {w for t in side for w in full_sub.successors(t)} - side
+                _add_cut(solver, pool, inside, component, side, doors)
+            for side in sources:
+                doors = {w for t in side for w in full_sub.predecessors(t)} - side
+                _add_cut(solver, pool, inside, component, side, doors)
     return None
 
 
@@ -270,10 +271,13 @@ def _add_cut(
         solver.add_clause([-inside[t], -leaves, *door_literals])
 
 
-def _cycle_through(graph: nx.DiGraph, first: Symbol, second: Symbol) -> frozenset[Symbol]:
+def _cycle_through(graph: Digraph, first: Symbol, second: Symbol) -> frozenset[Symbol]:
     """The atoms of a shortest closed walk through two atoms of one SCC (a loop)."""
-    there = nx.shortest_path(graph, first, second)
-    back = nx.shortest_path(graph, second, first)
+    import networkx as nx  # only when a witness is built: networkx is slow to import
+
+    digraph = graph.to_networkx() if isinstance(graph, DependencyGraph) else graph
+    there = nx.shortest_path(digraph, first, second)
+    back = nx.shortest_path(digraph, second, first)
     return frozenset(there) | frozenset(back)
 
 
@@ -299,13 +303,13 @@ def find_loop_conflict(instance: ReductionInstance, budget: Budget) -> LoopConfl
             continue
         absent = sorted(component - reduced_atoms)
         if absent:
-            loop = _cycle_through(full_graph.subgraph(component), anchors[0], absent[0])
+            loop = _cycle_through(induced(full_graph, component), anchors[0], absent[0])
             reason = f"Π|_D does not mention {absent[0]}"
             return _conflict(instance, loop, anchors[0], reason)
         if not is_loop(reduced_graph, component):
             reason = "its subgraph in the dependency graph of Π|_D is not strongly connected"
             return _conflict(instance, component, anchors[0], reason)
-        inner_arcs = full_graph.subgraph(component).edges
+        inner_arcs = induced(full_graph, component).edges
         if all(reduced_graph.has_edge(u, w) for u, w in inner_arcs):
             continue
         missing = _missing_reduced_loop(full_graph, reduced_graph, component, anchors, budget)

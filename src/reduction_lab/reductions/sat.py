@@ -11,9 +11,9 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-import networkx as nx
 from clingo import Symbol
 
+from reduction_lab.dependency_graph import Digraph
 from reduction_lab.ground_program import GroundProgram
 from reduction_lab.reductions.budget import CHECK_SAT_BACKEND, Budget, solve_within
 from reduction_lab.semantics.sat_oracle import AnswerSetSolver
@@ -22,7 +22,7 @@ from reduction_lab.semantics.sat_oracle import AnswerSetSolver
 class BudgetedAnswerSetSolver(AnswerSetSolver):
     """Answer sets of one ground program, one SAT call at a time under a budget."""
 
-    def __init__(self, program: GroundProgram, graph: nx.DiGraph | None = None) -> None:
+    def __init__(self, program: GroundProgram, graph: Digraph | None = None) -> None:
         super().__init__(program, CHECK_SAT_BACKEND, graph)
         self._budget: Budget | None = None
 

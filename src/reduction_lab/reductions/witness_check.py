@@ -11,9 +11,9 @@ plain networkx for loops, and the brute-force enumeration of
 from __future__ import annotations
 
 from collections.abc import Iterable
+from typing import TYPE_CHECKING
 
 import clingo
-import networkx as nx
 from clingo import Symbol
 
 from reduction_lab.ground_program import GroundProgram
@@ -30,6 +30,9 @@ from reduction_lab.reductions.verdicts import (
 )
 from reduction_lab.semantics import is_answer_set
 
+if TYPE_CHECKING:
+    import networkx as nx
+
 
 def clingo_satisfiable(program: GroundProgram, constraints: Iterable[str]) -> bool:
     """Whether clingo finds an answer set of the ground program plus the constraints."""
@@ -40,6 +43,8 @@ def clingo_satisfiable(program: GroundProgram, constraints: Iterable[str]) -> bo
 
 
 def strongly_connected_in(graph: nx.DiGraph, atoms: frozenset[Symbol]) -> bool:
+    import networkx as nx
+
     return (
         bool(atoms)
         and atoms <= set(graph.nodes)
@@ -95,6 +100,8 @@ def witness_problems(instance: ReductionInstance, result: PropertyResult) -> lis
             "brute force finds an I′ for every I_D",
         )
     elif isinstance(witness, LoopConflict):
+        import networkx as nx  # an independent check: networkx, not our own graph code
+
         full_graph = nx.DiGraph(
             [(h, b) for rule in full.rules for h in rule.head for b in rule.positive]
         )

@@ -24,11 +24,10 @@ from __future__ import annotations
 from collections.abc import Iterable, Iterator
 from typing import Self
 
-import networkx as nx
 from clingo import Symbol
 from pysat.solvers import Solver
 
-from reduction_lab.dependency_graph import dependency_graph
+from reduction_lab.dependency_graph import Digraph, dependency_graph, sink_components
 from reduction_lab.formulas import Clause, Encoding
 from reduction_lab.ground_program import GroundProgram
 from reduction_lab.semantics.reduct import IndexedProgram
@@ -36,13 +35,9 @@ from reduction_lab.semantics.reduct import IndexedProgram
 SAT_BACKEND = "cadical153"
 
 
-def terminating_loops(graph: nx.DiGraph, atoms: Iterable[Symbol]) -> list[frozenset[Symbol]]:
+def terminating_loops(graph: Digraph, atoms: Iterable[Symbol]) -> list[frozenset[Symbol]]:
     """The SCCs of G[atoms] with no arc to another SCC of G[atoms] (each one a loop)."""
-    condensation = nx.condensation(graph.subgraph(atoms))
-    groups: dict[int, set[Symbol]] = {}
-    for atom, component in condensation.graph["mapping"].items():
-        groups.setdefault(component, set()).add(atom)
-    return [frozenset(groups[c]) for c in condensation.nodes if condensation.out_degree(c) == 0]
+    return sink_components(graph, frozenset(atoms))
 
 
 class AnswerSetSolver:
@@ -54,11 +49,11 @@ class AnswerSetSolver:
     """
 
     def __init__(
-        self, program: GroundProgram, backend: str = SAT_BACKEND, graph: nx.DiGraph | None = None
+        self, program: GroundProgram, backend: str = SAT_BACKEND, graph: Digraph | None = None
     ) -> None:
         self.program = program
         self.encoding = Encoding(program)
-        self.graph: nx.DiGraph = dependency_graph(program) if graph is None else graph
+        self.graph: Digraph = dependency_graph(program) if graph is None else graph
         self.solver = Solver(name=backend, bootstrap_with=self.encoding.completion_clauses())
         self.loop_formulas_added = 0
         self.sat_calls = 0
