@@ -21,6 +21,7 @@ from reduction_lab.cli.options import (
     mode_option,
     program_arguments,
     symbols,
+    universe_option,
 )
 from reduction_lab.dependency_graph import (
     dependency_graph,
@@ -31,6 +32,7 @@ from reduction_lab.formulas import loop_formula_sympy
 from reduction_lab.ground_program import GroundingMode
 from reduction_lab.loops import count_loops, enumerate_loops, external_supports
 from reduction_lab.semantics import ORACLES, sorted_answer_sets
+from reduction_lab.universe import UniverseKind
 
 LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 
@@ -46,17 +48,21 @@ LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 @program_arguments
 @domain_option
 @mode_option
+@universe_option
 @max_rules_option
 @format_option("text", "json")
 def ground_command(
     files: tuple[str, ...],
     domain_text: str | None,
     mode: GroundingMode,
+    universe_kind: UniverseKind,
     max_rules: int,
     output_format: str,
 ) -> None:
     """Print Π|_D, the ground program of PROG.lp over D."""
-    _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
+    _program, ground_program = ground_from_options(
+        files, domain_text, mode, max_rules, universe_kind
+    )
     if output_format == "json":
         emit_json(
             {
@@ -79,17 +85,21 @@ def ground_command(
 @program_arguments
 @domain_option
 @mode_option
+@universe_option
 @max_rules_option
 @format_option("text", "json", "dot")
 def graph_command(
     files: tuple[str, ...],
     domain_text: str | None,
     mode: GroundingMode,
+    universe_kind: UniverseKind,
     max_rules: int,
     output_format: str,
 ) -> None:
     """Print the positive dependency graph G_Π of Π|_D: atoms, arcs and SCCs."""
-    _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
+    _program, ground_program = ground_from_options(
+        files, domain_text, mode, max_rules, universe_kind
+    )
     graph = dependency_graph(ground_program)
     components = strongly_connected_components(graph)
     arcs = sorted(graph.edges)
@@ -140,6 +150,7 @@ def _dot(graph: object, components: list[frozenset]) -> str:
 @program_arguments
 @domain_option
 @mode_option
+@universe_option
 @max_rules_option
 @limit_option("loops, in the order they are enumerated")
 @click.option("--formulas", is_flag=True, help="Print each loop's external supports and LF(L, Π).")
@@ -148,13 +159,16 @@ def loops_command(
     files: tuple[str, ...],
     domain_text: str | None,
     mode: GroundingMode,
+    universe_kind: UniverseKind,
     max_rules: int,
     limit: int | None,
     formulas: bool,
     output_format: str,
 ) -> None:
     """Enumerate the loops of Π|_D (singletons included), SCC by SCC."""
-    _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
+    _program, ground_program = ground_from_options(
+        files, domain_text, mode, max_rules, universe_kind
+    )
     graph = dependency_graph(ground_program)
     loops = list(enumerate_loops(graph, limit=None if limit is None else limit + 1))
     complete = limit is None or len(loops) <= limit
@@ -192,6 +206,7 @@ def loops_command(
 @program_arguments
 @domain_option
 @mode_option
+@universe_option
 @max_rules_option
 @click.option(
     "--oracle",
@@ -213,13 +228,16 @@ def models_command(
     files: tuple[str, ...],
     domain_text: str | None,
     mode: GroundingMode,
+    universe_kind: UniverseKind,
     max_rules: int,
     oracle: str,
     number: int,
     output_format: str,
 ) -> None:
     """Compute the answer sets of Π|_D with one of the three oracles."""
-    _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
+    _program, ground_program = ground_from_options(
+        files, domain_text, mode, max_rules, universe_kind
+    )
     answers = sorted_answer_sets(ground_program, oracle, number or None)  # type: ignore[arg-type]
     if output_format == "json":
         emit_json({"oracle": oracle, "answer_sets": [[str(a) for a in s] for s in answers]})

@@ -48,6 +48,7 @@ from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, check_intervals, ground
 from reduction_lab.herbrand import herbrand_universe, parse_domain
 from reduction_lab.syntax import Program, decode_program, load_program, parse_program
+from reduction_lab.universe import Universe, UniverseKind, program_universe
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -185,6 +186,29 @@ def mode_option(function: F) -> F:
         show_default=True,
         help="exact: the paper's Π|_D read literally; clingo: clingo's grounding guarded by D.",
     )(function)
+
+
+def universe_option(function: F) -> F:
+    """``--universe {reached,text}``, parsed into a :class:`UniverseKind`."""
+    return click.option(
+        "--universe",
+        "universe_kind",
+        type=click.Choice([kind.value for kind in UniverseKind]),
+        default=UniverseKind.REACHED.value,
+        show_default=True,
+        callback=lambda _ctx, _param, value: UniverseKind(value),
+        help="reached: HU(Π) and the terms clingo's grounding reaches (arithmetic, compound "
+        "terms); text: HU(Π) as the paper defines it, the constants of the program text.",
+    )(function)
+
+
+def resolve_universe(program: Program, kind: UniverseKind) -> Universe:
+    """The universe of Π; when the two universes differ, one note line on stderr."""
+    universe = program_universe(program, kind)
+    note = universe.note()
+    if note is not None:
+        click.echo(f"reduction-lab: {note}", err=True)
+    return universe
 
 
 def max_rules_option(function: F) -> F:
@@ -374,12 +398,16 @@ def resolve_domain(
 
 
 def ground_from_options(
-    files: Iterable[str], domain_text: str | None, mode: GroundingMode, max_rules: int
+    files: Iterable[str],
+    domain_text: str | None,
+    mode: GroundingMode,
+    max_rules: int,
+    universe_kind: UniverseKind = UniverseKind.REACHED,
 ) -> tuple[Program, GroundProgram]:
-    """Π and Π|_D, HU(Π) computed once (after the intervals are sized)."""
+    """Π and Π|_D, the universe computed once (after the intervals are sized)."""
     program = read_program(files)
     check_intervals(program, max_rules)
-    universe = herbrand_universe(program)
+    universe = resolve_universe(program, universe_kind).terms
     domain = resolve_domain(program, domain_text, universe=universe)
     return program, ground(program, universe if domain is None else domain, mode, max_rules)
 
@@ -429,10 +457,12 @@ __all__ = [
     "program_arguments",
     "read_program",
     "resolve_domain",
+    "resolve_universe",
     "sample_option",
     "seed_option",
     "symbols",
     "timeout_option",
+    "universe_option",
     "usage_error_text",
     "workers_option",
 ]

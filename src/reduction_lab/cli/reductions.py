@@ -25,17 +25,20 @@ from reduction_lab.cli.options import (
     mode_option,
     program_arguments,
     read_program,
+    resolve_universe,
     symbols,
     timeout_option,
+    universe_option,
 )
 from reduction_lab.ground_program import GroundingMode
 from reduction_lab.grounding import check_intervals
-from reduction_lab.herbrand import herbrand_universe, parse_domain
+from reduction_lab.herbrand import parse_domain
 from reduction_lab.reductions.check import check_instance_interruptibly
 from reduction_lab.reductions.domain_closure import Signature, compute_closure
 from reduction_lab.reductions.instance import prepare_instance
 from reduction_lab.reductions.verdicts import PAPER_PROPERTIES, CheckReport, Property
 from reduction_lab.syntax import Program
+from reduction_lab.universe import UniverseKind
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -126,6 +129,7 @@ def print_report(report: CheckReport) -> None:
     help="The set D ⊆ HU(Π) of constants (clingo terms, comma-separated).",
 )
 @_check_options
+@universe_option
 def check_command(
     files: tuple[str, ...],
     domain_text: str,
@@ -135,6 +139,7 @@ def check_command(
     max_sat_calls: int | None,
     max_rules: int,
     output_format: str,
+    universe_kind: UniverseKind,
 ) -> int:
     """Decide whether D is an admissible, safe and loop-admissible reduction of PROG.lp.
 
@@ -142,7 +147,7 @@ def check_command(
     """
     program = read_program(files)
     check_intervals(program, max_rules)
-    universe = herbrand_universe(program)
+    universe = resolve_universe(program, universe_kind).terms
     domain = parse_domain(domain_text, universe)
     report = _run_checks(
         program, domain, universe, properties, mode, timeout, max_sat_calls, max_rules
@@ -173,6 +178,7 @@ def check_command(
 )
 @click.option("--check", "run_check", is_flag=True, help="Also run the checks on D*.")
 @_check_options
+@universe_option
 def reduce_command(
     files: tuple[str, ...],
     seed_text: str,
@@ -184,6 +190,7 @@ def reduce_command(
     max_sat_calls: int | None,
     max_rules: int,
     output_format: str,
+    universe_kind: UniverseKind,
 ) -> int:
     """Compute D*, the least superset of the seed closed under the fact relations.
 
@@ -191,7 +198,7 @@ def reduce_command(
     """
     program = read_program(files)
     check_intervals(program, max_rules)
-    universe = herbrand_universe(program)
+    universe = resolve_universe(program, universe_kind).terms
     seed = parse_domain(seed_text, universe, parameter="seed")
     closure = compute_closure(program, seed, list(relations) or None, universe=universe)
     report = None

@@ -73,8 +73,8 @@ from reduction_lab.grounding.compile import (
 from reduction_lab.grounding.decode import decode_atom, identity, read_rules
 from reduction_lab.grounding.estimate import check_estimate, rule_sizes
 from reduction_lab.grounding.plan import RulePlan, plan_rule
-from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.syntax import Program
+from reduction_lab.universe import program_universe
 
 __all__ = ["DEFAULT_MAX_GROUND_RULES", "check_intervals", "ground"]
 
@@ -100,7 +100,8 @@ def ground(
     mode: GroundingMode = "exact",
     max_rules: int = DEFAULT_MAX_GROUND_RULES,
 ) -> GroundProgram:
-    """Π|_D for D = ``domain`` (HU(Π) when ``None``) in the given mode.
+    """Π|_D for D = ``domain`` (when ``None``, the universe clingo reaches, which is HU(Π)
+    for a program whose terms create no values; see :mod:`reduction_lab.universe`).
 
     Raises :class:`GroundingLimitError` when the ground program would exceed
     ``max_rules`` rules. This is checked before grounding, and before HU(Π) is
@@ -112,7 +113,7 @@ def ground(
     plans = _plans(program)
     sizes = rule_sizes(program, plans)
     check_estimate(plans, sizes, max_rules)
-    constants = herbrand_universe(program) if domain is None else frozenset(domain)
+    constants = program_universe(program).terms if domain is None else frozenset(domain)
     if mode == "exact":
         check_estimate(plans, sizes, max_rules, len(constants))
     needs_facts = mode == "clingo" or any(
