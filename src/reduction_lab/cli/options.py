@@ -43,12 +43,13 @@ from reduction_lab.cli.params import (
     count,
     parse_properties,
 )
+from reduction_lab.cli.universe import resolve_universe, universe_option
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, check_intervals, ground
 from reduction_lab.herbrand import herbrand_universe, parse_domain
 from reduction_lab.syntax import Program, decode_program, load_program, parse_program
-from reduction_lab.universe import Universe, UniverseKind, program_universe
+from reduction_lab.universe import UniverseKind
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -186,29 +187,6 @@ def mode_option(function: F) -> F:
         show_default=True,
         help="exact: the paper's Π|_D read literally; clingo: clingo's grounding guarded by D.",
     )(function)
-
-
-def universe_option(function: F) -> F:
-    """``--universe {reached,text}``, parsed into a :class:`UniverseKind`."""
-    return click.option(
-        "--universe",
-        "universe_kind",
-        type=click.Choice([kind.value for kind in UniverseKind]),
-        default=UniverseKind.REACHED.value,
-        show_default=True,
-        callback=lambda _ctx, _param, value: UniverseKind(value),
-        help="reached: HU(Π) and the terms clingo's grounding reaches (arithmetic, compound "
-        "terms); text: HU(Π) as the paper defines it, the constants of the program text.",
-    )(function)
-
-
-def resolve_universe(program: Program, kind: UniverseKind) -> Universe:
-    """The universe of Π; when the two universes differ, one note line on stderr."""
-    universe = program_universe(program, kind)
-    note = universe.note()
-    if note is not None:
-        click.echo(f"reduction-lab: {note}", err=True)
-    return universe
 
 
 def max_rules_option(function: F) -> F:
