@@ -43,11 +43,13 @@ from reduction_lab.cli.params import (
     count,
     parse_properties,
 )
+from reduction_lab.cli.universe import resolve_universe, universe_option
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, check_intervals, ground
 from reduction_lab.herbrand import herbrand_universe, parse_domain
 from reduction_lab.syntax import Program, decode_program, load_program, parse_program
+from reduction_lab.universe import UniverseKind
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -374,12 +376,16 @@ def resolve_domain(
 
 
 def ground_from_options(
-    files: Iterable[str], domain_text: str | None, mode: GroundingMode, max_rules: int
+    files: Iterable[str],
+    domain_text: str | None,
+    mode: GroundingMode,
+    max_rules: int,
+    universe_kind: UniverseKind = UniverseKind.REACHED,
 ) -> tuple[Program, GroundProgram]:
-    """Π and Π|_D, HU(Π) computed once (after the intervals are sized)."""
+    """Π and Π|_D, the universe computed once (after the intervals are sized)."""
     program = read_program(files)
     check_intervals(program, max_rules)
-    universe = herbrand_universe(program)
+    universe = resolve_universe(program, universe_kind).terms
     domain = resolve_domain(program, domain_text, universe=universe)
     return program, ground(program, universe if domain is None else domain, mode, max_rules)
 
@@ -429,10 +435,12 @@ __all__ = [
     "program_arguments",
     "read_program",
     "resolve_domain",
+    "resolve_universe",
     "sample_option",
     "seed_option",
     "symbols",
     "timeout_option",
+    "universe_option",
     "usage_error_text",
     "workers_option",
 ]
