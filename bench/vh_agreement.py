@@ -68,7 +68,7 @@ def main() -> None:
 
         def executable() -> Iterator[instances.Instance]:
             for outcome in instances.generate(
-                located, data.SCENES, args.limit, args.seed, processes=args.workers
+                located, located.scenes(), args.limit, args.seed, processes=args.workers
             ):
                 reasons.append(dataclasses.replace(outcome, instance=None))
                 prepared()

@@ -17,7 +17,7 @@ from reduction_lab.planning.goal import ground_truth_skeleton
 from reduction_lab.planning.status import Status
 from reduction_lab.planning.variants import FULL, NO_SKELETON
 from reduction_lab.skeletons.language import MOVEMENT_ACTIONS
-from reduction_lab.virtualhome import data, instances, simulator
+from reduction_lab.virtualhome import instances, simulator
 from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.scripts import parse_script
 
@@ -32,7 +32,7 @@ def sample(
     tmp_path_factory: pytest.TempPathFactory, with_simulator: Environment
 ) -> list[instances.Instance]:
     located = with_simulator.require_data()
-    outcomes = instances.generate(located, data.SCENES, limit=20, seed=7)
+    outcomes = instances.generate(located, located.scenes(), limit=20, seed=7)
     path = tmp_path_factory.mktemp("vh") / "sample.jsonl"
     instances.write_jsonl((o.instance for o in outcomes if o.instance is not None), path)
     chosen = instances.read_jsonl(path)

@@ -15,7 +15,7 @@ from reduction_lab.errors import ReductionLabError
 from reduction_lab.skeletons import embeddings as em
 from reduction_lab.skeletons import sgr
 from reduction_lab.skeletons import sources as ss
-from reduction_lab.virtualhome import data, instances
+from reduction_lab.virtualhome import instances
 from reduction_lab.virtualhome.scripts import ACTION_ARITY, parse_script
 
 
@@ -169,7 +169,7 @@ def sample() -> list[instances.Instance]:
     located = virtualhome_data_or_skip()
     from reduction_lab.skeletons.sgr_accuracy import scene_program_instances
 
-    found = scene_program_instances(located, data.SCENES, PER_SCENE)
+    found = scene_program_instances(located, located.scenes(), PER_SCENE)
     assert len(found) == 6 * PER_SCENE
     return found
 

@@ -29,7 +29,9 @@ def located() -> data.DataDir:
 
 @pytest.fixture(scope="module")
 def sample(located: data.DataDir) -> list[instances.Instance]:
-    outcomes = instances.generate(located, data.SCENES, SAMPLE_PROGRAMS, SAMPLE_SEED, processes=2)
+    outcomes = instances.generate(
+        located, located.scenes(), SAMPLE_PROGRAMS, SAMPLE_SEED, processes=2
+    )
     return [o.instance for o in outcomes if o.instance is not None]
 
 
@@ -38,9 +40,11 @@ def report(sample: list[instances.Instance], located: data.DataDir) -> agreement
     return agreement.run(sample, 2, SAMPLE_SEED, processes=2, data_dir=located)
 
 
-def test_the_sample_covers_all_six_scenes(sample: list[instances.Instance]) -> None:
+def test_the_sample_covers_every_scene(
+    sample: list[instances.Instance], located: data.DataDir
+) -> None:
     assert len(sample) >= 150
-    assert {instance.scene for instance in sample} == set(data.SCENES)
+    assert {instance.scene for instance in sample} == set(located.scenes())
 
 
 def test_replay_agrees_on_at_least_98_percent(report: agreement.Report) -> None:

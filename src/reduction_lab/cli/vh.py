@@ -30,17 +30,18 @@ _INSTANCES_HELP = "Instances file (from `reduction-lab vh instances`; .gz read g
 
 
 def _scenes(located: DataDir, scenes: tuple[int, ...]) -> tuple[int, ...]:
-    """The ``--scene`` values (default: all six), each one whose graph the data has."""
+    """The ``--scene`` values (default: every scene of the data directory), each one
+    whose graph the data has and is a scene graph (read now, before any work)."""
     from reduction_lab.virtualhome import data
 
-    chosen = scenes or data.SCENES
+    chosen = tuple(dict.fromkeys(scenes)) or located.scenes()
+    if not chosen:
+        raise ReductionLabError(
+            f"no scene graphs (TrimmedTestScene<N>_graph.json) in {located.scenes_dir}",
+            parameter="data_dir",
+        )
     for scene in chosen:
-        if not located.scene_path(scene).is_file():
-            present = [s for s in data.SCENES if located.scene_path(s).is_file()]
-            raise ReductionLabError(
-                f"--scene {scene}: {located.scene_path(scene)} does not exist "
-                f"(scenes in {located.scenes_dir}: {', '.join(map(str, present)) or 'none'})"
-            )
+        data.load_scene(located, scene)
     return chosen
 
 
@@ -66,10 +67,11 @@ def vh() -> None:
 @click.option(
     "--scene",
     "scenes",
-    type=click.IntRange(1, 6),
+    type=click.IntRange(min=1),
     multiple=True,
     metavar="N",
-    help="Scene number 1-6, one the data directory has (repeatable; default: all six).",
+    help="Scene number N, one the data directory has (its TrimmedTestSceneN_graph.json; "
+    "repeatable; default: every scene there).",
 )
 @sample_option("programs", limit_alias=True)
 @seed_option("the program sample and of each instance's preparation")

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
@@ -18,10 +19,13 @@ from typing import Any
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
 from reduction_lab.virtualhome import files
+from reduction_lab.virtualhome.scene import graph_problem
 
 ENV_VAR = "REDUCTION_LAB_DATA_DIR"
 DEFAULT_DIR = Path("..") / "shared" / "virtualhome"
-SCENES = (1, 2, 3, 4, 5, 6)
+SCENE_FILE = re.compile(r"TrimmedTestScene([1-9][0-9]*)_graph\.json")
+"""A scene graph's file name: VirtualHome's ``example_graphs/`` names its trimmed test
+scenes so (the release has seven, this project's shared data the first six)."""
 
 
 @dataclass(frozen=True)
@@ -49,6 +53,30 @@ class DataDir:
 
     def scene_path(self, scene: int) -> Path:
         return self.scenes_dir / f"TrimmedTestScene{scene}_graph.json"
+
+    def scenes(self) -> tuple[int, ...]:
+        """The numbers of the scenes whose graphs the directory holds, ascending."""
+        try:
+            names = [path.name for path in self.scenes_dir.iterdir() if path.is_file()]
+        except OSError as error:
+            raise ReductionLabError(
+                f"{self.scenes_dir}: cannot read ({error.strerror or error})"
+            ) from None
+        found = (SCENE_FILE.fullmatch(name) for name in names)
+        return tuple(sorted(int(match.group(1)) for match in found if match))
+
+    def require_scene(self, scene: int) -> Path:
+        """The graph file of ``scene``; a scene the directory lacks is an error naming
+        the scenes it has."""
+        present = self.scenes()
+        if scene not in present:
+            have = ", ".join(map(str, present)) or "none"
+            raise ReductionLabError(
+                f"{self.scene_path(scene)} does not exist (scenes in {self.scenes_dir}: {have})",
+                parameter="scene",
+                value=scene,
+            )
+        return self.scene_path(scene)
 
 
 def resolve_data_dir(flag: str | None) -> DataDir:
@@ -99,45 +127,15 @@ def _first_dir(root: Path, names: tuple[str, ...]) -> Path | None:
 def load_scene(data: DataDir, scene: int) -> dict[str, Any]:
     """The scene graph ``TrimmedTestScene<scene>`` in VirtualHome's ``{nodes, edges}`` form.
 
-    A file that is not a scene graph (nodes with an integer ``id`` and a ``class_name``,
-    edges with ``from_id``, ``relation_type`` and ``to_id``) is an error naming it.
+    A scene the directory lacks is an error naming the scenes it has; a file that is not
+    a scene graph (:func:`scene.graph_problem`) is an error naming it.
     """
-    path = data.scene_path(scene)
-    if not path.is_file():
-        raise ReductionLabError(f"{path} does not exist", parameter="scene", value=scene)
+    path = data.require_scene(scene)
     graph = files.read_json(path)
-    problem = scene_graph_problem(graph)
+    problem = graph_problem(graph)
     if problem is not None:
         raise ReductionLabError(f"{path}: not a scene graph ({problem})")
     return {"nodes": graph["nodes"], "edges": graph["edges"]}
-
-
-_NODE_FIELDS = (("id", int), ("class_name", str))
-_EDGE_FIELDS = (("from_id", int), ("relation_type", str), ("to_id", int))
-
-
-def scene_graph_problem(graph: Any) -> str | None:
-    """What makes ``graph`` not a VirtualHome scene graph, or ``None`` when it is one.
-
-    >>> scene_graph_problem({"nodes": [{"id": 1, "class_name": "kitchen"}], "edges": []})
-    >>> scene_graph_problem({"nodes": [{"id": "1", "class_name": "kitchen"}], "edges": []})
-    "node 0: 'id' is not an integer"
-    """
-    if not isinstance(graph, dict) or "nodes" not in graph or "edges" not in graph:
-        return "needs 'nodes' and 'edges'"
-    for key, fields in (("nodes", _NODE_FIELDS), ("edges", _EDGE_FIELDS)):
-        if not isinstance(graph[key], list):
-            return f"'{key}' is not a list"
-        for index, record in enumerate(graph[key]):
-            what = f"{key[:-1]} {index}"
-            if not isinstance(record, dict):
-                return f"{what} is not an object"
-            for name, kind in fields:
-                value = record.get(name)
-                if not isinstance(value, kind) or isinstance(value, bool):
-                    article = "an integer" if kind is int else "a string"
-                    return f"{what}: {name!r} is not {article}"
-    return None
 
 
 def load_programs(data: DataDir) -> list[Program]:

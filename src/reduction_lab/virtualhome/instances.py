@@ -25,7 +25,7 @@ from reduction_lab.errors import ReductionLabError, SourceLocation
 from reduction_lab.jobs import Executor, run
 from reduction_lab.virtualhome import data, files, simulator
 from reduction_lab.virtualhome.data import DataDir, Program
-from reduction_lab.virtualhome.scene import SceneGraph
+from reduction_lab.virtualhome.scene import SceneGraph, graph_problem
 
 _VIEWS = ("initial", "final")
 
@@ -197,9 +197,7 @@ def generate(
     """Prepare the selected programs on each scene, in order (scene, then program id)."""
     scenes = tuple(scenes)
     for scene in scenes:
-        if scene not in data.SCENES:
-            raise ReductionLabError("the scenes are 1 to 6", parameter="scene", value=scene)
-        data.load_scene(located, scene)  # fail early on a missing scene file
+        data.load_scene(located, scene)  # fail early on a missing or malformed scene file
     simulator.configure(located.resources_dir)  # and on a bad resource file
     programs = select_programs(data.load_programs(located), limit, seed)
     jobs = ((program, scene, seed) for scene in scenes for program in programs)
@@ -247,7 +245,7 @@ def _parse_record(line: str, path: Path, number: int) -> Instance:
             f"not an instance record ({type(error).__name__}: {error})", where
         ) from error
     for name, graph in (("init_graph", instance.init_graph), ("final_graph", instance.final_graph)):
-        problem = data.scene_graph_problem(graph)
+        problem = graph_problem(graph)
         if problem is not None:
             raise ReductionLabError(f"not an instance record ({name}: {problem})", where)
     return instance

@@ -169,6 +169,72 @@ def _group(edges: tuple[Edge, ...], key: Callable[[Edge], int]) -> dict[int, tup
     return {k: tuple(v) for k, v in grouped.items()}
 
 
+_NODE_FIELDS = (("id", int), ("class_name", str))
+_NODE_OPTIONAL = (("category", str), ("properties", list), ("states", list))
+_EDGE_FIELDS = (("from_id", int), ("relation_type", str), ("to_id", int))
+
+
+def graph_problem(graph: Any) -> str | None:
+    """What makes ``graph`` not a VirtualHome scene graph, or ``None`` when it is one.
+
+    A scene graph is ``{"nodes": [...], "edges": [...]}``; a node has an integer ``id``
+    (no two the same) and a string ``class_name`` (a ``category`` string, ``properties``
+    and ``states`` lists of strings where given); an edge has integer ``from_id`` and
+    ``to_id`` naming nodes of the graph and a string ``relation_type``.
+
+    >>> graph_problem({"nodes": [{"id": 1, "class_name": "kitchen"}], "edges": []})
+    >>> graph_problem({"nodes": [{"id": "1", "class_name": "kitchen"}], "edges": []})
+    "node 0: 'id' is not an integer"
+    >>> graph_problem({"nodes": [{"id": 1, "class_name": "kitchen"}],
+    ...                "edges": graph_edges((1, "INSIDE", 9))})
+    "edge 0: 'to_id' 9 is not a node of the graph"
+    """
+    if not isinstance(graph, Mapping) or "nodes" not in graph or "edges" not in graph:
+        return "needs 'nodes' and 'edges'"
+    for key in ("nodes", "edges"):
+        if not isinstance(graph[key], list):
+            return f"'{key}' is not a list"
+    ids: set[int] = set()
+    for index, record in enumerate(graph["nodes"]):
+        problem = _record_problem(record, f"node {index}", _NODE_FIELDS, _NODE_OPTIONAL)
+        if problem is not None:
+            return problem
+        if record["id"] in ids:
+            return f"node {index}: 'id' {record['id']} is the id of an earlier node"
+        ids.add(record["id"])
+    for index, record in enumerate(graph["edges"]):
+        problem = _record_problem(record, f"edge {index}", _EDGE_FIELDS, ())
+        if problem is not None:
+            return problem
+        for end in ("from_id", "to_id"):
+            if record[end] not in ids:
+                return f"edge {index}: {end!r} {record[end]} is not a node of the graph"
+    return None
+
+
+_ARTICLES = {int: "an integer", str: "a string", list: "a list of strings"}
+
+
+def _record_problem(
+    record: Any,
+    what: str,
+    required: tuple[tuple[str, type], ...],
+    optional: tuple[tuple[str, type], ...],
+) -> str | None:
+    if not isinstance(record, Mapping):
+        return f"{what} is not an object"
+    for name, kind in required + optional:
+        value = record.get(name)
+        if value is None and name in dict(optional):
+            continue
+        wrong = not isinstance(value, kind) or isinstance(value, bool)
+        if kind is list and not wrong:
+            wrong = not all(isinstance(item, str) for item in value)
+        if wrong:
+            return f"{what}: {name!r} is not {_ARTICLES[kind]}"
+    return None
+
+
 def as_scene(graph: SceneGraph | Mapping[str, Any]) -> SceneGraph:
     """The view of a graph given either as a view or as VirtualHome's JSON."""
     return graph if isinstance(graph, SceneGraph) else SceneGraph.from_json(graph)
