@@ -130,6 +130,7 @@ def eval_command(
     from reduction_lab.evaluation.config import EvalConfig
     from reduction_lab.virtualhome import environment
 
+    _require_extras(skeletons, embeddings, executor)
     if not instances_path.is_file():
         raise ReductionLabError(f"--instances: {instances_path} does not exist")
     config = EvalConfig(
@@ -192,6 +193,22 @@ def eval_command(
         f"{report.new_rows} new rows, {report.resumed_rows} from before; "
         f"{report.tables}, {len(report.plots)} plots in {out / 'plots'}"
     )
+
+
+def _require_extras(skeletons: str, embeddings: str, executor: str | None) -> None:
+    """The optional modules this run needs, checked before any work: the plots
+    (matplotlib), an LLM (openai), the embedding model, a Dask cluster."""
+    from reduction_lab.extras import Extra, require
+
+    require(Extra.EVAL, "eval (its plots)", ("matplotlib",))
+    if skeletons.split(":", 1)[0].strip() == "llm":
+        require(Extra.LLM, "--skeletons llm")
+    if embeddings == "openai":
+        require(Extra.LLM, "--embeddings openai")
+    elif embeddings == "minilm":
+        require(Extra.EMBEDDINGS, "--embeddings minilm")
+    if executor is not None:
+        require(Extra.DASK, "--executor")
 
 
 def _interrupted(out: Path, done: int, total: int) -> NoReturn:

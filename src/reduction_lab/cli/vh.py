@@ -45,6 +45,15 @@ def _scenes(located: DataDir, scenes: tuple[int, ...]) -> tuple[int, ...]:
     return chosen
 
 
+def _require_simulator() -> None:
+    """VirtualHome's simulator (the wheel and the `vh` extra), checked before any work."""
+    from reduction_lab.virtualhome import simulator
+
+    problem = simulator.available()
+    if problem is not None:
+        raise ReductionLabError(problem)
+
+
 @main_group.group(
     "vh",
     epilog=examples(
@@ -94,6 +103,7 @@ def instances_command(
     """Map programs onto scenes with VirtualHome's check_script; keep executable ones."""
     from reduction_lab.virtualhome import agreement, data, instances
 
+    _require_simulator()
     located = data.resolve_data_dir(data_dir)
     chosen = _scenes(located, scenes)
     agreement.configure_simulator(located)  # a bad resource file: an error, not N failures
@@ -161,6 +171,7 @@ def agree_command(
     """Replay and perturbation agreement of the world model with VirtualHome."""
     from reduction_lab.virtualhome import agreement, data, instances
 
+    _require_simulator()
     total = instances.count_jsonl(instances_file)
     located = data.resolve_data_dir(data_dir)
     agreement.configure_simulator(located)
@@ -199,6 +210,7 @@ def execute_command(
     """Run a script in VirtualHome's simulator; print the first failing line and why."""
     from reduction_lab.virtualhome import agreement, data, instances
 
+    _require_simulator()
     if not script_file.is_file():
         raise ReductionLabError(f"SCRIPT: {script_file} does not exist")
     found = instances.find_instance(instances_file, instance_id)

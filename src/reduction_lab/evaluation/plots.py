@@ -24,7 +24,12 @@ def plot(
     rows: Sequence[EvalRow], summaries: Mapping[Variant, VariantSummary], directory: Path
 ) -> list[Path]:
     """PNG plots: T_ASP per variant, R_exec and GCR per variant with error bars."""
-    import matplotlib
+    try:
+        import matplotlib
+    except ImportError:
+        from reduction_lab.extras import Extra, missing_error
+
+        raise missing_error(Extra.EVAL, "the plots", ("matplotlib",)) from None
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import copy
 import importlib
+import importlib.metadata
 import importlib.util
 import random
 import sys
@@ -20,6 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from reduction_lab import extras
 from reduction_lab.errors import ReductionLabError
 
 _RESOURCE_FILES = {
@@ -69,12 +71,16 @@ _unity2script: dict[str, str] | None = None
 def _import_evolving_graph() -> dict[str, types.ModuleType]:
     if _modules:
         return _modules
-    spec = importlib.util.find_spec("virtualhome")
+    spec = importlib.util.find_spec("virtualhome") if extras.importable("virtualhome") else None
     if spec is None or not spec.submodule_search_locations:
         raise ReductionLabError(
-            "the reference simulator is not installed: run "
-            "`pip install --no-deps virtualhome==2.3.0` (and numpy, termcolor, tqdm)"
+            "the reference simulator (VirtualHome) is not installed: "
+            f"{extras.SIMULATOR_INSTALL} and {extras.install_hint(extras.Extra.VH)}"
         )
+    _check_version()
+    absent = extras.missing(extras.Extra.VH)
+    if absent:
+        raise extras.missing_error(extras.Extra.VH, "the reference simulator", absent)
     root = Path(next(iter(spec.submodule_search_locations)))
     # WORKAROUND 1: virtualhome/__init__.py reads sys.path[5] and imports the Unity
     # client, so `import virtualhome` fails. Register the two parent packages as empty
@@ -92,13 +98,26 @@ def _import_evolving_graph() -> dict[str, types.ModuleType]:
             )
     except ModuleNotFoundError as error:
         _modules.clear()
-        raise ReductionLabError(
-            f"the reference simulator cannot be imported: missing module {error.name!r} "
-            "(install the `vh` extra: numpy, termcolor, tqdm)"
-        ) from error
+        raise extras.missing_error(
+            extras.Extra.VH, "the reference simulator", (error.name or str(error),)
+        ) from None
     _fix_joined_executor(_modules["execution"])
     _fix_set_orders(_modules["scripts"], _modules["environment"])
     return _modules
+
+
+def _check_version() -> None:
+    """The installed wheel is the one the workarounds below are written for."""
+    try:
+        version = importlib.metadata.version("virtualhome")
+    except importlib.metadata.PackageNotFoundError:
+        version = None  # a source checkout on the path: taken as it is
+    if version is not None and version != extras.SIMULATOR_VERSION:
+        raise ReductionLabError(
+            f"the reference simulator is virtualhome {version}; the adapter is written for "
+            f"{extras.SIMULATOR_VERSION} (its defects worked around here): "
+            f"run `{extras.SIMULATOR_INSTALL}`"
+        )
 
 
 def _fix_joined_executor(execution: types.ModuleType) -> None:
