@@ -52,7 +52,7 @@ DOCUMENTED_CODES: dict[str, frozenset[int]] = {
     "ground": frozenset({0, 2}),
     "graph": frozenset({0, 2}),
     "loops": frozenset({0, 2}),
-    "models": frozenset({0, 2}),
+    "models": frozenset({0, 2, 20}),
     "demo": frozenset({0, 2}),
     "check": frozenset({0, 1, 2, 3}),
     "reduce": frozenset({0, 1, 2, 3}),
@@ -61,7 +61,7 @@ DOCUMENTED_CODES: dict[str, frozenset[int]] = {
     "vh agree": frozenset({0, 2}),
     "vh execute": frozenset({0, 1, 2}),
     "plan": frozenset({0, 1, 2}),
-    "eval": frozenset({0, 2}),
+    "eval": frozenset({0, 1, 2}),
 }
 """The exit codes each command documents for a run that was not interrupted."""
 

@@ -31,7 +31,7 @@ def test_ground_text_is_valid_clingo(run_cli, write_program) -> None:
     assert result.exit_code == 0
     assert ":- f(a), f(b), g(a,b)." in result.stdout
     reground = run_cli("models", write_program(result.stdout, "again.lp"))
-    assert reground.exit_code == 0 and "0 answer sets" in reground.stdout
+    assert reground.exit_code == 20 and "0 answer sets" in reground.stdout  # no answer set
 
 
 def test_graph_json_and_dot(run_cli, write_program) -> None:

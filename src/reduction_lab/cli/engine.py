@@ -185,6 +185,11 @@ def loops_command(
             click.echo(f"% SCC {{{', '.join(symbols(component))}}}: {shown} loops")
 
 
+EXIT_NO_ANSWER_SET = 20
+"""``models`` when Π|_D has no answer set: clingo's own code for UNSATISFIABLE (exit 0
+when there is one, as for every command that did its job)."""
+
+
 @main_group.command(
     "models",
     epilog=examples("models pi_prime.lp", "models pi_prime.lp --oracle sat -n 1 --format json"),
@@ -218,15 +223,17 @@ def models_command(
     number: int,
     output_format: str,
 ) -> None:
-    """Compute the answer sets of Π|_D with one of the three oracles."""
+    """Compute the answer sets of Π|_D with one of the three oracles (exit 20: none)."""
     _program, ground_program = ground_from_options(files, domain_text, mode, max_rules)
     answers = sorted_answer_sets(ground_program, oracle, number or None)  # type: ignore[arg-type]
     if output_format == "json":
         emit_json({"oracle": oracle, "answer_sets": [[str(a) for a in s] for s in answers]})
-        return
-    for index, answer in enumerate(answers, start=1):
-        click.echo(f"Answer {index}: {{{', '.join(str(a) for a in answer)}}}")
-    click.echo(f"% {len(answers)} answer set{'s' if len(answers) != 1 else ''} ({oracle})")
+    else:
+        for index, answer in enumerate(answers, start=1):
+            click.echo(f"Answer {index}: {{{', '.join(str(a) for a in answer)}}}")
+        click.echo(f"% {len(answers)} answer set{'s' if len(answers) != 1 else ''} ({oracle})")
+    if not answers:
+        raise click.exceptions.Exit(EXIT_NO_ANSWER_SET)
 
 
 @main_group.command("demo", epilog=examples("demo", "demo --data-dir ../shared/virtualhome"))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import os
 import sys
+from collections import Counter
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, NoReturn
 
@@ -128,6 +129,7 @@ def eval_command(
     from reduction_lab import jobs
     from reduction_lab.evaluation import run as evaluation
     from reduction_lab.evaluation.config import EvalConfig
+    from reduction_lab.planning.status import Status
     from reduction_lab.virtualhome import environment
 
     _require_extras(skeletons, embeddings, executor)
@@ -147,6 +149,7 @@ def eval_command(
         environment=environment.detect(data_dir),
     )
     counts = {"total": 0, "done": 0}
+    errors: Counter[str] = Counter()  # the reasons of the new rows with status "error"
     # The bar starts once the work is known (after the checks), so that an error is one
     # line; it stays at the end (on a stderr that is no terminal: its last state, once).
     bar = contextlib.ExitStack()
@@ -171,8 +174,11 @@ def eval_command(
             )
         )
 
-        def advance(_row: EvalRow) -> None:
+        def advance(row: EvalRow) -> None:
             counts["done"] += 1
+            if row.status is Status.ERROR:
+                reason = row.reason or row.message or "no reason given"
+                errors[reason.replace(row.instance, "<instance>")] += 1
             shown.advance()
 
         return advance
@@ -193,6 +199,32 @@ def eval_command(
         f"{report.new_rows} new rows, {report.resumed_rows} from before; "
         f"{report.tables}, {len(report.plots)} plots in {out / 'plots'}"
     )
+    if errors:
+        _errored(errors, counts["total"], out)
+
+
+EXIT_ROWS_ERRORED = 1
+"""``eval`` when some pairs ended in an error (their rows are kept, and retried on resume)."""
+
+_REASONS_SHOWN = 3
+
+
+def _errored(errors: Counter[str], total: int, out: Path) -> NoReturn:
+    """How many pairs errored and why (the commonest reasons), on stderr; exit 1."""
+    from reduction_lab.evaluation.store import RESULTS
+
+    count = sum(errors.values())
+    click.echo(
+        f"reduction-lab: error: eval: {count} of {total} (instance, variant) pairs ended in "
+        f"an error (rows with status error in {out / RESULTS}; the same command retries them):",
+        err=True,
+    )
+    for reason, times in errors.most_common(_REASONS_SHOWN):
+        click.echo(f"    {times:5d}  {' '.join(reason.split())[:160]}", err=True)
+    if len(errors) > _REASONS_SHOWN:
+        rest = sum(times for _, times in errors.most_common()[_REASONS_SHOWN:])
+        click.echo(f"    {rest:5d}  ({len(errors) - _REASONS_SHOWN} other reasons)", err=True)
+    raise click.exceptions.Exit(EXIT_ROWS_ERRORED)
 
 
 def _require_extras(skeletons: str, embeddings: str, executor: str | None) -> None:
