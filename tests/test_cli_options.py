@@ -213,7 +213,7 @@ def test_herbrand_universe_is_computed_once(
     monkeypatch.setattr(herbrand, "evaluate_ground_terms", counting)
     path = write_program(PI_PRIME)
     result = run_cli(*(path if word == "{prog}" else word for word in command))
-    assert result.exit_code in (0, 1), result.stderr
+    assert result.exit_code in (0, 1, 20), result.stderr  # models: 20 without answer sets
     assert len(counted) == calls
 
 

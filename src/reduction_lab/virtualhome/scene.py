@@ -227,9 +227,10 @@ def _record_problem(
         value = record.get(name)
         if value is None and name in dict(optional):
             continue
-        wrong = not isinstance(value, kind) or isinstance(value, bool)
-        if kind is list and not wrong:
-            wrong = not all(isinstance(item, str) for item in value)
+        if isinstance(value, list):
+            wrong = kind is not list or not all(isinstance(item, str) for item in value)
+        else:
+            wrong = kind is list or not isinstance(value, kind) or isinstance(value, bool)
         if wrong:
             return f"{what}: {name!r} is not {_ARTICLES[kind]}"
     return None
