@@ -30,18 +30,28 @@ _INSTANCES_HELP = "Instances file (from `reduction-lab vh instances`; .gz read g
 
 
 def _scenes(located: DataDir, scenes: tuple[int, ...]) -> tuple[int, ...]:
-    """The ``--scene`` values (default: all six), each one whose graph the data has."""
+    """The ``--scene`` values (default: every scene of the data directory), each one
+    whose graph the data has and is a scene graph (read now, before any work)."""
     from reduction_lab.virtualhome import data
 
-    chosen = scenes or data.SCENES
+    chosen = tuple(dict.fromkeys(scenes)) or located.scenes()
+    if not chosen:
+        raise ReductionLabError(
+            f"no scene graphs (TrimmedTestScene<N>_graph.json) in {located.scenes_dir}",
+            parameter="data_dir",
+        )
     for scene in chosen:
-        if not located.scene_path(scene).is_file():
-            present = [s for s in data.SCENES if located.scene_path(s).is_file()]
-            raise ReductionLabError(
-                f"--scene {scene}: {located.scene_path(scene)} does not exist "
-                f"(scenes in {located.scenes_dir}: {', '.join(map(str, present)) or 'none'})"
-            )
+        data.load_scene(located, scene)
     return chosen
+
+
+def _require_simulator() -> None:
+    """VirtualHome's simulator (the wheel and the `vh` extra), checked before any work."""
+    from reduction_lab.virtualhome import simulator
+
+    problem = simulator.available()
+    if problem is not None:
+        raise ReductionLabError(problem)
 
 
 @main_group.group(
@@ -66,10 +76,11 @@ def vh() -> None:
 @click.option(
     "--scene",
     "scenes",
-    type=click.IntRange(1, 6),
+    type=click.IntRange(min=1),
     multiple=True,
     metavar="N",
-    help="Scene number 1-6, one the data directory has (repeatable; default: all six).",
+    help="Scene number N, one the data directory has (its TrimmedTestSceneN_graph.json; "
+    "repeatable; default: every scene there).",
 )
 @sample_option("programs", limit_alias=True)
 @seed_option("the program sample and of each instance's preparation")
@@ -92,6 +103,7 @@ def instances_command(
     """Map programs onto scenes with VirtualHome's check_script; keep executable ones."""
     from reduction_lab.virtualhome import agreement, data, instances
 
+    _require_simulator()
     located = data.resolve_data_dir(data_dir)
     chosen = _scenes(located, scenes)
     agreement.configure_simulator(located)  # a bad resource file: an error, not N failures
@@ -159,6 +171,7 @@ def agree_command(
     """Replay and perturbation agreement of the world model with VirtualHome."""
     from reduction_lab.virtualhome import agreement, data, instances
 
+    _require_simulator()
     total = instances.count_jsonl(instances_file)
     located = data.resolve_data_dir(data_dir)
     agreement.configure_simulator(located)
@@ -197,6 +210,7 @@ def execute_command(
     """Run a script in VirtualHome's simulator; print the first failing line and why."""
     from reduction_lab.virtualhome import agreement, data, instances
 
+    _require_simulator()
     if not script_file.is_file():
         raise ReductionLabError(f"SCRIPT: {script_file} does not exist")
     found = instances.find_instance(instances_file, instance_id)
