@@ -27,10 +27,11 @@ verdict itself; :func:`verdict_text` renders both together, so a random run read
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 from enum import StrEnum
 from typing import Literal
+
+from reduction_lab.statistics import Z_95, HitRate, wilson
 
 
 class ClaimVerdict(StrEnum):
@@ -68,48 +69,6 @@ class Mode(StrEnum):
 Unit = Literal["pairs", "programs", "formulas", "problems"]
 """What an exhaustive run enumerates: the (Π, D) pairs of a scope, its programs, its CNF
 formulas or its planning problems."""
-
-Z_95 = 1.959963984540054
-"""The two-sided 95% quantile of the standard normal distribution."""
-
-
-@dataclass(frozen=True)
-class HitRate:
-    """Hits (counterexamples or witnesses) per decided input, with a 95% Wilson interval."""
-
-    hits: int
-    trials: int
-    low: float
-    high: float
-
-    @property
-    def estimate(self) -> float:
-        return self.hits / self.trials if self.trials else 0.0
-
-    def to_json(self) -> dict[str, object]:
-        return {
-            "hits": self.hits,
-            "trials": self.trials,
-            "estimate": round(self.estimate, 6),
-            "wilson_95": [round(self.low, 6), round(self.high, 6)],
-        }
-
-
-def wilson(hits: int, trials: int, z: float = Z_95) -> HitRate:
-    """The Wilson score interval of a binomial proportion (Wilson 1927): unlike the normal
-    approximation it stays inside [0, 1] and is informative at 0 hits (the upper bound
-    says how rare a counterexample the sampler could have missed)."""
-    if not 0 <= hits <= trials:
-        raise ValueError(f"hits must be between 0 and trials, got {hits} of {trials}")
-    if trials == 0:
-        return HitRate(0, 0, 0.0, 1.0)
-    p = hits / trials
-    denominator = 1 + z * z / trials
-    centre = (p + z * z / (2 * trials)) / denominator
-    half = z * math.sqrt(p * (1 - p) / trials + z * z / (4 * trials * trials)) / denominator
-    low = 0.0 if hits == 0 else max(0.0, centre - half)  # exact at the ends, not 1e-18
-    high = 1.0 if hits == trials else min(1.0, centre + half)
-    return HitRate(hits, trials, low, high)
 
 
 @dataclass(frozen=True)
