@@ -90,7 +90,7 @@ def test_every_variant_writes_rows_tables_and_plots(instances_file: Path, tmp_pa
         else:
             assert row.executable is None and row.message.startswith("no simulator: ")
     tables = (out / "tables.md").read_text()
-    for heading in ("Table 1", "Table 2", "Table 3", "| -SGR-ASP | -ASP | -SGR | Full |"):
+    for heading in ("Table 1", "Table 2", "Table 3", "| -SGR-ASP | the LLM's initial plan"):
         assert heading in tables
     assert sorted(p.name for p in report.plots) == ["gcr.png", "r_exec.png", "t_asp.png"]
     assert all(p.stat().st_size > 1000 for p in report.plots)
@@ -201,7 +201,7 @@ def test_summaries_follow_the_metrics() -> None:
     assert summary[FULL].gcr.mean == 0.5 and summary[FULL].r_exec_strict == 0.5
     assert summary[NO_ASP].t_asp.n == 0 and summary[NO_ASP].lengths.n == 1
     text = tables_markdown(summary, "t")
-    assert ">5.50s" in text and "50.00 ± 50.00%" in text
+    assert "(≥ 5.50 / ≥ 5.50 / ≥ 10.00) s" in text and "50.00 ± 50.00%" in text
 
 
 def test_cli_usage_errors_are_one_line(run_cli, tmp_path: Path, instances_file: Path) -> None:

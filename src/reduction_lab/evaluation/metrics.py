@@ -27,10 +27,12 @@ import math
 import statistics
 from collections.abc import Callable, Collection, Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from enum import StrEnum
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.planning.status import Status
+from reduction_lab.statistics import wilson_bounds
 from reduction_lab.virtualhome.scene import SceneGraph
 from reduction_lab.virtualhome.world_model import WorldState
 
@@ -277,3 +279,95 @@ def relative_change(full: float, ablated: float) -> float:
     if ablated == 0:
         return math.nan
     return (full - ablated) / ablated
+
+
+class Bound(StrEnum):
+    """What is known of a statistic: its value, or only a side of it (a timeout cut the
+    runs it is made of), or nothing (two bounds combined the wrong way round)."""
+
+    EXACT = ""
+    LOWER = "≥ "
+    UPPER = "≤ "
+    UNKNOWN = "n/a (bounds)"
+
+    def flipped(self) -> Bound:
+        return {Bound.LOWER: Bound.UPPER, Bound.UPPER: Bound.LOWER}.get(self, self)
+
+
+@dataclass(frozen=True)
+class Estimate:
+    """A statistic with what is known of it (:class:`Bound`)."""
+
+    value: float
+    bound: Bound = Bound.EXACT
+
+    def format(
+        self, digits: int = 2, unit: str = "", percent: bool = False, signed: bool = False
+    ) -> str:
+        """The value (times 100 and with ``%`` when ``percent``, unless ``unit`` names
+        another), after its bound; ``signed`` prints a ``+``."""
+        if self.bound is Bound.UNKNOWN:
+            return Bound.UNKNOWN.value
+        if math.isnan(self.value):
+            return "n/a"
+        value = 100 * self.value if percent else self.value
+        sign = "+" if signed else ""
+        unit = unit or ("%" if percent else "")
+        return f"{self.bound.value}{value:{sign}.{digits}f}{unit}"
+
+
+def _combined(increasing: Bound, decreasing: Bound) -> Bound:
+    """The bound of ``f(a, b)`` that grows with ``a`` (bound ``increasing``) and shrinks
+    with ``b`` (bound ``decreasing``)."""
+    sides = {increasing, decreasing.flipped()} - {Bound.EXACT}
+    return sides.pop() if len(sides) == 1 else Bound.EXACT if not sides else Bound.UNKNOWN
+
+
+def bounded_difference(a: Estimate, b: Estimate) -> Estimate:
+    """``a - b``, a bound when one side is; ``n/a (bounds)`` when both bound it apart.
+
+    >>> bounded_difference(Estimate(0.8, Bound.LOWER), Estimate(1.0)).format(1, "pp", True, True)
+    '≥ -20.0pp'
+    >>> bounded_difference(Estimate(0.8, Bound.LOWER), Estimate(0.5, Bound.LOWER)).format()
+    'n/a (bounds)'
+    """
+    return Estimate(a.value - b.value, _combined(a.bound, b.bound))
+
+
+def bounded_relative_change(full: Estimate, ablated: Estimate) -> Estimate:
+    """The paper's Δ for times, ``(full - ablated) / ablated``, of two estimates: with one
+    a lower bound it is a bound itself; with both it is unknown."""
+    return Estimate(
+        relative_change(full.value, ablated.value), _combined(full.bound, ablated.bound)
+    )
+
+
+@dataclass(frozen=True)
+class Rate:
+    """A share of ``n`` instances (0/1 outcomes, or values in [0, 1] for the per-instance
+    R_exec) with its 95% Wilson interval (:func:`reduction_lab.statistics.wilson_bounds`)."""
+
+    total: float
+    n: int
+    low: float
+    high: float
+
+    @property
+    def value(self) -> float:
+        return self.total / self.n if self.n else math.nan
+
+    def format(self, bound: Bound = Bound.EXACT) -> str:
+        if self.n == 0:
+            return "n/a"
+        interval = f"[{100 * self.low:.1f}, {100 * self.high:.1f}]"
+        return f"{bound.value}{100 * self.value:.1f}% {interval}"
+
+
+def rate(values: Iterable[float | bool]) -> Rate:
+    """The mean of 0/1 outcomes (or of values in [0, 1]) with its Wilson interval."""
+    data = [float(v) for v in values]
+    if any(not 0.0 <= v <= 1.0 for v in data):
+        raise ReductionLabError("rate: a value is outside [0, 1]")
+    total = math.fsum(data)
+    low, high = wilson_bounds(min(total, len(data)), len(data))
+    return Rate(total, len(data), low, high)
