@@ -18,8 +18,10 @@ from reduction_lab.evaluation import store
 from reduction_lab.evaluation.config import EvalConfig, skeleton_source
 from reduction_lab.evaluation.evaluate import evaluate, forget_sources
 from reduction_lab.evaluation.plots import plot
+from reduction_lab.evaluation.report import write_report
 from reduction_lab.evaluation.rows import EvalRow
 from reduction_lab.evaluation.tables import summarize, tables_markdown
+from reduction_lab.evaluation.tables import tables as tables_of
 from reduction_lab.planning.status import Status
 from reduction_lab.planning.variants import Variant
 from reduction_lab.skeletons import llm
@@ -170,5 +172,6 @@ def run(
         )
         tables = out / "tables.md"
         store.write_atomic(tables, tables_markdown(summaries, title))
-        plots = tuple(plot(rows, summaries, out / "plots"))
+        plots = tuple(plot(rows, summaries, out / "plots", config.timeout))
+        write_report(out / "report.html", title, tables_of(summaries), plots)
     return RunReport(len(chosen), len(pool), new, resumed, tables, plots)
