@@ -22,7 +22,6 @@ from fuzz_support import (
     ERROR_PREFIX,
     HOME,
     JOBS,
-    PLANNER_SIDE,
     THEORY,
     assert_clean,
     budget,
@@ -132,52 +131,26 @@ def _count_flags() -> list[tuple[str, str, click.Parameter]]:
 
 
 SEEDS = frozenset({"--seed"})
-UNBOUNDED_TODAY = {
-    ("vh instances", "--sample"),
-    ("vh instances", "--workers"),
-    ("vh agree", "--perturb"),
-    ("vh agree", "--workers"),
-    ("plan", "--tmax"),
-    ("eval", "--limit"),
-    ("eval", "--workers"),
-    ("eval", "--tmax"),
-    ("verify", "--samples"),
-    ("verify", "--max-rules"),
-    ("verify", "--workers"),
-    ("verify", "--max-pairs"),
-    ("ground", "--max-ground-rules"),
-    ("graph", "--max-ground-rules"),
-    ("loops", "--max-ground-rules"),
-    ("loops", "--limit"),
-    ("models", "--max-ground-rules"),
-    ("check", "--max-ground-rules"),
-    ("check", "--max-sat-calls"),
-    ("reduce", "--max-ground-rules"),
-    ("reduce", "--max-sat-calls"),
-}
-"""Count flags that accept 2**63 today; the issue asks for a finite range on each."""
 
 
 def _flag_cases() -> list[object]:
-    cases: list[object] = []
-    for command, flag, param in _count_flags():
-        if flag in SEEDS:
-            continue
-        marks = ()
-        if (command, flag) in UNBOUNDED_TODAY:
-            engine = {"ground", "graph", "loops", "models", "check", "reduce"}
-            owner = THEORY if command in engine else PLANNER_SIDE
-            owner = JOBS if command == "verify" else owner
-            marks = (pytest.mark.xfail(strict=True, reason=f"no upper bound [{owner}]"),)
-        cases.append(pytest.param(param, marks=marks, id=f"{command} {flag}"))
-    return cases
+    return [
+        pytest.param(param, id=f"{command} {flag}")
+        for command, flag, param in _count_flags()
+        if flag not in SEEDS
+    ]
 
 
 @pytest.mark.parametrize("param", _flag_cases())
 def test_every_count_flag_is_bounded(param: click.Parameter) -> None:
-    """Every count flag refuses 2**63 (a work count or limit beyond any machine)."""
+    """Every count flag refuses 2**63 (a work count or limit beyond any machine), and its
+    ``--help`` line shows its range."""
     with pytest.raises(click.BadParameter):
         param.type.convert(str(2**63), param, None)
+    assert isinstance(param.type, click.IntRange) and param.type.max is not None
+    assert isinstance(param, click.Option)
+    record = param.get_help_record(click.Context(click.Command("fuzz")))
+    assert record is not None and f"<={param.type.max}" in record[1], record
 
 
 PINNED_MESSAGES = [

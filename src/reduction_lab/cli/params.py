@@ -27,6 +27,21 @@ MAX_SECONDS = 86_400.0
 CLINGO_INT_MAX = 2**31 - 1
 """clingo reads counts such as the number of models as a 32-bit signed integer."""
 
+MAX_COUNT = CLINGO_INT_MAX
+"""The largest value of any count flag (a limit, a number of samples, rules or SAT calls):
+clingo's own 32-bit counts, the widest clingo itself takes; a run asked for more work than
+that would not end anyway, so the flag refuses it instead of starting."""
+
+MAX_WORKERS = 1024
+"""The most worker processes ``--workers`` starts: a fixed bound, not one computed from
+``os.cpu_count()``, so that a command line (and a test) means the same on every machine;
+1024 is Linux's default soft limit on open files, and each local worker holds pipes to
+its parent, so more could not be started under the default limits anyway."""
+
+MAX_TMAX = CLINGO_INT_MAX
+"""The longest plan ``--tmax`` may ask for: the planner's time steps ``0..T_max`` are
+clingo numbers (``step(t)``), 32-bit signed integers."""
+
 
 class Seconds(click.ParamType):
     """A duration: a finite number of seconds, more than 0 and at most :data:`MAX_SECONDS`.
@@ -61,16 +76,27 @@ class Seconds(click.ParamType):
 SECONDS = Seconds()
 
 
-def count(minimum: int = 1, maximum: int | None = None) -> click.IntRange:
-    """An integer in ``[minimum, maximum]`` (no upper bound when ``maximum`` is ``None``)."""
+def count(minimum: int = 1, maximum: int = MAX_COUNT) -> click.IntRange:
+    """An integer in ``[minimum, maximum]``: every count flag has a finite range (at most
+    :data:`MAX_COUNT` unless a tighter bound is given), which ``--help`` shows."""
     return click.IntRange(min=minimum, max=maximum)
 
 
 POSITIVE = count(1)
-"""A positive integer (a limit, a number of processes, a number of samples)."""
+"""A positive count (a limit, a number of samples, rules or SAT calls), at most
+:data:`MAX_COUNT`."""
+
+NON_NEGATIVE = count(0)
+"""A count that may be 0 (perturbed scripts per instance), at most :data:`MAX_COUNT`."""
 
 CLINGO_COUNT = count(0, CLINGO_INT_MAX)
 """A count clingo takes as a 32-bit integer, 0 meaning all (``models -n``)."""
+
+WORKERS = count(1, MAX_WORKERS)
+"""A number of local worker processes, at most :data:`MAX_WORKERS`."""
+
+PLAN_LENGTH = count(0, MAX_TMAX)
+"""A plan length (``--tmax``), 0 to :data:`MAX_TMAX`."""
 
 _PROPERTY_NAMES = ", ".join(str(p) for p in Property)
 

@@ -13,6 +13,7 @@ import click
 
 from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import (
+    NON_NEGATIVE,
     data_dir_option,
     examples,
     format_option,
@@ -139,7 +140,7 @@ def instances_command(
 )
 @click.option(
     "--perturb",
-    type=click.IntRange(min=0),
+    type=NON_NEGATIVE,
     default=3,
     show_default=True,
     help="Perturbed scripts per instance.",

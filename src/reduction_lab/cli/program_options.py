@@ -1,0 +1,147 @@
+"""The program-input options: ``PROG.lp...`` (``-`` for stdin), ``--domain``, ``--mode``,
+``--max-ground-rules``, and reading and grounding the program they name.
+
+The theory engine's commands (``ground``, ``graph``, ``loops``, ``models``) and the
+reduction checker's (``check``, ``reduce``) share them: Π is read once, its intervals
+sized once, HU(Π) computed once.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable, Iterable
+from pathlib import Path
+from typing import Any, TypeVar
+
+import click
+from clingo import Symbol
+
+from reduction_lab.cli.params import POSITIVE
+from reduction_lab.errors import ReductionLabError
+from reduction_lab.ground_program import GroundingMode, GroundProgram
+from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, check_intervals, ground
+from reduction_lab.herbrand import herbrand_universe, parse_domain
+from reduction_lab.syntax import Program, decode_program, load_program, parse_program
+
+F = TypeVar("F", bound=Callable[..., Any])
+
+STDIN = "-"
+"""The program file name that means standard input, as for clingo."""
+
+STDIN_NAME = "<stdin>"
+"""How errors name a program read from standard input (``<stdin>:line:col``)."""
+
+
+def program_arguments(function: F) -> F:
+    """``PROG.lp...``: one or more program files read as one program (``-``: stdin)."""
+    return click.argument(
+        "files",
+        nargs=-1,
+        required=True,
+        type=click.Path(dir_okay=False, allow_dash=True),
+        metavar="PROG.lp...",
+    )(function)
+
+
+def domain_option(function: F) -> F:
+    return click.option(
+        "--domain",
+        "domain_text",
+        default=None,
+        metavar="C1,C2,...",
+        help="The set D of constants (clingo terms, comma-separated); default HU(Π).",
+    )(function)
+
+
+def mode_option(function: F) -> F:
+    return click.option(
+        "--mode",
+        type=click.Choice(["exact", "clingo"]),
+        default="exact",
+        show_default=True,
+        help="exact: the paper's Π|_D read literally; clingo: clingo's grounding guarded by D.",
+    )(function)
+
+
+def max_rules_option(function: F) -> F:
+    return click.option(
+        "--max-ground-rules",
+        "max_rules",
+        type=POSITIVE,
+        default=DEFAULT_MAX_GROUND_RULES,
+        show_default=True,
+        help="Refuse ground programs larger than this.",
+    )(function)
+
+
+def read_program(files: Iterable[str]) -> Program:
+    """The program of the files, ``-`` meaning standard input (named ``<stdin>``)."""
+    paths = list(files)
+    if STDIN not in paths:
+        return load_program(paths)
+    if paths.count(STDIN) > 1:
+        raise ReductionLabError(f"{STDIN}: standard input given more than once")
+    for path in paths:
+        if path != STDIN and not Path(path).is_file():
+            raise ReductionLabError(f"{path}: no such file")
+    parts = [
+        parse_program(_read_stdin(), STDIN_NAME) if path == STDIN else load_program([path])
+        for path in paths
+    ]
+    return Program(
+        tuple(rule for part in parts for rule in part.rules),
+        tuple(definition for part in parts for definition in part.definitions),
+        tuple(STDIN_NAME if path == STDIN else path for path in paths),
+    )
+
+
+def _read_stdin() -> str:
+    """Standard input as UTF-8 text (its bytes decoded here, so that bad ones are named)."""
+    buffer = getattr(sys.stdin, "buffer", None)
+    if buffer is None:  # a text stream without bytes (a test's StringIO)
+        return sys.stdin.read()
+    return decode_program(buffer.read(), STDIN_NAME)
+
+
+def resolve_domain(
+    program: Program,
+    domain_text: str | None,
+    parameter: str = "domain",
+    universe: frozenset[Symbol] | None = None,
+) -> frozenset[Symbol] | None:
+    """Parse --domain against HU(Π); ``None`` (meaning HU(Π)) when the flag is absent."""
+    if domain_text is None:
+        return None
+    return parse_domain(
+        domain_text, herbrand_universe(program) if universe is None else universe, parameter
+    )
+
+
+def ground_from_options(
+    files: Iterable[str], domain_text: str | None, mode: GroundingMode, max_rules: int
+) -> tuple[Program, GroundProgram]:
+    """Π and Π|_D, HU(Π) computed once (after the intervals are sized)."""
+    program = read_program(files)
+    check_intervals(program, max_rules)
+    universe = herbrand_universe(program)
+    domain = resolve_domain(program, domain_text, universe=universe)
+    return program, ground(program, universe if domain is None else domain, mode, max_rules)
+
+
+def symbols(atoms: Iterable[Symbol]) -> list[str]:
+    """Atoms as sorted clingo-syntax strings (clingo's term order)."""
+    return [str(atom) for atom in sorted(atoms)]
+
+
+__all__ = [
+    "STDIN",
+    "STDIN_NAME",
+    "domain_option",
+    "ground_from_options",
+    "max_rules_option",
+    "mode_option",
+    "program_arguments",
+    "read_program",
+    "resolve_domain",
+    "symbols",
+]
