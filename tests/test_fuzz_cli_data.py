@@ -22,7 +22,6 @@ from fuzz_support import (
     ERROR_PREFIX,
     HOME,
     JOBS,
-    THEORY,
     assert_clean,
     budget,
     fuzz,
@@ -157,13 +156,11 @@ PINNED_MESSAGES = [
     pytest.param(
         ["ground", "{a ; b.}"],
         "is not supported",
-        marks=pytest.mark.xfail(strict=True, reason=f"'disjunctive head' alone [{THEORY}]"),
         id="disjunctive head",
     ),
     pytest.param(
         ["ground", "{a :- #count { X : p(X) } > 1.}"],
         "is not supported",
-        marks=pytest.mark.xfail(strict=True, reason=f"'body aggregate' alone [{THEORY}]"),
         id="body aggregate",
     ),
     pytest.param(

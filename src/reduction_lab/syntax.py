@@ -21,8 +21,9 @@ most :data:`MAX_TERM_DEPTH` deep (``f(f(...))``): the engine's term walkers recu
 Everything else (disjunction, body aggregates, conditional literals in bodies,
 double negation, ``#external``, theory atoms, ``#script``, ``#program`` parts
 other than ``base``, optimisation statements, ``@``-functions) is refused with
-an :class:`~reduction_lab.errors.UnsupportedConstructError` naming the construct
-and its ``file:line:column``.
+an :class:`~reduction_lab.errors.UnsupportedConstructError`,
+``file:line:column: CONSTRUCT is not supported: REASON``, the construct and its reason
+taken from the one table :data:`reduction_lab.unsupported.UNSUPPORTED`.
 
 >>> program = parse_program("f(a). f(b). g(a,b). :- g(X,Y), f(X), f(Y).")
 >>> [str(rule) for rule in program.rules]
@@ -45,6 +46,7 @@ from reduction_lab.errors import (
     SourceLocation,
     UnsupportedConstructError,
 )
+from reduction_lab.unsupported import Construct, refusal
 
 _T = ast.ASTType
 
@@ -189,9 +191,8 @@ def check_depth(statement: ast.AST, name: str | None = None) -> None:
                 location = location_of(node)
                 if name is not None and location.filename == "<string>":
                     location = SourceLocation(name, location.line, location.column)
-                raise UnsupportedConstructError(
-                    f"a term nested more than {MAX_TERM_DEPTH} deep (the engine's limit)",
-                    location,
+                raise refusal(
+                    Construct.DEEP_TERM, location, f"a term nested more than {MAX_TERM_DEPTH} deep"
                 )
         if node.ast_type == _T.SymbolicAtom:  # the predicate is not a term
             depth -= 1
@@ -296,16 +297,15 @@ def _build(statements: list[ast.AST], names: tuple[str, ...]) -> Program:
             definitions.append(statement)
         elif kind == _T.Program:
             if statement.name != "base" or len(statement.parameters) > 0:
-                raise UnsupportedConstructError(
-                    f"program part '#program {statement.name}' (only the base part is supported)",
+                raise refusal(
+                    Construct.PROGRAM_PART,
                     location_of(statement),
+                    f"program part '#program {statement.name}'",
                 )
         elif kind in (_T.ShowSignature, _T.ShowTerm) or kind == getattr(_T, "Comment", None):
             continue
         else:
-            raise UnsupportedConstructError(
-                f"{_construct_name(statement)} is not supported", location_of(statement)
-            )
+            raise _refuse(statement, statement)
     return Program(tuple(rules), tuple(definitions), names)
 
 
@@ -320,83 +320,84 @@ def _syntax_error(messages: list[str], name: str) -> ProgramSyntaxError:
     return ProgramSyntaxError(f"{name}: {detail}")
 
 
-_CONSTRUCT_NAMES = {
-    "External": "#external",
-    "Script": "#script",
-    "Minimize": "optimisation statement (#minimize or weak constraint)",
-    "Heuristic": "#heuristic",
-    "Edge": "#edge",
-    "ProjectAtom": "#project",
-    "ProjectSignature": "#project",
-    "Defined": "#defined",
-    "TheoryDefinition": "#theory",
-    "Disjunction": "disjunctive head",
-    "HeadAggregate": "head aggregate (other than a choice)",
-    "BodyAggregate": "body aggregate",
-    "ConditionalLiteral": "conditional literal in a rule body",
-    "TheoryAtom": "theory atom",
+_CONSTRUCTS = {
+    "External": Construct.EXTERNAL,
+    "Script": Construct.SCRIPT,
+    "Minimize": Construct.OPTIMISATION,
+    "Heuristic": Construct.HEURISTIC,
+    "Edge": Construct.EDGE,
+    "ProjectAtom": Construct.PROJECT,
+    "ProjectSignature": Construct.PROJECT,
+    "Defined": Construct.DEFINED,
+    "TheoryDefinition": Construct.THEORY_DEFINITION,
+    "Disjunction": Construct.DISJUNCTION,
+    "HeadAggregate": Construct.HEAD_AGGREGATE,
+    "BodyAggregate": Construct.BODY_AGGREGATE,
+    "ConditionalLiteral": Construct.CONDITIONAL_LITERAL,
+    "TheoryAtom": Construct.THEORY_ATOM,
 }
+"""The construct of each clingo AST node type outside the fragment."""
 
 
-def _construct_name(node: ast.AST) -> str:
+def _refuse(node: ast.AST, at: ast.AST, where: str = "") -> UnsupportedConstructError:
+    """The refusal of ``node``'s construct at ``at``'s location (``where``: "in a rule
+    head" for a node that is refused there only)."""
     name = str(node.ast_type).split(".")[-1]
-    return _CONSTRUCT_NAMES.get(name, name)
+    construct = _CONSTRUCTS.get(name, Construct.OTHER)
+    shown = f"{name if construct is Construct.OTHER else construct}{where}"
+    return refusal(construct, location_of(at), shown)
 
 
 def _check_rule(rule: ast.AST) -> None:
     head = rule.head
     if head.ast_type == _T.Literal:
         if head.sign != ast.Sign.NoSign:
-            raise UnsupportedConstructError("default negation in a rule head", location_of(head))
+            raise refusal(Construct.NEGATED_HEAD, location_of(head))
         if head.atom.ast_type not in (_T.SymbolicAtom, _T.BooleanConstant):
-            raise UnsupportedConstructError(
-                f"{_construct_name(head.atom)} in a rule head", location_of(head)
-            )
+            raise _refuse(head.atom, head, " in a rule head")
         if head.atom.ast_type == _T.BooleanConstant and head.atom.value:
-            raise UnsupportedConstructError("#true in a rule head", location_of(head))
+            raise refusal(Construct.TRUE_HEAD, location_of(head))
         if head.atom.ast_type == _T.SymbolicAtom:
             _check_terms(head.atom)
     elif head.ast_type == _T.Aggregate:
         for guard in (head.left_guard, head.right_guard):
             if guard is not None:
                 if guard.comparison == ast.ComparisonOperator.NotEqual:
-                    raise UnsupportedConstructError("choice bound with '!='", location_of(head))
+                    raise refusal(Construct.NOT_EQUAL_BOUND, location_of(head))
                 _check_terms(guard.term)
         for element in head.elements:
             literal = element.literal
             if literal.sign != ast.Sign.NoSign or literal.atom.ast_type != _T.SymbolicAtom:
-                raise UnsupportedConstructError(
-                    "a choice element must be an atom", location_of(literal)
-                )
+                raise refusal(Construct.NON_ATOM_ELEMENT, location_of(literal))
             _check_terms(literal.atom)
             for condition in element.condition:
                 _check_body_literal(condition)
     else:
-        raise UnsupportedConstructError(_construct_name(head), location_of(head))
+        raise _refuse(head, head)
     for literal in rule.body:
         _check_body_literal(literal)
 
 
 def _check_body_literal(literal: ast.AST) -> None:
     if literal.ast_type != _T.Literal:
-        raise UnsupportedConstructError(_construct_name(literal), location_of(literal))
+        raise _refuse(literal, literal)
     atom = literal.atom
     if literal.sign == ast.Sign.DoubleNegation:
-        raise UnsupportedConstructError("double negation 'not not'", location_of(literal))
+        raise refusal(Construct.DOUBLE_NEGATION, location_of(literal))
     if atom.ast_type == _T.SymbolicAtom or atom.ast_type == _T.Comparison:
         _check_terms(atom)
     elif atom.ast_type == _T.BooleanConstant:
         return
     else:
-        raise UnsupportedConstructError(_construct_name(atom), location_of(literal))
+        raise _refuse(atom, literal)
 
 
 def _check_terms(node: ast.AST) -> None:
     class Checker(ast.Transformer):
         def visit_Function(self, term: ast.AST) -> ast.AST:
             if term.external:
-                raise UnsupportedConstructError(
-                    f"script function call '@{term.name}'", location_of(term)
+                raise refusal(
+                    Construct.SCRIPT_CALL, location_of(term), f"script function call '@{term.name}'"
                 )
             return term.update(**self.visit_children(term))
 

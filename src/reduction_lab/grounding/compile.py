@@ -26,11 +26,11 @@ from collections.abc import Callable, Iterable
 import clingo
 from clingo import Symbol, SymbolType, ast
 
-from reduction_lab.errors import UnsupportedConstructError
 from reduction_lab.ground_program import GroundingMode
 from reduction_lab.grounding.plan import RulePlan
 from reduction_lab.herbrand import constants_of
 from reduction_lab.syntax import Program, location_of
+from reduction_lab.unsupported import Construct, refusal
 
 __all__ = [
     "DomainContext",
@@ -156,7 +156,7 @@ def atom_record(atom: ast.AST) -> str:
         name, arguments = symbol.symbol.name, [str(a) for a in symbol.symbol.arguments]
         sign = sign if symbol.symbol.positive else 1 - sign
     else:
-        raise UnsupportedConstructError(f"'{symbol}' is not an atom", location_of(atom))
+        raise refusal(Construct.NON_ATOM, location_of(atom), f"'{symbol}' as an atom")
     return f'("{name}",{_tuple(arguments)},{sign})'
 
 

@@ -16,10 +16,11 @@ from collections.abc import Callable
 import clingo
 from clingo import Symbol, SymbolType
 
-from reduction_lab.errors import GroundingLimitError, ReductionLabError, UnsupportedConstructError
+from reduction_lab.errors import GroundingLimitError, ReductionLabError
 from reduction_lab.ground_program import GroundRule
 from reduction_lab.grounding.plan import RulePlan
 from reduction_lab.syntax import location_of
+from reduction_lab.unsupported import Construct, refusal
 
 __all__ = ["consistency_constraints", "decode_atom", "identity", "read_rules"]
 
@@ -67,10 +68,11 @@ def read_rules(
                 condition_atom = decode(item)
                 entry = atoms[condition_atom] if check_facts else None
                 if entry is not None and not entry.is_fact:
-                    raise UnsupportedConstructError(
-                        f"the condition atom {condition_atom} of a choice element is not decided "
-                        "at grounding time (only domain predicates may occur in conditions)",
+                    raise refusal(
+                        Construct.UNDECIDED_CONDITION,
                         location_of(plan.source),
+                        f"a choice element's condition atom {condition_atom}, not decided at "
+                        "grounding time,",
                     )
                 is_true = entry is not None
                 if is_true != wanted:

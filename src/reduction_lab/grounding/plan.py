@@ -24,8 +24,8 @@ from dataclasses import dataclass
 
 from clingo import ast
 
-from reduction_lab.errors import UnsupportedConstructError
 from reduction_lab.syntax import location_of
+from reduction_lab.unsupported import Construct, refusal
 
 __all__ = ["Element", "RulePlan", "plan_rule"]
 
@@ -139,11 +139,7 @@ def _split_body(
 def _check_no_anonymous_in_negative(literals: Iterable[ast.AST]) -> None:
     for literal in literals:
         if literal.sign != ast.Sign.NoSign and "_" in _variables([literal.atom]):
-            raise UnsupportedConstructError(
-                "anonymous variable '_' in a negative literal (clingo projects it away, "
-                "which is not an instantiation over D); name the variable and bind it",
-                location_of(literal),
-            )
+            raise refusal(Construct.ANONYMOUS_IN_NEGATIVE, location_of(literal))
 
 
 def plan_rule(index: int, rule: ast.AST) -> RulePlan:
