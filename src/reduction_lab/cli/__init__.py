@@ -19,12 +19,20 @@ import sys
 from typing import NoReturn
 
 import click
+from click.shell_completion import shell_complete
 
 from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import ERROR_PREFIX, error_text, usage_error_text
 from reduction_lab.errors import ReductionLabError
 
-__all__ = ["EXIT_INTERRUPTED", "EXIT_PIPE", "EXIT_USAGE", "main", "main_group"]
+__all__ = ["COMPLETE_VAR", "EXIT_INTERRUPTED", "EXIT_PIPE", "EXIT_USAGE", "main", "main_group"]
+
+PROG_NAME = "reduction-lab"
+
+COMPLETE_VAR = "_REDUCTION_LAB_COMPLETE"
+"""click's shell-completion variable for the ``reduction-lab`` script: ``bash_source``
+(``zsh_source``, ``fish_source``) prints the shell's completion script; the script then
+calls back with ``bash_complete`` (...) and the words typed so far."""
 
 EXIT_USAGE = 2
 """Bad usage or bad input: one line on stderr."""
@@ -78,6 +86,15 @@ def _register_command_of(argv: list[str]) -> None:
         _register_commands()
 
 
+def _complete(instruction: str) -> NoReturn:
+    """Answer the shell's completion request. :func:`main` runs the group itself rather
+    than through ``click.Command.main`` (which handles completion), and registers only
+    the command the arguments name, which a completion request does not carry (its
+    words are in ``COMP_WORDS``): so every command is registered, then click completes."""
+    _register_commands()
+    sys.exit(shell_complete(main_group, {}, PROG_NAME, COMPLETE_VAR, instruction))
+
+
 def _fail(text: str) -> NoReturn:
     click.echo(f"{ERROR_PREFIX}{text}", err=True)
     sys.exit(EXIT_USAGE)
@@ -100,7 +117,7 @@ def _run(argv: list[str]) -> int:
     lines, and turns ``EOFError`` into an interruption), errors are rendered by
     :func:`main`."""
     try:
-        with main_group.make_context("reduction-lab", argv) as ctx:
+        with main_group.make_context(PROG_NAME, argv) as ctx:
             code = main_group.invoke(ctx)
     except click.exceptions.Exit as done:
         return done.exit_code
@@ -109,6 +126,9 @@ def _run(argv: list[str]) -> int:
 
 def main(argv: list[str] | None = None) -> None:
     """Entry point of the console script: run the command, render errors in one style."""
+    instruction = os.environ.get(COMPLETE_VAR)
+    if instruction:
+        _complete(instruction)
     _register_command_of(sys.argv[1:] if argv is None else argv)
     try:
         exit_code = _run(sys.argv[1:] if argv is None else list(argv))
