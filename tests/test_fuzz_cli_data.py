@@ -164,6 +164,18 @@ PINNED_MESSAGES = [
         id="body aggregate",
     ),
     pytest.param(
+        [
+            "ground",
+            "--mode",
+            "clingo",
+            "--max-ground-rules",
+            "1000",
+            "{p(a). p(f(X)) :- p(X). p(g(X)) :- p(X).}",
+        ],
+        "--max-ground-rules",
+        id="runaway clingo grounding",
+    ),
+    pytest.param(
         ["eval", "--instances", "{home}", "--out", "{file}"],
         "not a directory",
         id="eval out file",

@@ -52,12 +52,13 @@ g(a,b).
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Iterable
 
 import clingo
 from clingo import Symbol
 
-from reduction_lab.errors import ReductionLabError
+from reduction_lab.errors import GroundingLimitError, ReductionLabError
 from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding.compile import (
     DomainContext,
@@ -71,7 +72,7 @@ from reduction_lab.grounding.compile import (
     meta_rules,
 )
 from reduction_lab.grounding.decode import decode_atom, identity, read_rules
-from reduction_lab.grounding.estimate import check_estimate, rule_sizes
+from reduction_lab.grounding.estimate import RuleSize, check_estimate, rule_sizes, total_estimate
 from reduction_lab.grounding.plan import RulePlan, plan_rule
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.syntax import Program
@@ -82,16 +83,58 @@ DEFAULT_MAX_GROUND_RULES = 1_000_000
 """Default limit on the size of a ground program (raise with ``--max-ground-rules``)."""
 
 
-def _plans(program: Program) -> list[RulePlan]:
-    return [plan_rule(index, rule) for index, rule in enumerate(program.rules)]
+STATEMENTS_PER_RULE = 4
+"""How many ground statements clingo makes, at most, for one rule instance of Π|_D or one
+choice element (the rule itself and the engine's records of it, ``__rl_i``, ``__rl_r``,
+``__rl_e``): the hard limit of clingo mode is this many per ``max_rules``, plus D."""
+
+
+_PREPARED: weakref.WeakKeyDictionary[Program, tuple[list[RulePlan], list[RuleSize]]] = (
+    weakref.WeakKeyDictionary()
+)
+"""Each program's rule plans and interval sizes, computed once however many times the
+program is checked and grounded (the CLI checks the intervals before HU(Π), then grounds
+over HU(Π) and over D)."""
+
+
+def _prepared(program: Program) -> tuple[list[RulePlan], list[RuleSize]]:
+    found = _PREPARED.get(program)
+    if found is None:
+        plans = [plan_rule(index, rule) for index, rule in enumerate(program.rules)]
+        found = plans, rule_sizes(program, plans)
+        _PREPARED[program] = found
+    return found
 
 
 def check_intervals(program: Program, max_rules: int = DEFAULT_MAX_GROUND_RULES) -> None:
     """Refuse, with :class:`GroundingLimitError`, a program whose intervals alone give more
     than ``max_rules`` rule instances; cheap, and to be called before HU(Π) is computed
     (which expands every ground interval)."""
-    plans = _plans(program)
-    check_estimate(plans, rule_sizes(program, plans), max_rules)
+    check_estimate(*_prepared(program), max_rules)
+
+
+class _Stopped(Exception):
+    """Raised by :class:`_StatementLimit` out of ``Control.ground`` (clingo re-raises an
+    observer's exception by its type, with the exception as the only argument)."""
+
+
+class _StatementLimit:
+    """A clingo observer that stops grounding once it has made more than ``limit``
+    statements (raised out of ``Control.ground``, so memory stays bounded)."""
+
+    def __init__(self, limit: int) -> None:
+        self.limit, self.statements = limit, 0
+
+    def _count(self) -> None:
+        self.statements += 1
+        if self.statements > self.limit:
+            raise _Stopped(self.limit)
+
+    def rule(self, choice: bool, head: object, body: object) -> None:
+        self._count()
+
+    def weight_rule(self, choice: bool, head: object, lower: int, body: object) -> None:
+        self._count()
 
 
 def ground(
@@ -106,11 +149,17 @@ def ground(
     ``max_rules`` rules. This is checked before grounding, and before HU(Π) is
     computed, from the estimate of :mod:`reduction_lab.grounding.estimate` (interval
     sizes, and in ``exact`` mode ``|D|^variables``), then again on the rules read back.
+    In ``clingo`` mode, which the estimate cannot bound (clingo's recursion may build
+    ever larger terms or numbers), clingo's grounding itself is stopped once it has made
+    more than :data:`STATEMENTS_PER_RULE` statements per allowed rule (plus |D|), unless
+    ``|D|^variables`` already bounds it. An unknown ``mode`` is a :class:`ReductionLabError`
+    naming the parameter ``mode``.
     """
     if mode not in ("exact", "clingo"):
-        raise ReductionLabError(f"--mode: unknown grounding mode '{mode}' (exact or clingo)")
-    plans = _plans(program)
-    sizes = rule_sizes(program, plans)
+        raise ReductionLabError(
+            "unknown grounding mode (exact or clingo)", parameter="mode", value=repr(mode)
+        )
+    plans, sizes = _prepared(program)
     check_estimate(plans, sizes, max_rules)
     constants = herbrand_universe(program) if domain is None else frozenset(domain)
     if mode == "exact":
@@ -128,9 +177,19 @@ def ground(
     for plan in plans:
         lines += meta_rules(plan, mode, guard, encode)
     control = clingo.Control(["--warn=none"])
+    bounded = guard is domain_guard and total_estimate(plans, sizes, len(constants)) <= max_rules
+    if mode == "clingo" and not bounded:  # else |D|^variables bounds clingo's work too
+        control.register_observer(_StatementLimit(STATEMENTS_PER_RULE * max_rules + len(constants)))
     try:
         control.add("base", [], "\n".join(lines))
         control.ground([("base", [])], context=DomainContext(constants))
+    except _Stopped:
+        raise GroundingLimitError(
+            f"grounding in clingo mode passed the limit of {max_rules} rules and was stopped "
+            f"(more than {STATEMENTS_PER_RULE} ground statements per rule, plus D): a "
+            "recursion the estimate cannot bound, through function terms or arithmetic, or "
+            "a larger ground program; raise --max-ground-rules"
+        ) from None
     except RuntimeError as error:
         raise ReductionLabError(f"clingo could not ground the program: {error}") from None
     rules = read_rules(control, plans, needs_facts, max_rules, decode)

@@ -28,7 +28,7 @@ from clingo import Symbol, SymbolType, ast
 
 from reduction_lab.ground_program import GroundingMode
 from reduction_lab.grounding.plan import RulePlan
-from reduction_lab.herbrand import constants_of
+from reduction_lab.herbrand import is_constant
 from reduction_lab.syntax import Program, location_of
 from reduction_lab.unsupported import Construct, refusal
 
@@ -66,10 +66,37 @@ class DomainContext:
 
     def __init__(self, constants: frozenset[Symbol]) -> None:
         self._constants = constants
+        self._compound: dict[Symbol, bool] = {}
+
+    def _inside(self, value: Symbol) -> bool:
+        """Every constant of ``value`` lies in D; a compound term's answer is kept, so a
+        term built from one already asked about costs its own arguments only (clingo's
+        recursion asks about ``f(X)`` after ``X``: linear, not quadratic, in the depth)."""
+        if value.type != SymbolType.Function or is_constant(value):
+            return self._leaf(value)
+        known = self._compound.get(value)
+        if known is None:
+            stack, order = [value], []
+            while stack:  # the unseen compound subterms, without recursion
+                term = stack.pop()
+                compound = term.type == SymbolType.Function and not is_constant(term)
+                if compound and term not in self._compound:
+                    order.append(term)
+                    stack.extend(term.arguments)
+            for term in reversed(order):
+                self._compound[term] = all(
+                    self._compound[a] if a in self._compound else self._leaf(a)
+                    for a in term.arguments
+                )
+            known = self._compound[value]
+        return known
+
+    def _leaf(self, value: Symbol) -> bool:
+        """A constant lies in D; ``#inf`` and ``#sup`` have no constants."""
+        return value in self._constants if is_constant(value) else True
 
     def rl_in_domain(self, value: Symbol) -> Symbol:
-        inside = all(constant in self._constants for constant in constants_of(value))
-        return clingo.Number(1 if inside else 0)
+        return clingo.Number(1 if self._inside(value) else 0)
 
 
 def is_function_free(program: Program) -> bool:

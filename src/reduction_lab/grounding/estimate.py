@@ -41,7 +41,13 @@ from reduction_lab.grounding.plan import RulePlan
 from reduction_lab.herbrand import evaluate_ground_terms, has_variable
 from reduction_lab.syntax import Program, location_of
 
-__all__ = ["RuleSize", "check_estimate", "estimated_instances", "rule_sizes"]
+__all__ = [
+    "RuleSize",
+    "check_estimate",
+    "estimated_instances",
+    "rule_sizes",
+    "total_estimate",
+]
 
 
 @dataclass(frozen=True)
@@ -95,6 +101,16 @@ def estimated_instances(plan: RulePlan, size: RuleSize, domain_size: int = 1) ->
         variables = guarded + len(element.guarded_variables)
         total += size.rule * product * math.prod([domain_size] * variables)
     return total
+
+
+def total_estimate(
+    plans: Sequence[RulePlan], sizes: Sequence[RuleSize], domain_size: int = 1
+) -> int:
+    """The estimate of the whole program over ``domain_size`` constants."""
+    return sum(
+        estimated_instances(plan, size, domain_size)
+        for plan, size in zip(plans, sizes, strict=True)
+    )
 
 
 def check_estimate(
