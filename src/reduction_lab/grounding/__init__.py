@@ -53,7 +53,7 @@ g(a,b).
 from __future__ import annotations
 
 import weakref
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 
 import clingo
 from clingo import Symbol
@@ -118,7 +118,7 @@ class _Stopped(Exception):
     observer's exception by its type, with the exception as the only argument)."""
 
 
-class _StatementLimit:
+class _StatementLimit(clingo.Observer):
     """A clingo observer that stops grounding once it has made more than ``limit``
     statements (raised out of ``Control.ground``, so memory stays bounded)."""
 
@@ -130,10 +130,16 @@ class _StatementLimit:
         if self.statements > self.limit:
             raise _Stopped(self.limit)
 
-    def rule(self, choice: bool, head: object, body: object) -> None:
+    def rule(self, choice: bool, head: Sequence[int], body: Sequence[int]) -> None:
         self._count()
 
-    def weight_rule(self, choice: bool, head: object, lower: int, body: object) -> None:
+    def weight_rule(
+        self,
+        choice: bool,
+        head: Sequence[int],
+        lower_bound: int,
+        body: Sequence[tuple[int, int]],
+    ) -> None:
         self._count()
 
 
