@@ -60,4 +60,6 @@ def test_zsh_completes_a_flag() -> None:
 def test_fish_completes_a_command() -> None:
     # fish passes the current token itself as COMP_CWORD (commandline -t)
     answer = complete("fish_complete", "reduction-lab ver", "ver")
-    assert answer.splitlines()[0].startswith("plain,verify")
+    # click 8.5 prints "plain,verify" on one line, click 8.4 "plain" and "verify" on two
+    words = answer.replace(",", "\n").split()
+    assert words[:2] == ["plain", "verify"], answer

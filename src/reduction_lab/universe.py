@@ -43,8 +43,14 @@ from enum import StrEnum
 import clingo
 from clingo import Symbol, SymbolType, ast
 
-from reduction_lab.errors import ReductionLabError
+from reduction_lab.errors import GroundingLimitError, ReductionLabError
 from reduction_lab.herbrand import constants_of, herbrand_universe
+from reduction_lab.limits import (
+    DEFAULT_MAX_GROUND_RULES,
+    STATEMENTS_PER_RULE,
+    StatementLimit,
+    StatementLimitPassed,
+)
 from reduction_lab.syntax import Program
 
 __all__ = [
@@ -210,16 +216,29 @@ def _relaxed_rules(rule: ast.AST) -> list[str]:
     return lines
 
 
-def reached_terms(program: Program) -> frozenset[Symbol]:
+def reached_terms(program: Program, max_rules: int = DEFAULT_MAX_GROUND_RULES) -> frozenset[Symbol]:
     """The values the variables of Π take in the instances of Π⁺ whose positive body
-    lies in Π⁺'s least model, with the constants inside them (see the module text)."""
+    lies in Π⁺'s least model, with the constants inside them (see the module text).
+
+    A least model that is infinite, or larger than the ground program may be
+    (``p(f(X)) :- p(X).``), stops clingo's grounding after :data:`STATEMENTS_PER_RULE`
+    statements per allowed rule: a :class:`GroundingLimitError`.
+    """
     lines = [str(definition) for definition in program.definitions]
     for rule in program.rules:
         lines += _relaxed_rules(rule)
     control = clingo.Control(["--warn=none"])
+    control.register_observer(StatementLimit(STATEMENTS_PER_RULE * max_rules))
     try:
         control.add("base", [], "\n".join(lines))
         control.ground([("base", [])])
+    except StatementLimitPassed:
+        raise GroundingLimitError(
+            f"the universe clingo's grounding reaches passed the limit of {max_rules} rules "
+            f"(more than {STATEMENTS_PER_RULE} ground statements per rule in the least "
+            "fixpoint of the program's positive part): a recursion through function terms "
+            "or arithmetic that does not end, or a larger program; raise --max-ground-rules"
+        ) from None
     except RuntimeError as error:
         raise ReductionLabError(
             f"clingo could not ground the positive relaxation of the program: {error}"
@@ -232,13 +251,17 @@ def reached_terms(program: Program) -> frozenset[Symbol]:
     return frozenset(terms)
 
 
-def program_universe(program: Program, kind: UniverseKind = UniverseKind.REACHED) -> Universe:
+def program_universe(
+    program: Program,
+    kind: UniverseKind = UniverseKind.REACHED,
+    max_rules: int = DEFAULT_MAX_GROUND_RULES,
+) -> Universe:
     """The universe of Π of the given kind, with HU(Π) and the reached terms beside it.
 
     For a program whose terms create no values (:func:`creates_values` is false) the
     reached universe is HU(Π) itself and clingo is not asked.
     """
     text = herbrand_universe(program)
-    reached = text | reached_terms(program) if creates_values(program) else text
+    reached = text | reached_terms(program, max_rules) if creates_values(program) else text
     terms = reached if kind == UniverseKind.REACHED else text
     return Universe(kind, terms, text, reached)

@@ -129,7 +129,7 @@ def ground_from_options(
     """Π and Π|_D, the universe computed once (after the intervals are sized)."""
     program = read_program(files)
     check_intervals(program, max_rules)
-    universe = resolve_universe(program, universe_kind).terms
+    universe = resolve_universe(program, universe_kind, max_rules).terms
     domain = resolve_domain(program, domain_text, universe=universe)
     return program, ground(program, universe if domain is None else domain, mode, max_rules)
 

@@ -147,7 +147,7 @@ def check_command(
     """
     program = read_program(files)
     check_intervals(program, max_rules)
-    universe = resolve_universe(program, universe_kind).terms
+    universe = resolve_universe(program, universe_kind, max_rules).terms
     domain = parse_domain(domain_text, universe)
     report = _run_checks(
         program, domain, universe, properties, mode, timeout, max_sat_calls, max_rules
@@ -198,7 +198,7 @@ def reduce_command(
     """
     program = read_program(files)
     check_intervals(program, max_rules)
-    universe = resolve_universe(program, universe_kind).terms
+    universe = resolve_universe(program, universe_kind, max_rules).terms
     seed = parse_domain(seed_text, universe, parameter="seed")
     closure = compute_closure(program, seed, list(relations) or None, universe=universe)
     report = None

@@ -8,6 +8,7 @@ from typing import Any, TypeVar
 
 import click
 
+from reduction_lab.limits import DEFAULT_MAX_GROUND_RULES
 from reduction_lab.syntax import Program
 from reduction_lab.universe import Universe, UniverseKind, program_universe
 
@@ -30,9 +31,11 @@ def universe_option(function: F) -> F:
     )(function)
 
 
-def resolve_universe(program: Program, kind: UniverseKind) -> Universe:
+def resolve_universe(
+    program: Program, kind: UniverseKind, max_rules: int = DEFAULT_MAX_GROUND_RULES
+) -> Universe:
     """The universe of Π; when the two universes differ, one note line on stderr."""
-    universe = program_universe(program, kind)
+    universe = program_universe(program, kind, max_rules)
     note = universe.note()
     if note is not None:
         click.echo(f"reduction-lab: {note}", err=True)

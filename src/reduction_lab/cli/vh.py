@@ -14,6 +14,7 @@ import click
 from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import (
     NON_NEGATIVE,
+    POSITIVE,
     data_dir_option,
     examples,
     format_option,
@@ -77,7 +78,7 @@ def vh() -> None:
 @click.option(
     "--scene",
     "scenes",
-    type=click.IntRange(min=1),
+    type=POSITIVE,
     multiple=True,
     metavar="N",
     help="Scene number N, one the data directory has (its TrimmedTestSceneN_graph.json; "

@@ -53,7 +53,7 @@ g(a,b).
 from __future__ import annotations
 
 import weakref
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 
 import clingo
 from clingo import Symbol
@@ -74,20 +74,16 @@ from reduction_lab.grounding.compile import (
 from reduction_lab.grounding.decode import decode_atom, identity, read_rules
 from reduction_lab.grounding.estimate import RuleSize, check_estimate, rule_sizes, total_estimate
 from reduction_lab.grounding.plan import RulePlan, plan_rule
+from reduction_lab.limits import (
+    DEFAULT_MAX_GROUND_RULES,
+    STATEMENTS_PER_RULE,
+    StatementLimit,
+    StatementLimitPassed,
+)
 from reduction_lab.syntax import Program
 from reduction_lab.universe import program_universe
 
 __all__ = ["DEFAULT_MAX_GROUND_RULES", "check_intervals", "ground"]
-
-DEFAULT_MAX_GROUND_RULES = 1_000_000
-"""Default limit on the size of a ground program (raise with ``--max-ground-rules``)."""
-
-
-STATEMENTS_PER_RULE = 4
-"""How many ground statements clingo makes, at most, for one rule instance of Π|_D or one
-choice element (the rule itself and the engine's records of it, ``__rl_i``, ``__rl_r``,
-``__rl_e``): the hard limit of clingo mode is this many per ``max_rules``, plus D."""
-
 
 _PREPARED: weakref.WeakKeyDictionary[Program, tuple[list[RulePlan], list[RuleSize]]] = (
     weakref.WeakKeyDictionary()
@@ -111,36 +107,6 @@ def check_intervals(program: Program, max_rules: int = DEFAULT_MAX_GROUND_RULES)
     than ``max_rules`` rule instances; cheap, and to be called before HU(Π) is computed
     (which expands every ground interval)."""
     check_estimate(*_prepared(program), max_rules)
-
-
-class _Stopped(Exception):
-    """Raised by :class:`_StatementLimit` out of ``Control.ground`` (clingo re-raises an
-    observer's exception by its type, with the exception as the only argument)."""
-
-
-class _StatementLimit(clingo.Observer):
-    """A clingo observer that stops grounding once it has made more than ``limit``
-    statements (raised out of ``Control.ground``, so memory stays bounded)."""
-
-    def __init__(self, limit: int) -> None:
-        self.limit, self.statements = limit, 0
-
-    def _count(self) -> None:
-        self.statements += 1
-        if self.statements > self.limit:
-            raise _Stopped(self.limit)
-
-    def rule(self, choice: bool, head: Sequence[int], body: Sequence[int]) -> None:
-        self._count()
-
-    def weight_rule(
-        self,
-        choice: bool,
-        head: Sequence[int],
-        lower_bound: int,
-        body: Sequence[tuple[int, int]],
-    ) -> None:
-        self._count()
 
 
 def ground(
@@ -168,7 +134,10 @@ def ground(
         )
     plans, sizes = _prepared(program)
     check_estimate(plans, sizes, max_rules)
-    constants = program_universe(program).terms if domain is None else frozenset(domain)
+    if domain is None:
+        constants = program_universe(program, max_rules=max_rules).terms
+    else:
+        constants = frozenset(domain)
     if mode == "exact":
         check_estimate(plans, sizes, max_rules, len(constants))
     needs_facts = mode == "clingo" or any(
@@ -186,11 +155,11 @@ def ground(
     control = clingo.Control(["--warn=none"])
     bounded = guard is domain_guard and total_estimate(plans, sizes, len(constants)) <= max_rules
     if mode == "clingo" and not bounded:  # else |D|^variables bounds clingo's work too
-        control.register_observer(_StatementLimit(STATEMENTS_PER_RULE * max_rules + len(constants)))
+        control.register_observer(StatementLimit(STATEMENTS_PER_RULE * max_rules + len(constants)))
     try:
         control.add("base", [], "\n".join(lines))
         control.ground([("base", [])], context=DomainContext(constants))
-    except _Stopped:
+    except StatementLimitPassed:
         raise GroundingLimitError(
             f"grounding in clingo mode passed the limit of {max_rules} rules and was stopped "
             f"(more than {STATEMENTS_PER_RULE} ground statements per rule, plus D): a "
