@@ -18,10 +18,29 @@ from reduction_lab.skeletons import sources as ss
 from reduction_lab.virtualhome import data, instances
 from reduction_lab.virtualhome.scripts import ACTION_ARITY, parse_script
 
+# What each class of the toy scene affords (SGR checks the world model's static
+# preconditions), as in VirtualHome's object properties.
+PROPERTIES = {
+    "fridge": ["CAN_OPEN", "HAS_SWITCH"],
+    "cup": ["GRABBABLE", "RECIPIENT"],
+    "tv": ["HAS_SWITCH", "HAS_PLUG", "LOOKABLE"],
+    "sofa": ["SITTABLE", "LIEABLE"],
+    "washing_machine": ["CAN_OPEN", "HAS_SWITCH", "HAS_PLUG"],
+}
+
 
 def _graph(*nodes: tuple[int, str, str], inside: dict[int, int] | None = None) -> dict[str, Any]:
     return {
-        "nodes": [{"id": i, "class_name": c, "category": cat, "states": []} for i, c, cat in nodes],
+        "nodes": [
+            {
+                "id": i,
+                "class_name": c,
+                "category": cat,
+                "states": [],
+                "properties": PROPERTIES.get(c, []),
+            }
+            for i, c, cat in nodes
+        ],
         "edges": [
             {"from_id": a, "relation_type": "INSIDE", "to_id": b} for a, b in (inside or {}).items()
         ],

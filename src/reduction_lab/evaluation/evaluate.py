@@ -114,6 +114,7 @@ def evaluate(
         skeleton=None if grounded is None else tuple(grounded.script()),
         sgr_backend=None if grounded is None else grounded.backend,
         corrections=None if grounded is None else len(grounded.corrections),
+        regrounded=None if grounded is None else tuple(map(str, grounded.regroundings)),
         domain=domain,
         executable=outcome.executable,
         executed_fraction=outcome.executed_fraction,

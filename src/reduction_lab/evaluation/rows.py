@@ -43,6 +43,8 @@ class EvalRow:
     skeleton: tuple[str, ...] | None = None  # after SGR (or without it, for -SGR)
     sgr_backend: str | None = None
     corrections: int | None = None
+    # SGR's steps grounded other than by similarity alone (skeletons.feasibility), as text
+    regrounded: tuple[str, ...] | None = None
     domain: int | None = None  # |D*| (all objects for -R, -S-R)
     executable: bool | None = None  # None: no simulator
     executed_fraction: float | None = None
@@ -90,6 +92,8 @@ class EvalRow:
                 out["skeleton"] = list(self.skeleton)
                 out["sgr_backend"] = self.sgr_backend
                 out["corrections"] = self.corrections
+                if self.regrounded is not None:
+                    out["regrounded"] = list(self.regrounded)
             out |= {
                 "status": self.status.value,
                 "plan": list(self.plan),
@@ -148,6 +152,7 @@ class EvalRow:
             skeleton=_lines(r.get("skeleton")),
             sgr_backend=r.get("sgr_backend"),
             corrections=r.get("corrections"),
+            regrounded=_lines(r.get("regrounded")),
             domain=domain,
             executable=r.get("executable"),
             executed_fraction=r.get("executed_fraction"),

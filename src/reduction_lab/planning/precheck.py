@@ -27,12 +27,12 @@ only slower.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Any
 
 from reduction_lab.skeletons.language import Act, Skeleton, part_objects
-from reduction_lab.virtualhome import world_model
+from reduction_lab.virtualhome.affordances import applicable
 from reduction_lab.virtualhome.scene import SceneGraph, as_scene
 
 
@@ -71,25 +71,6 @@ def too_long(skeleton: Skeleton, tmax: int) -> str:
         f"the skeleton has {actions} action items, each needs a step of its own: "
         f"no plan of length <= T_max = {tmax}"
     )
-
-
-def applicable(
-    terms: Iterable[str], graph: SceneGraph | Mapping[str, Any], objects: Iterable[int] | None
-) -> set[str]:
-    """The action terms with ``action_of`` in the world model over the given objects."""
-    terms = sorted(set(terms))
-    if not terms:
-        return set()
-    facts = world_model.graph_facts(graph, objects)
-    candidates = "".join(f"candidate({term}).\n" for term in terms) + "#show action_of/1.\n"
-    ctl = world_model.control(facts.text, candidates, encodings=("domain",))
-    ctl.ground([("base", [])])
-    found: set[str] = set()
-    with ctl.solve(yield_=True) as handle:
-        model = handle.model()
-        if model is not None:
-            found = {str(s.arguments[0]) for s in model.symbols(shown=True)}
-    return found
 
 
 def inapplicable_actions(

@@ -30,6 +30,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.skeletons import feasibility
 from reduction_lab.skeletons.embeddings import EmbeddingBackend, closest, term_text
 from reduction_lab.skeletons.sources.rough import (
     InitialPlan,
@@ -38,6 +39,7 @@ from reduction_lab.skeletons.sources.rough import (
     parse_initial_plan,
     scene_classes,
 )
+from reduction_lab.virtualhome.affordances import SceneAffordances
 from reduction_lab.virtualhome.scene import SceneGraph, as_scene
 from reduction_lab.virtualhome.scripts import ACTION_ARITY, ScriptLine, ScriptObject
 
@@ -114,13 +116,15 @@ class Correction:
 @dataclass(frozen=True)
 class SGRResult:
     """τ_s: the skeleton in node-id form, the refined plan over categories, the
-    corrections, the backend that ran and, per line, the initial plan's step."""
+    corrections, the backend that ran, per line the initial plan's step, and the steps
+    grounded other than by similarity alone (:mod:`reduction_lab.skeletons.feasibility`)."""
 
     lines: tuple[ScriptLine, ...]
     refined: tuple[RoughStep, ...]
     corrections: tuple[Correction, ...]
     backend: str
     steps: tuple[int, ...]
+    regroundings: tuple[feasibility.Regrounding, ...] = ()
 
     def script(self) -> tuple[str, ...]:
         return tuple(line.format() for line in self.lines)
@@ -130,6 +134,7 @@ class SGRResult:
             "backend": self.backend,
             "skeleton": list(self.script()),
             "corrections": [c.__dict__ for c in self.corrections],
+            "regroundings": [str(r) for r in self.regroundings],
         }
 
 
@@ -253,40 +258,110 @@ def resolve(
 ) -> tuple[ScriptLine, ...]:
     """Categories to node ids (the module's resolution rule); every class must be in
     the scene (run :func:`refine` first)."""
+    return resolve_admitted(steps, graph)[0]
+
+
+def resolve_admitted(
+    steps: Sequence[RoughStep],
+    graph: SceneGraph | Mapping[str, Any] | SceneIndex,
+    fitted: feasibility.Fitted | None = None,
+) -> tuple[tuple[ScriptLine, ...], tuple[feasibility.Regrounding, ...]]:
+    """:func:`resolve`, and with ``fitted`` (the steps' admitted nodes) a node of
+    ``<class> (k)`` admitted by every step naming it is preferred (else one admitted by
+    the step that binds it); each node the plain rule would not pick is a regrounding of
+    reason ``node``."""
     index = graph if isinstance(graph, SceneIndex) else SceneIndex.of(graph)
+    wanted: dict[tuple[str, int | None], frozenset[int]] = {}
+    if fitted is not None:
+        for step, nodes in zip(steps, fitted.allowed, strict=True):
+            for obj, admitted in zip(step.objects, nodes, strict=True):
+                key = (obj.name, obj.number)
+                wanted[key] = wanted.get(key, admitted) & admitted
     bound: dict[tuple[str, int | None], int] = {}
     used: dict[str, set[int]] = {}
     room: int | None = None
     lines = []
-    for step in steps:
+    records = []
+    for position, step in enumerate(steps):
         objects = []
-        for obj in step.objects:
+        for slot, obj in enumerate(step.objects):
             nodes = index.by_class.get(obj.name)
             if not nodes:
                 raise ReductionLabError(f"<{obj.name}> is not a class of the scene")
             key = (obj.name, obj.number)
             if key not in bound:
                 free = [n for n in nodes if n not in used.get(obj.name, set())] or list(nodes)
-                in_room = [n for n in free if room is not None and index.room_of.get(n) == room]
-                bound[key] = (in_room or free)[0]
+                plain = _by_room(free, room, index)
+                if fitted is None:
+                    bound[key] = plain
+                else:
+                    here = fitted.allowed[position][slot]
+                    best = wanted.get(key, here) or here
+                    pool = [n for n in free if n in best] or [n for n in nodes if n in best]
+                    bound[key] = _by_room(pool, room, index) if pool else plain
+                    if bound[key] != plain and plain not in here:
+                        similarity = fitted.similarity[position][slot]
+                        records.append(
+                            feasibility.Regrounding(
+                                fitted.origin[position],
+                                step.action,
+                                f"<{obj.name}> ({plain})",
+                                f"<{obj.name}> ({bound[key]})",
+                                similarity,
+                                similarity,
+                                feasibility.Reason.NODE,
+                            )
+                        )
                 used.setdefault(obj.name, set()).add(bound[key])
             node = bound[key]
             room = index.room_of.get(node, room)
             objects.append(ScriptObject(obj.name, node))
         lines.append(ScriptLine(step.action, tuple(objects)))
-    return tuple(lines)
+    return tuple(lines), tuple(records)
+
+
+def _by_room(nodes: Sequence[int], room: int | None, index: SceneIndex) -> int:
+    in_room = [n for n in nodes if room is not None and index.room_of.get(n) == room]
+    return (in_room or list(nodes))[0]
 
 
 def ground(
     plan: InitialPlan | Sequence[RoughStep | ScriptLine | str] | str,
     graph: SceneGraph | Mapping[str, Any],
     backend: EmbeddingBackend,
+    margin: float | None = feasibility.MARGIN,
 ) -> SGRResult:
-    """SGR on an initial plan in the scene ``graph``: τ_s in node-id form."""
+    """SGR on an initial plan in the scene ``graph``: τ_s in node-id form.
+
+    With a ``margin`` the grounding is feasibility-aware
+    (:mod:`reduction_lab.skeletons.feasibility`); ``None``: by similarity alone."""
     steps = as_steps(plan)
     scene = as_scene(graph)
     refined, origin, corrections = refine(steps, scene_classes(scene), backend)
-    return SGRResult(resolve(refined, scene), refined, corrections, backend.name, origin)
+    if margin is None:
+        return SGRResult(resolve(refined, scene), refined, corrections, backend.name, origin)
+    index = SceneIndex.of(scene)
+    replaced = {c.step for c in corrections if c.kind in ("object", "action")}
+    touched = [i in replaced for i in origin]
+    affordances = SceneAffordances.of(scene)
+    fitted = feasibility.fit(
+        steps, refined, origin, touched, index.by_class, backend, affordances, margin
+    )
+    lines, by_node = resolve_admitted(fitted.steps, index, fitted)
+    drops = tuple(
+        Correction(i, "drop", RoughStep(r.action, r.objects).format(), "")
+        for i, r in zip(origin, refined, strict=True)
+        if i in fitted.dropped
+    )
+    order = sorted((*corrections, *drops), key=lambda c: c.step)
+    return SGRResult(
+        lines,
+        fitted.steps,
+        tuple(order),
+        backend.name,
+        fitted.origin,
+        tuple(sorted((*fitted.regroundings, *by_node), key=lambda r: r.step)),
+    )
 
 
 def ground_unrefined(
