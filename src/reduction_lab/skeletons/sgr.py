@@ -20,6 +20,10 @@ names one node throughout; different ``k`` of a class name different nodes while
 scene has them; among the nodes of a class the one in the room the robot last went to
 is preferred (the room of the last resolved object, a room itself after ``[WALK]
 <room>``), then the lowest id.
+
+Feasibility (ours): :func:`ground` grounds a step only in objects the world model's
+static preconditions admit, within a similarity margin of the nearest class, else drops
+it (:mod:`reduction_lab.skeletons.feasibility`); :func:`ground_unrefined` does not.
 """
 
 from __future__ import annotations
