@@ -277,8 +277,8 @@ def resolve_admitted(
     index = graph if isinstance(graph, SceneIndex) else SceneIndex.of(graph)
     wanted: dict[tuple[str, int | None], frozenset[int]] = {}
     if fitted is not None:
-        for step, nodes in zip(steps, fitted.allowed, strict=True):
-            for obj, admitted in zip(step.objects, nodes, strict=True):
+        for step, admits in zip(steps, fitted.allowed, strict=True):
+            for obj, admitted in zip(step.objects, admits, strict=True):
                 key = (obj.name, obj.number)
                 wanted[key] = wanted.get(key, admitted) & admitted
     bound: dict[tuple[str, int | None], int] = {}
