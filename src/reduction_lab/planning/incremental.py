@@ -21,6 +21,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import clingo
 
@@ -54,6 +55,10 @@ class Outcome:
     t_solve: float
     ground_rules: int
     reason: str = ""
+    # soft skeletons (solve_optimal): the kept items (1-based), and whether their number
+    # is the maximum over every horizon up to T_max (else a lower bound)
+    kept: frozenset[int] | None = None
+    optimal: bool = True
 
 
 def _rules(ctl: clingo.Control) -> int:
@@ -168,3 +173,98 @@ def occurs_by_step(model: clingo.Model) -> tuple[clingo.Symbol, ...]:
         if s.name == "occurs" and len(s.arguments) == 2
     )
     return tuple(action for _, action in steps)
+
+
+def solve_optimal(
+    ctl: clingo.Control,
+    *,
+    items: int,
+    t_max: int = 30,
+    timeout: float = 60.0,
+    on_phase: Callable[[Phase], None] | None = None,
+) -> Outcome:
+    """The soft-skeleton search: for t = 0, ..., T_max, the plan of length t keeping the
+    most skeleton items (``keep/1`` under ``#maximize``); the answer keeps the most items
+    over all horizons, the shortest such plan on ties.
+
+    Every horizon is solved to optimality until one keeps all ``items`` (nothing can
+    beat it) or T_max. Cut short by the deadline, the best plan found so far is returned
+    with ``optimal=False``: its number of kept items is then only a lower bound.
+    """
+    start = time.perf_counter()
+    deadline = start + timeout
+    t_ground = t_solve = 0.0
+    rules = 0
+    best: tuple[int, tuple[clingo.Symbol, ...], frozenset[int]] | None = None
+    cut = ""
+
+    def announce(kind: str, horizon: int, part: str) -> None:
+        if on_phase is not None:
+            on_phase(Phase(kind, horizon, part, t_ground, t_solve, rules))
+
+    announce("ground", 0, "base")
+    began = time.perf_counter()
+    ctl.ground([("base", [])])
+    t_ground += time.perf_counter() - began
+    previous: clingo.Symbol | None = None
+    for t in range(0, t_max + 1):
+        if time.perf_counter() >= deadline:
+            cut = f"horizons {t}..{t_max} not tried within {timeout:g} s"
+            break
+        parts: list[tuple[str, list[clingo.Symbol]]] = [("check", [clingo.Number(t)])]
+        if t > 0:
+            parts.insert(0, ("step", [clingo.Number(t)]))
+        announce("ground", t, f"step({t})")
+        began = time.perf_counter()
+        ctl.ground(parts)
+        t_ground += time.perf_counter() - began
+        query = clingo.Function("query", [clingo.Number(t)])
+        if previous is not None:
+            ctl.release_external(previous)
+        ctl.assign_external(query, True)
+        previous = query
+        found: list[tuple[tuple[clingo.Symbol, ...], frozenset[int]]] = []
+
+        def on_model(model: clingo.Model, found: list[Any] = found) -> bool:
+            kept = frozenset(
+                s.arguments[0].number for s in model.symbols(shown=True) if s.name == "keep"
+            )
+            found.append((occurs_by_step(model), kept))
+            return True  # the models improve: the last one is the best
+
+        announce("solve", t, f"length {t} (most items kept)")
+        began = time.perf_counter()
+        with ctl.solve(async_=True, on_model=on_model) as handle:
+            finished = handle.wait(max(0.0, deadline - time.perf_counter()))
+            if not finished:
+                handle.cancel()
+                handle.wait()
+            result = handle.get()
+        t_solve += time.perf_counter() - began
+        rules = _rules(ctl)
+        if found:
+            actions, kept = found[-1]
+            if best is None or len(kept) > best[0]:
+                best = (len(kept), actions, kept)
+        if not finished or result.interrupted:
+            cut = f"length {t} not solved to optimality, {t + 1}..{t_max} not tried"
+            break
+        if best is not None and best[0] == items:
+            break
+    if best is None:
+        status = Status.TIMEOUT if cut else Status.UNSOLVABLE
+        reason = cut or f"no plan of length 0..{t_max} even with every skeleton item dropped"
+        return Outcome(status, (), t_max, t_ground, t_solve, rules, reason, frozenset(), False)
+    kept_count, actions, kept = best
+    optimal = not cut or kept_count == items
+    return Outcome(
+        Status.SOLVED,
+        actions,
+        len(actions),
+        t_ground,
+        t_solve,
+        rules,
+        "" if optimal else cut,
+        kept,
+        optimal,
+    )

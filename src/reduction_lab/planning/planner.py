@@ -22,7 +22,7 @@ from dataclasses import replace
 from functools import partial
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.planning import bounded, search
+from reduction_lab.planning import bounded, search, soft
 from reduction_lab.planning.result import PlanResult, Progress
 from reduction_lab.planning.status import Ended, Status
 from reduction_lab.planning.variants import FULL, PLANNER_VARIANTS, Variant
@@ -61,6 +61,7 @@ def plan_instance(
     certify: bool = True,
     all_actions: bool = False,
     isolate: bool = True,
+    strict_skeleton: bool = False,
 ) -> PlanResult:
     """Plan one instance with one variant; ``skeleton=None`` means the ground-truth one.
 
@@ -72,6 +73,11 @@ def plan_instance(
     at the deadline (``isolate``; see :mod:`reduction_lab.planning.bounded`), so this
     returns within ``timeout`` plus :data:`TIMEOUT_SLACK` with status ``timeout`` when
     the run did not finish.
+
+    When no plan satisfies the whole skeleton, the run plans for the longest
+    subsequence of its items that one satisfies, and the task's goal condition
+    (:mod:`reduction_lab.planning.soft`; ``PlanResult.dropped`` lists the rest);
+    ``strict_skeleton`` keeps the paper's behaviour: no plan then.
     """
     if variant not in PLANNER_VARIANTS:
         known = ", ".join(v.name for v in PLANNER_VARIANTS)
@@ -90,8 +96,10 @@ def plan_instance(
         )
     )
 
+    run = search.search if strict_skeleton else soft.search
+
     def task(report: bounded.Report) -> PlanResult:
-        return search.search(
+        return run(
             instance,
             chosen,
             variant,

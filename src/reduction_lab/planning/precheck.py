@@ -112,6 +112,20 @@ def inapplicable_actions(
     return tuple(found)
 
 
+def impossible_items(
+    skeleton: Skeleton, graph: SceneGraph | Mapping[str, Any]
+) -> tuple[Impossible, ...]:
+    """Every item that static facts rule out (a missing node id, an action never
+    applicable), by item number: what a soft skeleton drops before any search."""
+    scene = as_scene(graph)
+    missing = missing_objects(skeleton, scene)
+    gone = {found.item for found in missing}
+    rest = [(i, p) for i, p in enumerate(skeleton.flat(), start=1) if i not in gone]
+    inner = inapplicable_actions(Skeleton(tuple(p for _, p in rest)), scene)
+    renumbered = [Impossible(rest[found.item - 1][0], found.text, found.why) for found in inner]
+    return tuple(sorted([*missing, *renumbered], key=lambda found: found.item))
+
+
 def _why(act: Act, scene: SceneGraph) -> str:
     described = []
     for node_id in dict.fromkeys(act.args):

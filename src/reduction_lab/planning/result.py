@@ -37,6 +37,9 @@ class PlanResult:
     notes: tuple[str, ...] = ()  # plans over D* that a certificate rejected, and why
     ended: Ended = Ended.NONE
     t_wall: float = 0.0  # seconds the run took, all included
+    # skeleton items a soft run dropped, each "skeleton item I TEXT: why" (1-based,
+    # subtasks expanded); () when every item was kept or the run was strict
+    dropped: tuple[str, ...] = ()
 
     @property
     def t_asp(self) -> float:
@@ -68,6 +71,7 @@ class PlanResult:
             "t_wall": round(self.t_wall, 4),
             "widenings": self.widenings,
             "notes": list(self.notes),
+            "dropped": list(self.dropped),
         }
 
     @staticmethod
@@ -93,6 +97,7 @@ class PlanResult:
             notes=tuple(str(note) for note in record["notes"]),
             ended=Ended(record["ended"]),
             t_wall=float(record["t_wall"]),
+            dropped=tuple(str(item) for item in record.get("dropped", ())),
         )
 
 

@@ -25,9 +25,20 @@ one auxiliary atom ``sk_phi(k,t)`` per subformula k (negation is stratified).
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
-from reduction_lab.skeletons.language import Act, And, Fluent, Formula, Not, Or, Part, Skeleton
+from reduction_lab.skeletons.language import (
+    Act,
+    And,
+    Fluent,
+    Formula,
+    Not,
+    Or,
+    Part,
+    Skeleton,
+    Spec,
+)
 
 CHECK = "#external query(t).\n:- query(t), not goal(p,t).\n"
 
@@ -102,6 +113,43 @@ def encode(skeleton: Skeleton) -> SkeletonEncoding:
     step += [rule.format(t="t") for rule in formulas]
     actions = sum(isinstance(p, Act) for p in parts)
     return SkeletonEncoding("\n".join(base) + "\n", "\n".join(step) + "\n", CHECK, actions)
+
+
+def encode_soft(parts: Sequence[Part], goal: Formula) -> SkeletonEncoding:
+    """Soft skeleton rules: any subsequence of ``parts`` (in their order), then ``goal``.
+
+    A choice ``{ keep(I) }`` says which items are kept; a kept item is encoded as in
+    :func:`encode`, an item not kept imposes nothing (``ready(i,t) :- ready(i-1,t),
+    not keep(i)``). The goal condition is item m+1, always kept: it must hold in the
+    last state. ``#maximize`` prefers more kept items; with ``#show keep/1`` a model
+    names the kept ones. Every model's trajectory satisfies the skeleton of the kept
+    items followed by ``{goal}`` (the paper's definition, checked by :func:`encode`'s
+    rules in the full-program certificate).
+    """
+    items: tuple[Part, ...] = tuple(parts)
+    everything = Skeleton((*items, Spec(goal)))
+    strict = encode(everything)
+    m = len(items)
+    base, step = strict.base.splitlines(), strict.step.splitlines()
+    keep: list[str] = []
+    for index, part in enumerate(items, start=1):
+        label = _label(part)
+        head = f"goal(subtask(p,{label},{index}),"
+        base = [_guard(rule, head, index) for rule in base]
+        step = [_guard(rule, head, index) for rule in step]
+        base.append(f"ready({index},0) :- ready({index - 1},0), not keep({index}).")
+        step.append(f"ready({index},t) :- ready({index - 1},t), not keep({index}).")
+    if m:
+        keep = [f"{{ keep(1..{m}) }}.", "#maximize { 1,I : keep(I) }.", "#show keep/1."]
+    text_base = "\n".join([*keep, *base]) + "\n"
+    return SkeletonEncoding(text_base, "\n".join(step) + "\n", CHECK, 0)
+
+
+def _guard(rule: str, head: str, index: int) -> str:
+    """``rule`` with ``keep(index)`` added to its body when it derives item ``index``."""
+    if rule.startswith(head) and rule.endswith("."):
+        return f"{rule[:-1]}, keep({index})."
+    return rule
 
 
 def _label(part: Part) -> str:
