@@ -91,6 +91,12 @@ if TYPE_CHECKING:
     show_default=True,
     help="Certify each plan against the full program.",
 )
+@click.option(
+    "--strict-skeleton",
+    is_flag=True,
+    help="The paper's planner: no plan when none satisfies the whole skeleton "
+    "(default: drop the items no plan satisfies, docs/planner.md).",
+)
 @click.option("--llm-base-url", help="OpenAI-compatible endpoint ($REDUCTION_LAB_LLM_BASE_URL).")
 @click.option("--llm-model", help="Model name ($REDUCTION_LAB_LLM_MODEL).")
 @click.option(
@@ -112,6 +118,7 @@ def eval_command(
     tmax: int,
     seed: int,
     certify: bool,
+    strict_skeleton: bool,
     llm_base_url: str | None,
     llm_model: str | None,
     llm_cache: Path | None,
@@ -139,6 +146,7 @@ def eval_command(
         timeout=timeout,
         tmax=tmax,
         certify=certify,
+        strict_skeleton=strict_skeleton,
         llm_base_url=llm_base_url,
         llm_model=llm_model,
         llm_cache=str(llm_cache or out / "llm-cache"),

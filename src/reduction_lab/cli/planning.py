@@ -70,6 +70,9 @@ def _text(result: PlanResult) -> str:
         f"certified: full program {mark(result.certified_full_program)}, "
         f"simulator {mark(result.certified_simulator)}"
     )
+    if result.dropped:
+        lines.append(f"dropped ({len(result.dropped)} skeleton items):")
+        lines += [f"  {item}" for item in result.dropped]
     lines.append(f"ended: {result.ended} after {result.t_wall:.3f} s")
     if result.reason:
         lines.append(f"reason: {result.reason}")
@@ -122,6 +125,12 @@ def _text(result: PlanResult) -> str:
     default=60.0,
 )
 @click.option("--no-certify", is_flag=True, help="Skip the certificates.")
+@click.option(
+    "--strict-skeleton",
+    is_flag=True,
+    help="The paper's planner: no plan when none satisfies the whole skeleton "
+    "(default: drop the items no plan satisfies, listed as dropped).",
+)
 @format_option("text", "json")
 @data_dir_option("for the simulator's resource files")
 @click.option(
@@ -140,6 +149,7 @@ def plan_command(
     tmax: int | None,
     timeout: float,
     no_certify: bool,
+    strict_skeleton: bool,
     output_format: str,
     data_dir: str | None,
     demo: bool,
@@ -177,6 +187,7 @@ def plan_command(
         timeout=timeout,
         certify=not no_certify,
         all_actions=all_actions,
+        strict_skeleton=strict_skeleton,
     )
     if output_format == "json":
         click.echo(json.dumps(result.to_json(), indent=2))

@@ -24,6 +24,9 @@ class EvalConfig:
     timeout: float = 60.0
     tmax: int = 40
     certify: bool = False
+    # the paper's planner: no plan when none satisfies the whole skeleton (else soft
+    # skeletons, reduction_lab.planning.soft)
+    strict_skeleton: bool = False
     llm_base_url: str | None = None
     llm_model: str | None = None
     llm_cache: str | None = None

@@ -80,6 +80,7 @@ def evaluate(
         grounded = sgr.ground_unrefined(initial, instance.initial)
     lines: tuple[ScriptLine, ...]
     domain = None
+    dropped: tuple[str, ...] | None = None
     if not chosen.asp:  # the skeleton is the plan
         assert grounded is not None
         lines = tuple(grounded.lines)
@@ -97,10 +98,12 @@ def evaluate(
             tmax=config.tmax,
             timeout=config.timeout,
             certify=config.certify,
+            strict_skeleton=config.strict_skeleton,
         )
         lines = tuple(parse_script("\n".join(result.plan)))
         status, plan, t_asp = Status(result.status), tuple(result.plan), round(result.t_asp, 4)
         length, reason, domain = result.length, result.reason, result.domain_reduced
+        dropped = result.dropped if chosen.skeleton else None
     outcome = execute(instance, lines, config.environment)
     return EvalRow(
         instance.id,
@@ -119,4 +122,5 @@ def evaluate(
         executed_fraction=outcome.executed_fraction,
         gcr=outcome.gcr,
         message=outcome.message[:300],
+        dropped=dropped,
     )

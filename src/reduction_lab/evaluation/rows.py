@@ -62,6 +62,9 @@ class EvalRow:
     notes: tuple[str, ...] | None = None
     commit: str | None = None  # the ablation's stamp: the checkout it ran on
     budget: float | None = None  # the ablation's stamp: its --timeout (field "timeout")
+    # skeleton items the planner dropped (soft skeletons), "skeleton item I TEXT: why";
+    # None: no skeleton planned, or a row written before the field existed
+    dropped: tuple[str, ...] | None = None
 
     @classmethod
     def error(cls, instance: str, chosen: Variant, reason: str) -> EvalRow:
@@ -105,6 +108,8 @@ class EvalRow:
                 "gcr": self.gcr,
                 "message": self.message,
             }
+        if self.dropped is not None:
+            out["dropped"] = list(self.dropped)
         if self.instance_digest is not None:
             out["instance_digest"] = self.instance_digest
         return out
@@ -166,6 +171,7 @@ class EvalRow:
             notes=_lines(r.get("notes")),
             commit=r.get("commit"),
             budget=r.get("timeout"),
+            dropped=_lines(r.get("dropped")),
         )
 
 
