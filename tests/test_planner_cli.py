@@ -256,6 +256,7 @@ def test_an_impossible_skeleton_step_is_unsolvable_at_once(run_cli, home_file: s
     result = run_cli(
         "plan", "--instance", "builtin/home", "--instances", home_file,
         "--skeleton", "[SWITCHON] <lamp> (7); [OPEN] <lamp> (7)", "--format", "json",
+        "--strict-skeleton",
     )  # fmt: skip
     assert time.perf_counter() - began < 10
     assert result.exit_code == 1
@@ -264,7 +265,8 @@ def test_an_impossible_skeleton_step_is_unsolvable_at_once(run_cli, home_file: s
     assert "skeleton item 2 open(7): [OPEN] is never applicable" in record["reason"]
     assert record["t_asp"]["total"] == 0.0
     text = run_cli(
-        "plan", "--instance", "builtin/home", "--instances", home_file, "--skeleton", "grab(99)"
+        "plan", "--instance", "builtin/home", "--instances", home_file, "--skeleton", "grab(99)",
+        "--strict-skeleton",
     )  # fmt: skip
     assert text.exit_code == 1
     assert "ended: precheck" in text.stdout
@@ -313,6 +315,7 @@ def test_an_impossible_step_on_a_real_scene_is_unsolvable_at_once(run_cli, scene
     result = run_cli(
         "plan", "--instance", "scene1/task", "--instances", path,
         "--skeleton", f"pour({room},{room})", "--timeout", "30", "--format", "json",
+        "--strict-skeleton",
     )  # fmt: skip
     assert time.perf_counter() - began < 10
     record = json.loads(result.stdout)

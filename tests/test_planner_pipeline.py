@@ -192,7 +192,7 @@ def test_the_full_program_certificate_rejects_a_bad_plan() -> None:
 
 def test_unknown_objects_in_a_skeleton_are_unsolvable_with_the_reason() -> None:
     result = pipeline.plan_instance(
-        home.home_instance(), [Act("GRAB", (999,))], environment=OFFLINE
+        home.home_instance(), [Act("GRAB", (999,))], environment=OFFLINE, strict_skeleton=True
     )
     assert result.status == Status.UNSOLVABLE and "999" in result.reason
     assert result.ended == Ended.PRECHECK
@@ -203,7 +203,11 @@ def test_a_statically_impossible_step_is_unsolvable_at_once() -> None:
     # a lamp (node 7) has no CAN_OPEN: [OPEN] can never apply, at no level of D*
     began = time.perf_counter()
     result = pipeline.plan_instance(
-        home.home_instance(), parse_skeleton("switchon(7); open(7)"), environment=OFFLINE, tmax=40
+        home.home_instance(),
+        parse_skeleton("switchon(7); open(7)"),
+        environment=OFFLINE,
+        tmax=40,
+        strict_skeleton=True,
     )
     assert time.perf_counter() - began < 5
     assert result.status == Status.UNSOLVABLE and result.ended == Ended.PRECHECK
@@ -212,7 +216,7 @@ def test_a_statically_impossible_step_is_unsolvable_at_once() -> None:
     assert "<lamp> (7) has properties" in result.reason and "HAS_SWITCH" in result.reason
     # two objects: a room cannot be poured (node 1 is a room)
     result = pipeline.plan_instance(
-        home.home_instance(), parse_skeleton("pour(1,1)"), environment=OFFLINE
+        home.home_instance(), parse_skeleton("pour(1,1)"), environment=OFFLINE, strict_skeleton=True
     )
     assert result.ended == Ended.PRECHECK and "skeleton item 1 pour(1,1)" in result.reason
 
@@ -233,7 +237,11 @@ def test_the_precheck_only_judges_static_facts() -> None:
 def test_no_plan_up_to_tmax_tries_every_level() -> None:
     # switching on the lamp needs a walk first: not within one step, at no level
     result = pipeline.plan_instance(
-        home.home_instance(), parse_skeleton("switchon(7)"), environment=OFFLINE, tmax=1
+        home.home_instance(),
+        parse_skeleton("switchon(7)"),
+        environment=OFFLINE,
+        tmax=1,
+        strict_skeleton=True,
     )
     assert result.status == Status.UNSOLVABLE and result.ended == Ended.TMAX
     assert result.widenings >= 1  # every level was tried
