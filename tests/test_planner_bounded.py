@@ -87,6 +87,7 @@ def test_no_widening_after_the_deadline(monkeypatch: pytest.MonkeyPatch) -> None
         environment=OFFLINE,
         timeout=1.0,
         isolate=False,
+        strict_skeleton=True,
     )
     assert result.status == Status.TIMEOUT and result.ended == Ended.DEADLINE
     assert re.match(r"deadline reached before widening to level \d \(\d+ objects\)", result.reason)
