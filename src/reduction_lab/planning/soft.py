@@ -41,7 +41,9 @@ from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.instances import Instance
 
 STRICT_SHARE = 0.5  # of the time left: the paper's search on the whole skeleton first
-CERTIFY_RESERVE = 2.0  # seconds at most kept back from the soft search for the certificates
+# kept back from the soft search for the certificates (the simulator's first run in a
+# process loads its resources, about a second): this share of the time left, at most 5 s
+CERTIFY_SHARE, CERTIFY_RESERVE = 0.3, 5.0
 
 
 def search(
@@ -104,7 +106,7 @@ def search(
         return encode(_kept_skeleton(kept_parts, outcome.kept or frozenset(), goal))
 
     now = time.perf_counter()
-    soft_deadline = deadline - min(CERTIFY_RESERVE, 0.15 * max(0.0, deadline - now))
+    soft_deadline = deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * max(0.0, deadline - now))
     result, attempt = run.descend(
         attempt, soft_ladder, solve, certificate, f"0..{tmax}", soft_deadline
     )
