@@ -96,10 +96,10 @@ def plan_instance(
         )
     )
 
-    run = search.search if strict_skeleton else soft.search
+    searcher = search.search if strict_skeleton else soft.search
 
     def task(report: bounded.Report) -> PlanResult:
-        return run(
+        return searcher(
             instance,
             chosen,
             variant,
