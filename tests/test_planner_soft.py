@@ -125,3 +125,24 @@ def test_the_optimisation_keeps_the_most_items_over_all_horizons() -> None:
     ctl.add("base", [], program)
     short = incremental.solve_optimal(ctl, items=2, t_max=2, timeout=10)
     assert short.optimal and len(short.kept or ()) == 1
+
+
+def test_plan_shows_the_dropped_items_and_strict_is_the_old_result(
+    run_cli,  # type: ignore[no-untyped-def]
+    tmp_path,
+) -> None:
+    from reduction_lab.virtualhome import instances
+
+    path = str(tmp_path / "home.jsonl")
+    instances.write_jsonl([home.home_instance()], path)
+    where = ("plan", "--instance", "builtin/home", "--instances", path)
+    text = run_cli(*where, "--skeleton", "switchon(7); open(7)")
+    assert text.exit_code == 0, text.stderr
+    assert "dropped skeleton items (1):\n  skeleton item 2 open(7): [OPEN]" in text.stdout
+    strict = run_cli(*where, "--skeleton", "switchon(7); open(7)", "--strict-skeleton")
+    assert strict.exit_code == 1 and "ended: precheck" in strict.stdout
+    assert "dropped" not in strict.stdout
+    record = json.loads(run_cli(*where, "--skeleton", "grab(999)", "--format", "json").stdout)
+    assert record["status"] == "solved" and record["dropped"] == [
+        "skeleton item 1 grab(999): node id 999 is not in the scene"
+    ]

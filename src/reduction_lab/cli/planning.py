@@ -71,7 +71,7 @@ def _text(result: PlanResult) -> str:
         f"simulator {mark(result.certified_simulator)}"
     )
     if result.dropped:
-        lines.append(f"dropped ({len(result.dropped)} skeleton items):")
+        lines.append(f"dropped skeleton items ({len(result.dropped)}):")
         lines += [f"  {item}" for item in result.dropped]
     lines.append(f"ended: {result.ended} after {result.t_wall:.3f} s")
     if result.reason:
