@@ -22,6 +22,7 @@ from reduction_lab.cli.options import (
     workers_option,
 )
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.skeletons.embeddings import CHOICES as EMBEDDING_CHOICES
 
 if TYPE_CHECKING:
     from reduction_lab.evaluation.rows import EvalRow
@@ -61,10 +62,10 @@ if TYPE_CHECKING:
 )
 @click.option(
     "--embeddings",
-    type=click.Choice(["lexical", "minilm", "openai"]),
-    default="lexical",
+    type=click.Choice(EMBEDDING_CHOICES),
+    default="auto",
     show_default=True,
-    help="SGR's embedding backend.",
+    help="SGR's embedding backend; auto: minilm where it is installed, else lexical.",
 )
 @workers_option()
 @click.option(
@@ -128,13 +129,18 @@ def eval_command(
     from reduction_lab import jobs
     from reduction_lab.evaluation import run as evaluation
     from reduction_lab.evaluation.config import EvalConfig
+    from reduction_lab.skeletons import embeddings as em
     from reduction_lab.virtualhome import environment
 
     if not instances_path.is_file():
         raise ReductionLabError(f"--instances: {instances_path} does not exist")
+    # auto is resolved here, so that run.json, the tables and every row name what ran.
+    backend = em.resolve_backend(embeddings)
+    if backend is em.Backend.MINILM:
+        em.minilm_model_dir()  # a missing package is one line now, not an error per row
     config = EvalConfig(
         skeletons=skeletons,
-        embeddings=embeddings,
+        embeddings=backend,
         seed=seed,
         timeout=timeout,
         tmax=tmax,

@@ -10,6 +10,7 @@ from typing import Any
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.skeletons import llm
 from reduction_lab.skeletons import sources as ss
+from reduction_lab.skeletons.embeddings import Backend
 from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.instances import Instance
 
@@ -19,7 +20,7 @@ class EvalConfig:
     """Everything a worker needs to evaluate a job (picklable; the run's identity)."""
 
     skeletons: str = "synthetic:low"
-    embeddings: str = "lexical"
+    embeddings: Backend = Backend.LEXICAL
     seed: int = 0
     timeout: float = 60.0
     tmax: int = 40

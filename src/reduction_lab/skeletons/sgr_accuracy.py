@@ -182,7 +182,7 @@ def report_markdown(
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--instances", type=Path, required=True)
-    parser.add_argument("--backend", action="append", choices=em.BACKENDS)
+    parser.add_argument("--backend", action="append", choices=em.CHOICES)
     parser.add_argument("--level", action="append", choices=sorted(ss.NOISE_LEVELS))
     parser.add_argument("--limit", type=int)
     parser.add_argument("--seed", type=int, default=0)
