@@ -147,7 +147,11 @@ def _tensors(path: Path) -> dict[str, Array]:
     from safetensors.numpy import load_file
 
     loaded: Mapping[str, Any] = load_file(str(path))
-    return {k.removeprefix("bert."): np.asarray(v, dtype=np.float32) for k, v in loaded.items()}
+    return {  # the weights; not the integer buffers (position_ids)
+        k.removeprefix("bert."): np.asarray(v, dtype=np.float32)
+        for k, v in loaded.items()
+        if np.asarray(v).dtype.kind == "f"
+    }
 
 
 def load(where: Path) -> MiniLM:
