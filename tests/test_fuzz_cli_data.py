@@ -27,7 +27,6 @@ from fuzz_support import (
     assert_clean,
     budget,
     fuzz,
-    known,
     pending,
     pin,
     run,
@@ -103,7 +102,6 @@ def test_data_dir_flag(data_dir: str) -> None:
         pytest.param(["eval", "--executor", "dask://127.0.0.1:1"], id="eval"),
     ],
 )
-@pytest.mark.xfail(strict=True, raises=AssertionError, reason=known("waits 30 s", JOBS)["reason"])
 def test_unreachable_dask_scheduler(argv: list[str], tmp_path: Path) -> None:
     if argv[0] == "eval":
         (tmp_path / "i.jsonl").write_bytes(HOME)

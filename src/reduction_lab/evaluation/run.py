@@ -3,6 +3,10 @@
 process, on worker processes or on a Dask cluster; each row appended to the run's
 ``results.jsonl`` as it arrives (:mod:`reduction_lab.evaluation.store`), then the tables
 and the plots.
+
+Before any row is written every worker checks that it can serve the run
+(:mod:`reduction_lab.evaluation.readiness`), and ``run.json`` records what the workers
+had. On a Dask cluster each instance is sent once, not once per variant.
 """
 
 from __future__ import annotations
@@ -18,6 +22,7 @@ from reduction_lab.evaluation import store
 from reduction_lab.evaluation.config import EvalConfig, skeleton_source
 from reduction_lab.evaluation.evaluate import evaluate, forget_sources
 from reduction_lab.evaluation.plots import plot
+from reduction_lab.evaluation.readiness import EvalReadiness, absolute
 from reduction_lab.evaluation.rows import EvalRow
 from reduction_lab.evaluation.tables import summarize, tables_markdown
 from reduction_lab.planning.status import Status
@@ -43,12 +48,14 @@ class _Job:
 
 
 def _results(
-    pairs: list[tuple[Instance, Variant]], job: _Job, executor: jobs.Executor
+    pairs: list[tuple[Instance, Variant]],
+    job: _Job,
+    pool: jobs.Pool[tuple[Instance, Variant], EvalRow],
 ) -> Iterator[EvalRow]:
     """The rows of the pairs as they finish. In this process each pair runs in a daemon
     thread, so that Ctrl-C interrupts clingo's C code at once (:func:`jobs.abandoned`)."""
     try:
-        yield from jobs.run(job, pairs, executor, ordered=False, threaded=True)
+        yield from pool.map(job, pairs, ordered=False, share_first=True)
     except jobs.WorkerDied:
         raise ReductionLabError(
             "a worker process died (killed, or out of memory); "
@@ -105,11 +112,16 @@ def run(
         raise ReductionLabError(
             f"{instances_path} has no instance to evaluate", parameter="instances"
         )
+    config = absolute(config)
     skeleton_source(config, pool if config.skeletons == "llm" else ())  # fail early
     forget_sources()
-    with store.exclusive(out):
+    where = jobs.Executor.parse(executor, workers)
+    workers_pool = jobs.Pool[tuple[Instance, Variant], EvalRow](
+        where, threaded=True, check=EvalReadiness(config)
+    )
+    with store.exclusive(out), workers_pool:
         store.remove_temporaries(out)
-        store.check_run(out, config)
+        store.check_run(out, config, workers_pool.workers)
         results = out / store.RESULTS
         dropped = store.drop_truncated_tail(results)
         if dropped is not None and notice is not None:
@@ -139,7 +151,7 @@ def run(
         except OSError as error:
             raise ReductionLabError(f"{results}: {error.strerror}") from None
         try:
-            for row in _results(pairs, job, jobs.Executor.parse(executor, workers)):
+            for row in _results(pairs, job, workers_pool):
                 row = replace(row, instance_digest=fingerprint(by_id[row.instance]))
                 line = store.row_line(row)
                 try:

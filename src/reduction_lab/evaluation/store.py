@@ -22,12 +22,16 @@ from typing import Any
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.evaluation.config import EvalConfig
 from reduction_lab.evaluation.rows import EvalRow
+from reduction_lab.jobs.worker_check import WorkerInfo
 from reduction_lab.virtualhome.instances import Instance
 
 RESULTS = "results.jsonl"
 MANIFEST = "run.json"
 LOCK = ".lock"
 TEMPORARY = ".tmp"
+WORKERS = "workers"
+"""The key of ``run.json`` listing the workers that made rows (not a setting: a resumed
+run may use others, each checked to serve the run's settings)."""
 TIMING_FIELDS = frozenset({"t_asp"})
 """Row fields measured by the clock: the only ones two runs of the same settings may
 disagree on (everything else is a function of the instance, the variant and the run's
@@ -204,7 +208,16 @@ def _show(key: str, value: Any) -> str:
     return f"{SETTING_FLAGS.get(key, key)} {value}"
 
 
-def check_run(directory: Path, config: EvalConfig) -> None:
+def _with_workers(manifest: dict[str, Any], workers: Sequence[WorkerInfo]) -> dict[str, Any]:
+    """``manifest`` with ``workers`` added to its list (each different record once)."""
+    known = list(manifest.get(WORKERS) or [])
+    for worker in workers:
+        if (record := worker.to_json()) not in known:
+            known.append(record)
+    return manifest | {WORKERS: known}
+
+
+def check_run(directory: Path, config: EvalConfig, workers: Sequence[WorkerInfo] = ()) -> None:
     """Record the run's settings in ``run.json``, or check them against the recorded ones.
 
     Rows made with other settings (skeleton source and noise level, seed, budget, tmax,
@@ -212,6 +225,9 @@ def check_run(directory: Path, config: EvalConfig) -> None:
     other settings is refused, naming the flag; ``--limit`` and ``--variants`` may change.
     So is resuming on a machine without the data directory or the simulator the recorded
     run had (:meth:`reduction_lab.virtualhome.environment.Environment.record`).
+
+    ``workers`` (what each worker had: address, versions, simulator, data directory) are
+    added to the list under :data:`WORKERS`, which is not compared.
     """
     path = directory / MANIFEST
     identity = config.identity()
@@ -224,7 +240,7 @@ def check_run(directory: Path, config: EvalConfig) -> None:
                 parameter="out",
                 value=directory,
             )
-        write_atomic(path, json.dumps(identity, indent=1) + "\n")
+        write_atomic(path, json.dumps(_with_workers(identity, workers), indent=1) + "\n")
         return
     try:
         recorded = json.loads(path.read_text(encoding="utf-8"))
@@ -237,7 +253,7 @@ def check_run(directory: Path, config: EvalConfig) -> None:
         raise ReductionLabError(
             f"{path}: not a run manifest of reduction-lab eval; use another --out"
         )
-    keys = list(identity) + [k for k in recorded if k not in identity]
+    keys = list(identity) + [k for k in recorded if k not in identity and k != WORKERS]
     changed = [k for k in keys if k not in recorded or recorded.get(k) != identity.get(k)]
     if changed:
         differences = "; ".join(
@@ -247,6 +263,9 @@ def check_run(directory: Path, config: EvalConfig) -> None:
             f"--out {directory} holds a run with other settings ({differences}; see {path}): "
             "its rows are not comparable; rerun with its settings or use another --out"
         )
+    updated = _with_workers(recorded, workers)
+    if updated != recorded:
+        write_atomic(path, json.dumps(updated, indent=1) + "\n")
 
 
 def check_fingerprints(

@@ -9,7 +9,6 @@ import itertools
 import multiprocessing
 import signal
 import sys
-import threading
 import uuid
 from collections import deque
 from collections.abc import Callable, Generator, Iterable
@@ -19,6 +18,8 @@ from types import TracebackType
 from typing import Any, Generic, TypeVar
 
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.jobs import worker_check
+from reduction_lab.jobs.dask_cluster import DASK_EXTRA, OnWorker, connect
 from reduction_lab.jobs.signals import (
     interrupts_deferred,
     raise_on_sigterm,
@@ -26,6 +27,7 @@ from reduction_lab.jobs.signals import (
     sigint_blocked,
 )
 from reduction_lab.jobs.threads import in_thread
+from reduction_lab.jobs.worker_check import Check, WorkerInfo
 
 T = TypeVar("T")
 R = TypeVar("R")
@@ -34,7 +36,7 @@ IN_FLIGHT_PER_WORKER = 2
 """Jobs submitted ahead per worker: enough to keep it busy, few enough to bound memory."""
 DASK_PARALLELISM = 16
 """The parallelism assumed of a Dask cluster before connecting (to split work by)."""
-DASK_EXTRA = "reduction-lab[dask]"
+__all__ = ["DASK_EXTRA", "Executor", "Pool", "WorkerDied", "run"]
 
 
 @dataclass(frozen=True)
@@ -99,6 +101,11 @@ class Pool(Generic[T, R]):
     waited for by polling (:func:`reduction_lab.jobs.threads.in_thread`), so that Ctrl-C
     interrupts a job stuck in C code (clingo) at once; the interrupted job is abandoned
     (:func:`reduction_lab.jobs.threads.abandoned` counts such jobs).
+
+    ``check`` (:mod:`reduction_lab.jobs.worker_check`) runs on every worker on entering
+    (on a Dask cluster: on each worker, and on a worker that joins later before its first
+    job; otherwise once, in this process); a worker that cannot serve the run is a
+    :class:`ReductionLabError` naming it. :attr:`workers` is what they reported.
     """
 
     def __init__(
@@ -109,8 +116,11 @@ class Pool(Generic[T, R]):
         initargs: tuple[Any, ...] = (),
         in_flight: int = IN_FLIGHT_PER_WORKER,
         threaded: bool = False,
+        check: Check | None = None,
     ) -> None:
         self.executor = executor
+        self._check = check
+        self.workers: tuple[WorkerInfo, ...] = ()
         self._threaded = threaded
         self._initializer = initializer
         self._initargs = initargs
@@ -124,10 +134,17 @@ class Pool(Generic[T, R]):
         self._previous_sigterm = raise_on_sigterm()
         try:
             if self.executor.scheduler is not None:
-                self._client = _connect(self.executor.scheduler)
+                self._client = connect(self.executor.scheduler)
+                self.workers = worker_check.check_all(
+                    self._client, self._check, str(self.executor.url)
+                )
                 threads = sum(self._client.nthreads().values()) or 1
                 self._window = self._in_flight * threads
-            elif self.executor.workers > 1:
+                return self
+            self.workers = (worker_check.probe(self._check),)
+            if self.workers[0].problems:
+                raise ReductionLabError("; ".join(self.workers[0].problems))
+            if self.executor.workers > 1:
                 self._processes = concurrent.futures.ProcessPoolExecutor(
                     self.executor.workers,
                     mp_context=multiprocessing.get_context("spawn"),
@@ -138,6 +155,9 @@ class Pool(Generic[T, R]):
             elif self._initializer is not None:
                 self._initializer(*self._initargs)
         except BaseException:
+            if self._client is not None:
+                self._client.close()
+                self._client = None
             self._restore_sigterm()
             raise
         return self
@@ -165,13 +185,23 @@ class Pool(Generic[T, R]):
             self._restore_sigterm()
 
     def map(
-        self, function: Callable[[T], R], items: Iterable[T], *, ordered: bool = True
+        self,
+        function: Callable[[T], R],
+        items: Iterable[T],
+        *,
+        ordered: bool = True,
+        share_first: bool = False,
     ) -> Generator[R, None, None]:
         """``function(item)`` for each item: in the items' order when ``ordered``, else
         as the jobs finish. An exception of a job is raised here (the other jobs are
-        then cancelled); so is a :class:`WorkerDied`."""
+        then cancelled); so is a :class:`WorkerDied`.
+
+        ``share_first``: the items are tuples whose first element is large and repeats
+        over consecutive items (an instance, with one item per variant). On a Dask
+        cluster it is then sent to the cluster once (``scatter``) and to each worker
+        that needs it once, not pickled into every job."""
         if self._client is not None:
-            return self._dask(function, items, ordered)
+            return self._dask(function, items, ordered, share_first)
         if self._processes is not None:
             return self._local(self._processes, function, items, ordered)
         if self._threaded:
@@ -217,20 +247,38 @@ class Pool(Generic[T, R]):
             raise
 
     def _dask(
-        self, function: Callable[[T], R], items: Iterable[T], ordered: bool
+        self, function: Callable[[T], R], items: Iterable[T], ordered: bool, share_first: bool
     ) -> Generator[R, None, None]:
         from distributed import as_completed
 
         client = self._client
-        if self._initializer is not None:
-            function = _Initialized(uuid.uuid4().hex, self._initializer, self._initargs, function)
+        function = OnWorker(
+            uuid.uuid4().hex,
+            function,
+            where=str(self.executor.url),
+            check=self._check,
+            here=worker_check.probe(None),
+            checked=frozenset(w.address for w in self.workers),
+            initializer=self._initializer,
+            initargs=self._initargs,
+        )
         source = iter(items)
         pending: deque[Any] = deque()
         finishing = as_completed()  # type: ignore[no-untyped-call, unused-ignore]
+        shared: list[Any] = [None, None]  # the last first element sent, and its future
+
+        def shared_item(item: Any) -> Any:
+            first, *rest = item
+            if shared[0] is not first:
+                # Its future is dropped when the next one is sent; the jobs submitted
+                # with it keep it on the cluster until they are done.
+                shared[:] = [first, client.scatter(first, hash=False)]
+            return (shared[1], *rest)
 
         def submit(count: int) -> None:
             for item in itertools.islice(source, count):
-                future = client.submit(function, item, pure=False)
+                sent = shared_item(item) if share_first else item
+                future = client.submit(function, sent, pure=False)
                 pending.append(future)
                 finishing.add(future)  # type: ignore[no-untyped-call, unused-ignore]
 
@@ -256,49 +304,15 @@ def run(
     initializer: Callable[..., object] | None = None,
     initargs: tuple[Any, ...] = (),
     threaded: bool = False,
+    check: Check | None = None,
+    share_first: bool = False,
 ) -> Generator[R, None, None]:
     """:meth:`Pool.map` on a pool of its own, stopped when the results are consumed
     (or the generator is closed)."""
     with Pool[T, R](
-        executor, initializer=initializer, initargs=initargs, threaded=threaded
+        executor, initializer=initializer, initargs=initargs, threaded=threaded, check=check
     ) as pool:
-        yield from pool.map(function, items, ordered=ordered)
-
-
-def _connect(scheduler: str) -> Any:
-    try:
-        from distributed import Client
-    except ImportError:
-        raise ReductionLabError(
-            f"--executor dask://{scheduler}: Dask is not installed (pip install '{DASK_EXTRA}')"
-        ) from None
-    return Client(f"tcp://{scheduler}", timeout=30)  # type: ignore[no-untyped-call, unused-ignore]
-
-
-_initialized: set[str] = set()
-"""The pools whose initializer ran in this (Dask worker) process."""
-_initialized_lock = threading.Lock()
-
-
-class _Initialized(Generic[T, R]):
-    """``function`` preceded, once per Dask worker process and pool, by the initializer."""
-
-    def __init__(
-        self,
-        token: str,
-        initializer: Callable[..., object],
-        initargs: tuple[Any, ...],
-        function: Callable[[T], R],
-    ) -> None:
-        self.token, self.initializer, self.initargs = token, initializer, initargs
-        self.function = function
-
-    def __call__(self, item: T) -> R:
-        with _initialized_lock:
-            if self.token not in _initialized:
-                self.initializer(*self.initargs)
-                _initialized.add(self.token)
-        return self.function(item)
+        yield from pool.map(function, items, ordered=ordered, share_first=share_first)
 
 
 def _start_worker(initializer: Callable[..., object] | None, initargs: tuple[Any, ...]) -> None:

@@ -9,10 +9,14 @@ the task's progress reports and its result from a pipe, and kills the child when
 deadline passes. The result and the reports are pickled, so they should be small
 immutable values.
 
-The fork start method is used where it exists (Linux, macOS). Where it does not, or in
-a daemonic process (which may not have children, e.g. a ``multiprocessing.Pool``
-worker), the task runs in this process and the deadline is only as good as the task's
-own checks (:attr:`Finished.isolated` is ``False``).
+The fork start method is used where it exists (Linux, macOS). A daemonic process (a
+Dask worker under its nanny, a ``multiprocessing.Pool`` worker) is refused children by
+``multiprocessing`` (with any start method), lest they outlive it; on Linux the child
+dies with its parent (``PR_SET_PDEATHSIG``) and is itself daemonic, so there the rule is
+lifted while the child starts (:func:`_children_allowed`) and deadlines hold on Dask
+workers too. Where fork does not exist, or in a daemonic process elsewhere, the task
+runs in this process and the deadline is only as good as the task's own checks
+(:attr:`Finished.isolated` is ``False``).
 
 The caller must not hold clingo state that a fork would copy half-way (a
 ``clingo.Control`` solving in a thread): the planner creates every Control inside the
@@ -27,9 +31,10 @@ import multiprocessing
 import os
 import signal
 import sys
+import threading
 import time
 import traceback
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any, Generic, TypeVar
 
@@ -69,11 +74,31 @@ class Killed(Generic[P]):
 
 
 def isolation_available() -> bool:
-    """Whether tasks can run in a forked child here (fork exists, not a daemon)."""
-    return (
-        "fork" in multiprocessing.get_all_start_methods()
-        and not multiprocessing.current_process().daemon
+    """Whether tasks can run in a forked child here: fork exists, and this process is
+    not a daemon, or is one on Linux (where the child dies with it)."""
+    return "fork" in multiprocessing.get_all_start_methods() and (
+        not multiprocessing.current_process().daemon or sys.platform.startswith("linux")
     )
+
+
+_daemon_flag = threading.Lock()
+
+
+@contextlib.contextmanager
+def _children_allowed() -> Iterator[None]:
+    """While a child starts: this process, if daemonic, counts as not daemonic (the
+    check ``multiprocessing`` makes in ``Process.start``). Only on Linux, where the
+    child is killed with this process (``PR_SET_PDEATHSIG``), so none outlives it."""
+    current = multiprocessing.current_process()
+    with _daemon_flag:
+        if not current.daemon:
+            yield
+            return
+        current.daemon = False
+        try:
+            yield
+        finally:
+            current.daemon = True
 
 
 def run_bounded(
@@ -104,7 +129,8 @@ def run_bounded(
     # ignores it (a pending SIGINT is then discarded).
     blocked = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
     try:
-        process.start()
+        with _children_allowed():
+            process.start()
     finally:
         signal.pthread_sigmask(signal.SIG_SETMASK, blocked)
     sender.close()
