@@ -30,9 +30,10 @@ def absolute(config: EvalConfig) -> EvalConfig:
     located = config.environment.data_dir
     if located is None:
         return config
-    data_dir = DataDir(
-        located.root.absolute(), located.scenes_dir.absolute(), located.resources_dir.absolute()
+    root, scenes, resources = (
+        Path(os.path.abspath(p)) for p in (located.root, located.scenes_dir, located.resources_dir)
     )
+    data_dir = DataDir(root, scenes, resources)
     return replace(config, environment=replace(config.environment, data_dir=data_dir))
 
 

@@ -1,0 +1,203 @@
+"""A run on a real Dask cluster (a ``LocalCluster`` of two worker processes on 127.0.0.1)
+gives the rows a local run gives: ``eval`` and ``verify`` through the command line both
+ways, every field compared but the timings; a worker that lacks the data directory stops
+the run with one line; deadlines hold on the (daemonic) workers; a scheduler that is not
+there fails at once."""
+
+from __future__ import annotations
+
+import json
+import multiprocessing
+import os
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+import pytest
+from conftest import virtualhome_data_or_skip
+
+from reduction_lab.evaluation import store
+from reduction_lab.evaluation.config import EvalConfig
+from reduction_lab.evaluation.evaluate import evaluate
+from reduction_lab.planning import examples as home
+from reduction_lab.planning.status import Status
+from reduction_lab.planning.variants import NO_REDUCTION
+from reduction_lab.skeletons import llm
+from reduction_lab.virtualhome import data, environment, instances
+from reduction_lab.virtualhome.instances import Instance, write_jsonl
+
+distributed = pytest.importorskip("distributed")
+
+VARIANTS = "full,-S,-SGR,-ASP"
+CLAIMS = ["lin-zhao", "example-pi-prime", "loop-admissible-not-safe"]
+PRELOAD = Path(__file__).with_name("dask_hidden_data.py")
+
+
+def _cluster(**options: Any) -> Any:
+    return distributed.LocalCluster(
+        threads_per_worker=1,
+        processes=True,
+        host="127.0.0.1",
+        dashboard_address=None,
+        **options,
+    )
+
+
+@pytest.fixture(scope="module")
+def cluster() -> Iterator[str]:
+    """The scheduler of two worker processes, as ``dask://HOST:PORT``."""
+    with _cluster(n_workers=2) as running:
+        yield "dask://" + running.scheduler_address.removeprefix("tcp://")
+
+
+def _cli(*argv: str, timeout: float = 120) -> subprocess.CompletedProcess[str]:
+    return subprocess.run(
+        [sys.executable, "-m", "reduction_lab", *argv],
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        check=False,
+    )
+
+
+def _homes(count: int) -> list[Instance]:
+    base = home.home_instance()
+    found, k = [], 0
+    while len(found) < count:
+        candidate = replace(base, id=f"builtin/home{k}@scene0")
+        if not llm.reserved_for_prompting(candidate.id):
+            found.append(candidate)
+        k += 1
+    return found
+
+
+def _data_flags() -> list[str]:
+    located = data.data_dir_available()
+    return [] if located is None else ["--data-dir", os.path.abspath(located.root)]
+
+
+def _rows(out: Path) -> list[dict[str, Any]]:
+    rows = [store.without_timing(r) for r in store.read_results(out / store.RESULTS)]
+    return sorted(rows, key=lambda r: (r["instance"], r["variant"]))
+
+
+def _manifest(out: Path) -> dict[str, Any]:
+    return json.loads((out / store.MANIFEST).read_text())
+
+
+def test_eval_on_the_cluster_gives_the_local_rows(cluster: str, tmp_path: Path) -> None:
+    path = tmp_path / "homes.jsonl"
+    write_jsonl(_homes(3), path)
+    common = ["eval", "--instances", str(path), "--variants", VARIANTS, *_data_flags()]
+    common += ["--skeletons", "synthetic:high", "--certify", "--timeout", "30"]
+    local = _cli(*common, "--out", str(tmp_path / "local"))
+    assert local.returncode == 0, local.stderr
+    remote = _cli(*common, "--out", str(tmp_path / "dask"), "--executor", cluster)
+    assert remote.returncode == 0, remote.stderr
+    here, there = _rows(tmp_path / "local"), _rows(tmp_path / "dask")
+    assert len(here) == 3 * 4
+    assert here == there
+    if _data_flags():  # the simulator executed every plan on the workers too
+        assert all(r["executable"] is not None and r["gcr"] is not None for r in there)
+    local_manifest, dask_manifest = _manifest(tmp_path / "local"), _manifest(tmp_path / "dask")
+    assert {k: v for k, v in local_manifest.items() if k != store.WORKERS} == {
+        k: v for k, v in dask_manifest.items() if k != store.WORKERS
+    }
+    [this_machine] = local_manifest[store.WORKERS]
+    workers = dask_manifest[store.WORKERS]
+    assert this_machine["address"] == "local"
+    assert len(workers) == 2 and all(w["address"].startswith("tcp://127.0.0.1:") for w in workers)
+    for worker in workers:
+        assert {k: v for k, v in worker.items() if k != "address"} == {
+            k: v for k, v in this_machine.items() if k != "address"
+        }
+
+
+def _without_seconds(value: Any) -> Any:
+    if isinstance(value, dict):
+        return {k: _without_seconds(v) for k, v in value.items() if k != "seconds"}
+    if isinstance(value, list):
+        return [_without_seconds(v) for v in value]
+    return value
+
+
+def test_verify_on_the_cluster_gives_the_local_report(cluster: str) -> None:
+    argv = ["verify", *(f"--claim={c}" for c in CLAIMS), "--samples", "12", "--seed", "3"]
+    argv += ["--format", "json"]
+    local = _cli(*argv)
+    remote = _cli(*argv, "--executor", cluster)
+    assert local.returncode == remote.returncode == 0, remote.stderr
+    report = json.loads(local.stdout)
+    assert len(report["claims"]) == len(CLAIMS)
+    assert _without_seconds(report) == _without_seconds(json.loads(remote.stdout))
+
+
+def test_a_worker_without_the_data_directory_stops_the_run(tmp_path: Path) -> None:
+    located = virtualhome_data_or_skip()
+    root = os.path.abspath(located.root)
+    path = tmp_path / "homes.jsonl"
+    write_jsonl(_homes(1), path)
+    out = tmp_path / "out"
+    with _cluster(
+        n_workers=1, preload=[str(PRELOAD)], env={"REDUCTION_LAB_TEST_HIDDEN": root}
+    ) as running:
+        address = "dask://" + running.scheduler_address.removeprefix("tcp://")
+        argv = ["eval", "--instances", str(path), "--variants", "full", "--data-dir", root]
+        outcome = _cli(*argv, "--out", str(out), "--executor", address)
+    assert outcome.returncode == 2
+    [line] = outcome.stderr.splitlines()
+    assert line.startswith(f"reduction-lab: error: --executor {address}: worker tcp://127.0.0.1:")
+    assert f"cannot serve this run: no readable VirtualHome data directory {root}" in line
+    assert not (out / store.RESULTS).exists()
+
+
+def test_an_absent_scheduler_fails_at_once(tmp_path: Path) -> None:
+    path = tmp_path / "homes.jsonl"
+    write_jsonl(_homes(1), path)
+    for argv in (
+        ["verify", "--claim", "example-pi-prime"],
+        ["eval", "--instances", str(path), "--out", str(tmp_path / "out")],
+    ):
+        started = time.monotonic()
+        outcome = _cli(*argv, "--executor", "dask://127.0.0.1:1", timeout=30)
+        seconds = time.monotonic() - started
+        assert outcome.returncode == 2
+        [line] = outcome.stderr.splitlines()
+        assert line.startswith("reduction-lab: error: --executor dask://127.0.0.1:1: ")
+        assert seconds < 10, f"{argv[0]} took {seconds:.1f} s to fail"  # the CLI's start-up
+    assert not (tmp_path / "out" / store.RESULTS).exists()
+
+
+def _evaluate_timed(pair: tuple[Instance, EvalConfig]) -> tuple[Status, float, bool]:
+    """One ``-R`` pair evaluated on a worker: its status, its seconds, and whether the
+    worker process is daemonic (a nanny's worker is)."""
+    instance, config = pair
+    started = time.monotonic()
+    row = evaluate(instance, NO_REDUCTION, config)
+    daemonic = multiprocessing.current_process().daemon
+    return row.status, time.monotonic() - started, daemonic
+
+
+def _one_scene_instance(located: data.DataDir) -> Instance:
+    outcomes = instances.generate(located, (1,), limit=8, seed=7)
+    found = [o.instance for o in outcomes if o.instance is not None]
+    if not found:
+        pytest.skip("no instance of scene 1 prepared")
+    return found[0]
+
+
+def test_deadlines_hold_on_daemonic_workers(cluster: str) -> None:
+    located = virtualhome_data_or_skip()
+    instance = _one_scene_instance(located)
+    config = EvalConfig(
+        skeletons="synthetic:none", timeout=3.0, environment=environment.detect(str(located.root))
+    )
+    with distributed.Client(cluster.replace("dask://", "tcp://")) as client:
+        status, seconds, daemonic = client.submit(_evaluate_timed, (instance, config)).result()
+    assert daemonic
+    assert status is Status.TIMEOUT  # over all objects of a scene: far beyond 3 s
+    assert seconds < 4.0, f"a pair with a 3 s budget took {seconds:.1f} s on a worker"
