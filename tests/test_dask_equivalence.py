@@ -201,3 +201,39 @@ def test_deadlines_hold_on_daemonic_workers(cluster: str) -> None:
     assert daemonic
     assert status is Status.TIMEOUT  # over all objects of a scene: far beyond 3 s
     assert seconds < 4.0, f"a pair with a 3 s budget took {seconds:.1f} s on a worker"
+
+
+class _Counted:
+    """A value that counts how often this process pickles it."""
+
+    pickled = 0
+
+    def __init__(self, payload: bytes) -> None:
+        self.payload = payload
+
+    def __reduce__(self) -> tuple[Any, ...]:
+        _Counted.pickled += 1
+        return (_Counted, (self.payload,))
+
+
+def _size_and_variant(pair: tuple[_Counted, int]) -> tuple[int, int]:
+    big, variant = pair
+    return len(big.payload), variant
+
+
+def test_the_first_element_is_sent_once_not_per_job(cluster: str) -> None:
+    from reduction_lab.jobs import Executor, Pool
+
+    bigs = [_Counted(bytes(100_000 + k)) for k in range(3)]
+    pairs = [(big, variant) for big in bigs for variant in range(5)]
+    expected = sorted((100_000 + k, v) for k in range(3) for v in range(5))
+    with Pool[tuple[_Counted, int], tuple[int, int]](Executor.parse(cluster)) as pool:
+        _Counted.pickled = 0
+        shared = sorted(pool.map(_size_and_variant, pairs, ordered=False, share_first=True))
+        once = _Counted.pickled
+        _Counted.pickled = 0
+        each = sorted(pool.map(_size_and_variant, pairs, ordered=False))
+        per_job = _Counted.pickled
+    assert shared == each == expected
+    assert once == len(bigs)
+    assert per_job >= len(pairs)  # what share_first saves (Dask may pickle a job twice)
