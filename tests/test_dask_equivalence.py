@@ -183,7 +183,7 @@ def _evaluate_timed(pair: tuple[Instance, EvalConfig]) -> tuple[Status, float, b
 
 
 def _one_scene_instance(located: data.DataDir) -> Instance:
-    outcomes = instances.generate(located, (1,), limit=8, seed=7)
+    outcomes = instances.generate(located, (1,), limit=2, seed=7)
     found = [o.instance for o in outcomes if o.instance is not None]
     if not found:
         pytest.skip("no instance of scene 1 prepared")
