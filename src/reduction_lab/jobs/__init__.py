@@ -17,6 +17,13 @@ job in C code; :func:`abandoned` then counts the jobs left running, and the call
 the process at once rather than wait for them. :func:`interrupts_deferred` holds Ctrl-C
 back while a result is written whole. :func:`progress_bar` is the one progress bar.
 
+On a Dask cluster a pool first checks every worker (:mod:`reduction_lab.jobs.worker_check`:
+the same reduction-lab and clingo versions, and the run's own :class:`Readiness` check)
+and fails with one line naming the first that cannot serve the run; :attr:`Pool.workers`
+is what they reported. A scheduler that does not answer is an error naming
+``--executor`` within seconds. ``share_first`` sends the large first element of the
+items (an instance, repeated over its variants) once, not once per job.
+
 >>> from operator import neg
 >>> with Pool(Executor(workers=2)) as pool:
 ...     list(pool.map(neg, range(5)))
@@ -37,6 +44,7 @@ from reduction_lab.jobs.pool import (
 from reduction_lab.jobs.progress import Bar, progress_bar, time_left, time_left_column
 from reduction_lab.jobs.signals import interrupts_deferred
 from reduction_lab.jobs.threads import abandoned
+from reduction_lab.jobs.worker_check import Readiness, WorkerInfo
 
 __all__ = [
     "DASK_EXTRA",
@@ -45,7 +53,9 @@ __all__ = [
     "Bar",
     "Executor",
     "Pool",
+    "Readiness",
     "WorkerDied",
+    "WorkerInfo",
     "abandoned",
     "interrupts_deferred",
     "progress_bar",
