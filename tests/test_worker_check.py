@@ -3,12 +3,18 @@ data directory it cannot read, a replay file it lacks), and what run.json record
 
 from __future__ import annotations
 
+import json
 from dataclasses import replace
 from pathlib import Path
 
-from reduction_lab.evaluation.config import EvalConfig
+import pytest
+
+from reduction_lab.evaluation.config import EvalConfig, skeleton_source
 from reduction_lab.evaluation.readiness import EvalReadiness, absolute
 from reduction_lab.jobs import worker_check
+from reduction_lab.planning import examples as home
+from reduction_lab.skeletons import llm
+from reduction_lab.skeletons.sources import LLMSource
 from reduction_lab.virtualhome import environment
 from reduction_lab.virtualhome.data import DataDir
 
@@ -56,3 +62,20 @@ def test_run_json_records_address_versions_and_facts() -> None:
     record = worker_check.probe(lambda: readiness, "tcp://h:1").to_json()
     assert list(record) == ["address", "python", "reduction_lab", "clingo", "simulator", "data_dir"]
     assert record["address"] == "tcp://h:1" and record["simulator"] is True
+
+
+def test_the_llm_endpoint_travels_in_the_config_but_is_not_recorded(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    endpoint = llm.EndpointSettings("http://client.example:1/v1", "model-a", "secret-key")
+    config = EvalConfig(skeletons="llm", environment=environment.offline(), llm_endpoint=endpoint)
+    assert "secret-key" not in json.dumps(config.identity())
+    monkeypatch.setenv(llm.ENV_BASE_URL, "http://worker.example:2/v1")  # the worker's own
+    base, reserved, k = home.home_instance(), [], 0
+    while len(reserved) < 3:
+        candidate = replace(base, id=f"builtin/home{k}@scene0")
+        if llm.reserved_for_prompting(candidate.id):
+            reserved.append(candidate)
+        k += 1
+    source = skeleton_source(config, reserved)
+    assert isinstance(source, LLMSource) and source.client.settings == endpoint

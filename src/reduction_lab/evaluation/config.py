@@ -29,6 +29,9 @@ class EvalConfig:
     llm_cache: str | None = None
     instances: str = ""
     environment: Environment = field(kw_only=True)  # the data directory and the simulator
+    # The LLM endpoint as resolved where the run starts (flags, then that machine's
+    # variables), so that a worker does not read its own; not part of the identity.
+    llm_endpoint: llm.EndpointSettings | None = field(default=None, kw_only=True, repr=False)
 
     def identity(self) -> dict[str, Any]:
         """What must match for a run to resume another (not the key, not the cache): the
@@ -37,6 +40,7 @@ class EvalConfig:
         fields.pop("llm_cache")
         fields.pop("instances")
         fields.pop("environment")
+        fields.pop("llm_endpoint")
         return fields | self.environment.record()
 
 
@@ -58,7 +62,9 @@ def skeleton_source(config: EvalConfig, pool: Sequence[Instance] = ()) -> ss.Ske
     if spec.startswith("replay:"):
         return ss.ReplaySource(Path(spec.partition(":")[2]))
     if spec == "llm":
-        settings = llm.endpoint_settings(config.llm_base_url, config.llm_model)
+        settings = config.llm_endpoint or llm.endpoint_settings(
+            config.llm_base_url, config.llm_model
+        )
         cache = llm.ResponseCache(Path(config.llm_cache)) if config.llm_cache else None
         return ss.LLMSource(llm.ChatClient(settings, cache=cache), pool)
     raise ReductionLabError(
