@@ -272,7 +272,8 @@ class Pool(Generic[T, R]):
             if shared[0] is not first:
                 # Its future is dropped when the next one is sent; the jobs submitted
                 # with it keep it on the cluster until they are done.
-                shared[:] = [first, client.scatter(first, hash=False)]
+                [sent] = client.scatter([first], hash=False)  # a list: not split up
+                shared[:] = [first, sent]
             return (shared[1], *rest)
 
         def submit(count: int) -> None:
