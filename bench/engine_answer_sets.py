@@ -1,6 +1,6 @@
 """Answer-set benchmark: the SAT oracle (completion + lazy loop formulas) versus clingo.
 
-    python bench/engine_answer_sets.py [--quick]
+    python bench/engine_answer_sets.py [--quick] [--records FILE] [--from-records FILE]
 
 For each program: time to enumerate every answer set with clingo (the baseline) and with
 the SAT oracle in the same process, their ratio, and the number of loop formulas the lazy
@@ -9,11 +9,22 @@ the SAT oracle in the same process, their ratio, and the number of loop formulas
 
 from __future__ import annotations
 
+import argparse
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import markdown_table, timed
+from common import (
+    Record,
+    add_record_options,
+    markdown_table,
+    measurements,
+    read_jsonl_gz,
+    run_record,
+    timed,
+    write_jsonl_gz,
+)
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
 from reduction_lab.generators import random_program
@@ -57,7 +68,8 @@ def loops_of(program) -> tuple[int, bool]:
     return total, complete
 
 
-def row(name: str, program) -> list[object]:
+def measure(name: str, program) -> Record:
+    """One program's measurements: enumeration seconds of both, SAT calls, loops."""
     answers_clingo, clingo_seconds = timed(lambda: list(clingo_answer_sets(program)), repeat=3)
 
     def by_sat():
@@ -67,44 +79,75 @@ def row(name: str, program) -> list[object]:
     (answers_sat, added, calls), sat_seconds = timed(by_sat, repeat=3)
     assert sorted(map(sorted, answers_sat)) == sorted(map(sorted, answers_clingo))
     loops, complete = loops_of(program)
+    return {
+        "program": name,
+        "ground_rules": len(program),
+        "answer_sets": len(answers_clingo),
+        "clingo_s": clingo_seconds,
+        "sat_s": sat_seconds,
+        "sat_calls": calls,
+        "loop_formulas": added,
+        "loops": loops,
+        "loops_complete": complete,
+    }
+
+
+HEADER = [
+    "program",
+    "ground rules",
+    "answer sets",
+    "clingo ms",
+    "SAT ms",
+    "SAT / clingo",
+    "SAT calls",
+    "loop formulas added",
+    "loops in G_Π",
+]
+
+
+def cells(r: Record) -> list[object]:
     return [
-        name,
-        len(program),
-        len(answers_clingo),
-        f"{clingo_seconds * 1000:.1f}",
-        f"{sat_seconds * 1000:.1f}",
-        f"{sat_seconds / clingo_seconds:.1f}×",
-        calls,
-        added,
-        f"{loops:,}" if complete else f"> {loops:,}",
+        r["program"],
+        r["ground_rules"],
+        r["answer_sets"],
+        f"{r['clingo_s'] * 1000:.1f}",
+        f"{r['sat_s'] * 1000:.1f}",
+        f"{r['sat_s'] / r['clingo_s']:.1f}×",
+        r["sat_calls"],
+        r["loop_formulas"],
+        f"{r['loops']:,}" if r["loops_complete"] else f"> {r['loops']:,}",
     ]
+
+
+def table(records: Sequence[Record]) -> str:
+    """The table of ``docs/benchmarks.md`` from a run's records."""
+    return markdown_table(HEADER, [cells(r) for r in measurements(records)])
 
 
 def main() -> None:
-    quick = "--quick" in sys.argv
-    rows = []
+    parser = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="the smallest programs only")
+    add_record_options(parser)
+    arguments = parser.parse_args()
+    if arguments.from_records:
+        print(table(read_jsonl_gz(arguments.from_records)))
+        return
+    quick = arguments.quick
+    records = [run_record("engine_answer_sets.py")]
     for n in [4, 8, 12] if quick else [4, 8, 12, 16, 20]:
-        rows.append(row(f"complete loop n={n}", ground(parse_program(complete_loop(n)))))
+        records.append(measure(f"complete loop n={n}", ground(parse_program(complete_loop(n)))))
     for n in [8, 16] if quick else [8, 16, 32, 64]:
-        rows.append(row(f"ring with choices n={n}", ground(parse_program(ring_with_choices(n)))))
+        program = ground(parse_program(ring_with_choices(n)))
+        records.append(measure(f"ring with choices n={n}", program))
     for seed in range(2 if quick else 6):
         program = ground(random_program(seed, "positive", max_rules=8, max_constants=4))
-        rows.append(row(f"random positive seed={seed}", program))
+        records.append(measure(f"random positive seed={seed}", program))
     for seed in range(2 if quick else 4):
         program = ground(random_program(seed, "negative", max_rules=8, max_constants=4))
-        rows.append(row(f"random negative seed={seed}", program))
-    header = [
-        "program",
-        "ground rules",
-        "answer sets",
-        "clingo ms",
-        "SAT ms",
-        "SAT / clingo",
-        "SAT calls",
-        "loop formulas added",
-        "loops in G_Π",
-    ]
-    print(markdown_table(header, rows))
+        records.append(measure(f"random negative seed={seed}", program))
+    if arguments.records:
+        write_jsonl_gz(arguments.records, records)
+    print(table(records))
 
 
 if __name__ == "__main__":

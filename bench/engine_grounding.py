@@ -1,6 +1,6 @@
 """Grounding benchmark: `exact` versus `clingo` mode, against clingo's own grounding.
 
-    python bench/engine_grounding.py [--quick]
+    python bench/engine_grounding.py [--quick] [--records FILE] [--from-records FILE]
 
 Families: a transitive closure over n nodes, and a planning-like program (objects moved
 between places over time, several variables per rule, compound fluents). Each row grounds
@@ -12,13 +12,24 @@ baseline. The dependency graph of the `clingo`-mode program is built and timed t
 
 from __future__ import annotations
 
+import argparse
 import sys
+from collections.abc import Sequence
 from pathlib import Path
 
 import clingo
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import markdown_table, timed
+from common import (
+    Record,
+    add_record_options,
+    markdown_table,
+    measurements,
+    read_jsonl_gz,
+    run_record,
+    timed,
+    write_jsonl_gz,
+)
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
 from reduction_lab.errors import GroundingLimitError
@@ -57,57 +68,92 @@ def clingo_baseline(text: str) -> int:
     return sum(1 for _ in control.symbolic_atoms)
 
 
-def row(family: str, size: int, text: str) -> list[object]:
+def measure(family: str, size: int, text: str) -> Record:
+    """One row's measurements: seconds and ground rules of each way of grounding."""
     program = parse_program(text)
     _atoms, base_seconds = timed(lambda: clingo_baseline(text), repeat=3)
     guarded, clingo_seconds = timed(lambda: ground(program, mode="clingo"))
     _components, graph_seconds = timed(
         lambda: strongly_connected_components(dependency_graph(guarded))
     )
+    record: Record = {
+        "family": family,
+        "n": size,
+        "baseline_s": base_seconds,
+        "clingo_rules": len(guarded),
+        "clingo_s": clingo_seconds,
+        "graph_s": graph_seconds,
+        "exact_rules": None,
+        "exact_s": None,
+    }
     try:
         exact, exact_seconds = timed(lambda: ground(program, mode="exact", max_rules=EXACT_LIMIT))
-        exact_cells = [
-            len(exact),
-            f"{exact_seconds:.2f}",
-            f"{len(exact) / exact_seconds:,.0f}",
-            f"{exact_seconds / base_seconds:,.0f}×",
-        ]
+        record |= {"exact_rules": len(exact), "exact_s": exact_seconds}
     except GroundingLimitError:
-        exact_cells = ["over limit", "–", "–", "–"]
+        pass  # over the limit: the exact cells stay empty
+    return record
+
+
+HEADER = [
+    "family",
+    "n",
+    "clingo ground (baseline)",
+    "clingo-mode rules",
+    "s",
+    "rules/s",
+    "vs baseline",
+    "G_Π + SCCs s",
+    "exact rules",
+    "s",
+    "rules/s",
+    "vs baseline",
+]
+
+
+def cells(r: Record) -> list[object]:
+    base = r["baseline_s"]
+    exact: list[object] = ["over limit", "–", "–", "–"]
+    if r["exact_rules"] is not None:
+        exact = [
+            r["exact_rules"],
+            f"{r['exact_s']:.2f}",
+            f"{r['exact_rules'] / r['exact_s']:,.0f}",
+            f"{r['exact_s'] / base:,.0f}×",
+        ]
     return [
-        family,
-        size,
-        f"{base_seconds * 1000:.1f} ms",
-        len(guarded),
-        f"{clingo_seconds:.2f}",
-        f"{len(guarded) / clingo_seconds:,.0f}",
-        f"{clingo_seconds / base_seconds:,.0f}×",
-        f"{graph_seconds:.2f}",
-        *exact_cells,
+        r["family"],
+        r["n"],
+        f"{base * 1000:.1f} ms",
+        r["clingo_rules"],
+        f"{r['clingo_s']:.2f}",
+        f"{r['clingo_rules'] / r['clingo_s']:,.0f}",
+        f"{r['clingo_s'] / base:,.0f}×",
+        f"{r['graph_s']:.2f}",
+        *exact,
     ]
+
+
+def table(records: Sequence[Record]) -> str:
+    """The table of ``docs/benchmarks.md`` from a run's records."""
+    return markdown_table(HEADER, [cells(r) for r in measurements(records)])
 
 
 def main() -> None:
-    quick = "--quick" in sys.argv
-    closure_sizes = [20, 40] if quick else [20, 40, 60, 100, 150, 220]
-    planning_sizes = [5, 10] if quick else [5, 10, 20, 40, 80, 160]
-    rows = [row("transitive closure", n, transitive_closure(n)) for n in closure_sizes]
-    rows += [row("planning (objects)", n, planning(n)) for n in planning_sizes]
-    header = [
-        "family",
-        "n",
-        "clingo ground (baseline)",
-        "clingo-mode rules",
-        "s",
-        "rules/s",
-        "vs baseline",
-        "G_Π + SCCs s",
-        "exact rules",
-        "s",
-        "rules/s",
-        "vs baseline",
-    ]
-    print(markdown_table(header, rows))
+    parser = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
+    parser.add_argument("--quick", action="store_true", help="the two smallest sizes only")
+    add_record_options(parser)
+    arguments = parser.parse_args()
+    if arguments.from_records:
+        print(table(read_jsonl_gz(arguments.from_records)))
+        return
+    closure_sizes = [20, 40] if arguments.quick else [20, 40, 60, 100, 150, 220]
+    planning_sizes = [5, 10] if arguments.quick else [5, 10, 20, 40, 80, 160]
+    records = [run_record("engine_grounding.py")]
+    records += [measure("transitive closure", n, transitive_closure(n)) for n in closure_sizes]
+    records += [measure("planning (objects)", n, planning(n)) for n in planning_sizes]
+    if arguments.records:
+        write_jsonl_gz(arguments.records, records)
+    print(table(records))
 
 
 if __name__ == "__main__":

@@ -9,20 +9,34 @@ loop-admissibility fails (the reach atoms form one SCC through the dropped ones)
 ≈ n² rules. D keeps half the items: all three properties hold, so every check runs
 its CEGAR loop to the end.
 
-Run: ``python bench/reductions_large.py [--n-reach 70] [--n-pairs 140]``. Prints,
-per program, the ground sizes, the grounding time and each property's verdict,
-seconds and SAT calls.
+Run: ``python bench/reductions_large.py [--n-reach 70] [--n-pairs 140] [--records FILE]``.
+Prints, per program, the ground sizes, the grounding time and each property's verdict,
+seconds and SAT calls (``--from-records FILE``: from a run's records, measuring nothing).
 """
 
 from __future__ import annotations
 
 import argparse
+import sys
 import time
+from collections.abc import Sequence
+from pathlib import Path
 
 from clingo import Function, Number, Symbol
 
 from reduction_lab.reductions import PAPER_PROPERTIES, check_instance, prepare_instance
 from reduction_lab.syntax import parse_program
+
+sys.path.insert(0, str(Path(__file__).parent))
+from common import (
+    Record,
+    add_record_options,
+    markdown_table,
+    measurements,
+    read_jsonl_gz,
+    run_record,
+    write_jsonl_gz,
+)
 
 
 def reach(n: int) -> tuple[str, list[Symbol]]:
@@ -47,34 +61,73 @@ def pairs(n: int) -> tuple[str, list[Symbol]]:
     return text, domain
 
 
-def run(name: str, text: str, domain: list[Symbol]) -> None:
+def measure(name: str, text: str, domain: list[Symbol]) -> Record:
+    """One program's measurements: its ground sizes, grounding and checking seconds, and
+    each property's verdict, seconds and SAT calls."""
     start = time.perf_counter()
     instance = prepare_instance(parse_program(text), domain)
     grounding = time.perf_counter() - start
     start = time.perf_counter()
     report = check_instance(instance, PAPER_PROPERTIES)
     total = time.perf_counter() - start
-    print(
-        f"### {name}: {len(instance.full)} ground rules (Π|_HU(Π)), {len(instance.reduced)} "
-        f"(Π|_D), |HU| = {len(instance.universe)}, |D| = {len(instance.domain)}"
+    return {
+        "program": name,
+        "full_rules": len(instance.full),
+        "reduced_rules": len(instance.reduced),
+        "universe": len(instance.universe),
+        "domain": len(instance.domain),
+        "grounding_s": grounding,
+        "checks_s": total,
+        "properties": [
+            {
+                "property": str(result.property),
+                "verdict": str(result.verdict),
+                "seconds": result.seconds,
+                "sat_calls": result.sat_calls,
+            }
+            for result in report.results
+        ],
+    }
+
+
+def section(r: Record) -> str:
+    rows = [
+        [p["property"], p["verdict"], f"{p['seconds']:.2f}", p["sat_calls"]]
+        for p in r["properties"]
+    ]
+    return "\n".join(
+        [
+            f"#### {r['program']}: {r['full_rules']} ground rules (Π|_HU(Π)), "
+            f"{r['reduced_rules']} (Π|_D), |HU| = {r['universe']}, |D| = {r['domain']}",
+            f"grounding both: {r['grounding_s']:.2f} s; the three checks: {r['checks_s']:.2f} s",
+            "",
+            markdown_table(["property", "verdict", "seconds", "SAT calls"], rows),
+        ]
     )
-    print(f"grounding both: {grounding:.2f} s; the three checks: {total:.2f} s\n")
-    print("| property | verdict | seconds | SAT calls |")
-    print("|---|---|---|---|")
-    for result in report.results:
-        print(
-            f"| {result.property} | {result.verdict} | {result.seconds:.2f} | {result.sat_calls} |"
-        )
-    print()
+
+
+def table(records: Sequence[Record]) -> str:
+    """The sections of ``docs/benchmarks.md`` from a run's records, one per program."""
+    return "\n\n".join(section(r) for r in measurements(records))
 
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n-reach", type=int, default=70)
     parser.add_argument("--n-pairs", type=int, default=140)
+    add_record_options(parser)
     arguments = parser.parse_args()
-    run(f"reach({arguments.n_reach})", *reach(arguments.n_reach))
-    run(f"pairs({arguments.n_pairs})", *pairs(arguments.n_pairs))
+    if arguments.from_records:
+        print(table(read_jsonl_gz(arguments.from_records)))
+        return
+    records = [
+        run_record("reductions_large.py"),
+        measure(f"reach({arguments.n_reach})", *reach(arguments.n_reach)),
+        measure(f"pairs({arguments.n_pairs})", *pairs(arguments.n_pairs)),
+    ]
+    if arguments.records:
+        write_jsonl_gz(arguments.records, records)
+    print(table(records))
 
 
 if __name__ == "__main__":

@@ -18,7 +18,8 @@ Family ``late-failure(n)``: n independent choices; Π kills the one answer set w
 every c(i) true (``kill :- k(n), e(X).`` needs X = z), Π|_D keeps it: admissible
 fails, and its only witness is one answer set of Π|_D among 2^n.
 
-Run: ``python bench/reductions_scaling.py [--max-n 40] [--brute-max-n 10]``.
+Run: ``python bench/reductions_scaling.py [--max-n 40] [--brute-max-n 10] [--records FILE]``
+(``--from-records FILE`` prints the table of a run's records instead).
 Prints a Markdown table: per n, seconds of the brute-force reference and of the
 SAT checks for admissible + safe (same process, same ground programs), their
 ratio and SAT calls, then the seconds and SAT calls of the loop-admissibility
@@ -28,7 +29,10 @@ check (its brute force tries every I′, 2^|atoms|, and is only run in the tests
 from __future__ import annotations
 
 import argparse
+import sys
 import time
+from collections.abc import Sequence
+from pathlib import Path
 
 from clingo import Number
 
@@ -40,6 +44,17 @@ from reduction_lab.reductions import (
     prepare_instance,
 )
 from reduction_lab.syntax import parse_program
+
+sys.path.insert(0, str(Path(__file__).parent))
+from common import (
+    Record,
+    add_record_options,
+    markdown_table,
+    measurements,
+    read_jsonl_gz,
+    run_record,
+    write_jsonl_gz,
+)
 
 
 def choices(n: int) -> str:
@@ -63,7 +78,7 @@ def late_failure(n: int) -> str:
 FAMILIES = {"choices": choices, "chains": chains, "late-failure": late_failure}
 
 
-def measure(family: str, n: int, brute: bool) -> dict[str, object]:
+def measure(family: str, n: int, brute: bool) -> Record:
     program = parse_program(FAMILIES[family](n))
     instance = prepare_instance(program, [Number(i) for i in range(1, n + 1)])
     start = time.perf_counter()
@@ -72,7 +87,7 @@ def measure(family: str, n: int, brute: bool) -> dict[str, object]:
     start = time.perf_counter()
     loop = check_instance(instance, PAPER_PROPERTIES[2:])
     loop_seconds = time.perf_counter() - start
-    row: dict[str, object] = {
+    row: Record = {
         "family": family,
         "n": n,
         "fast_s": fast,
@@ -94,31 +109,59 @@ def measure(family: str, n: int, brute: bool) -> dict[str, object]:
     return row
 
 
+HEADER = [
+    "family",
+    "n",
+    "answer sets of Π",
+    "brute force (s)",
+    "SAT (s)",
+    "ratio",
+    "SAT calls",
+    "loop-admissible (s)",
+    "its SAT calls",
+    "verdicts",
+]
+
+
+def cells(row: Record) -> list[object]:
+    brute = row["brute_s"]
+    return [
+        row["family"],
+        row["n"],
+        f"2^{row['n']}",
+        f"{brute:.3f}" if brute is not None else "–",
+        f"{row['fast_s']:.3f}",
+        f"{brute / row['fast_s']:.1f}×" if brute is not None else "–",
+        row["sat_calls"],
+        f"{row['loop_s']:.3f}",
+        row["loop_sat_calls"],
+        row["verdicts"],
+    ]
+
+
+def table(records: Sequence[Record]) -> str:
+    """The table of ``docs/benchmarks.md`` from a run's records."""
+    return markdown_table(HEADER, [cells(r) for r in measurements(records)])
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--max-n", type=int, default=40)
     parser.add_argument("--brute-max-n", type=int, default=10)
+    add_record_options(parser)
     arguments = parser.parse_args()
-    print(
-        "| family | n | answer sets of Π | brute force (s) | SAT (s) | ratio | SAT calls "
-        "| loop-admissible (s) | its SAT calls | verdicts |"
-    )
-    print("|---|---|---|---|---|---|---|---|---|---|")
+    if arguments.from_records:
+        print(table(read_jsonl_gz(arguments.from_records)))
+        return
+    records = [run_record("reductions_scaling.py")]
     sizes = sorted({*range(2, 13, 2), *range(16, arguments.max_n + 1, 8)})
     for family in FAMILIES:
         for n in sizes:
-            if n > arguments.max_n:
-                continue
-            row = measure(family, n, brute=n <= arguments.brute_max_n)
-            brute = row["brute_s"]
-            ratio = f"{brute / row['fast_s']:.1f}×" if brute is not None else "–"
-            brute_text = f"{brute:.3f}" if brute is not None else "–"
-            print(
-                f"| {family} | {n} | 2^{n} | {brute_text} | {row['fast_s']:.3f} | {ratio} | "
-                f"{row['sat_calls']} | {row['loop_s']:.3f} | {row['loop_sat_calls']} | "
-                f"{row['verdicts']} |",
-                flush=True,
-            )
+            if n <= arguments.max_n:
+                records.append(measure(family, n, brute=n <= arguments.brute_max_n))
+    if arguments.records:
+        write_jsonl_gz(arguments.records, records)
+    print(table(records))
 
 
 if __name__ == "__main__":

@@ -2,7 +2,8 @@
 
 Usage: python bench/theory_enumeration.py [--budget SECONDS] [--scope NAME ...]
                                           [--count-scope NAME ...] [--claim NAME ...]
-                                          [--samples N]
+                                          [--samples N] [--records FILE]
+                                          [--from-records FILE]
 
 Prints Markdown ready for ``docs/benchmarks.md``: the command and the machine, then two
 tables. **Scopes**: per scope (``--count-scope``, default the named ones), the programs
@@ -16,7 +17,8 @@ or its first counterexample stopped it, the verdict, the exhaustive inputs per s
 the random sampler's samples per second on the same claim (``run_battery``, one worker,
 up to ``--samples`` samples, seed 0), and their ratio. ``--budget`` bounds the whole run
 (the counts first, then the time left shared out equally among the measurements still
-to run).
+to run). ``--records FILE`` writes the measurements, ``--from-records FILE`` prints the
+tables of a run's records without measuring.
 """
 
 from __future__ import annotations
@@ -26,10 +28,19 @@ import os
 import platform
 import sys
 import time
+from collections.abc import Sequence
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import markdown_table
+from common import (
+    Record,
+    add_record_options,
+    markdown_table,
+    measurements,
+    read_jsonl_gz,
+    run_record,
+    write_jsonl_gz,
+)
 
 from reduction_lab.generators.enumeration import estimate_programs, pair_numbers
 from reduction_lab.generators.scopes import SCOPES, Scope, parse_scope
@@ -53,32 +64,42 @@ def counts(scope: Scope, reduce: bool) -> tuple[int, int, float]:
     return len(programs), pairs, time.perf_counter() - start
 
 
-def scope_rows(scopes: list[Scope]) -> list[list[object]]:
-    rows: list[list[object]] = []
+def scope_records(scopes: list[Scope]) -> list[Record]:
+    records: list[Record] = []
     for scope in scopes:
         estimate = estimate_programs(scope)
-        if estimate > MAX_COUNTED:
-            rows.append([scope.name, f"≥ {estimate:,}", "", "", "", f"{estimate:,}", ""])
-            continue
-        programs, pairs, seconds = counts(scope, reduce=True)
-        plain_programs, plain_pairs, _ = counts(scope, reduce=False)
-        rows.append(
-            [
-                f"`{scope.name}`",
-                f"{programs:,}",
-                f"{plain_programs:,}",
-                f"{pairs:,}",
-                f"{plain_pairs:,}",
-                f"{estimate:,}",
-                f"{pairs / seconds:,.0f}",
-            ]
-        )
-    return rows
+        record: Record = {"kind": "scope", "scope": scope.name, "estimate": estimate}
+        if estimate <= MAX_COUNTED:
+            programs, pairs, seconds = counts(scope, reduce=True)
+            plain_programs, plain_pairs, _ = counts(scope, reduce=False)
+            record |= {
+                "programs": programs,
+                "plain_programs": plain_programs,
+                "pairs": pairs,
+                "plain_pairs": plain_pairs,
+                "seconds": seconds,
+            }
+        records.append(record)
+    return records
 
 
-def claim_rows(
+def scope_cells(r: Record) -> list[object]:
+    if "programs" not in r:  # too many to count
+        return [r["scope"], f"≥ {r['estimate']:,}", "", "", "", f"{r['estimate']:,}", ""]
+    return [
+        f"`{r['scope']}`",
+        f"{r['programs']:,}",
+        f"{r['plain_programs']:,}",
+        f"{r['pairs']:,}",
+        f"{r['plain_pairs']:,}",
+        f"{r['estimate']:,}",
+        f"{r['pairs'] / r['seconds']:,.0f}",
+    ]
+
+
+def claim_records(
     scopes: list[Scope], claims: list[str], samples: int, deadline: float
-) -> list[list[object]]:
+) -> list[Record]:
     cells = len(claims) * (len(scopes) + 1)
 
     def share() -> float:
@@ -87,31 +108,63 @@ def claim_rows(
         cells -= 1
         return left
 
-    random_rate = {}
+    random_run = {}
     for name in claims:
         (sampled,) = run_battery([name], samples, 0, workers=1, time_limit=share())
-        random_rate[name] = sampled.samples / sampled.seconds if sampled.seconds else 0.0
-    rows: list[list[object]] = []
+        random_run[name] = (sampled.samples, sampled.seconds)
+    records: list[Record] = []
     for scope in scopes:
         for name in claims:
             (result,) = run_exhaustive([name], scope, None, share())
-            rate = result.samples / result.seconds if result.seconds else 0.0
-            verdict = result.verdict
-            shown = "cut (unknown)" if verdict is ClaimVerdict.UNKNOWN else str(verdict)
-            ratio = rate / random_rate[name] if random_rate[name] else float("nan")
-            rows.append(
-                [
-                    f"`{scope.name}`",
-                    f"`{name}`",
-                    f"{result.coverage.planned:,} {result.coverage.unit}",
-                    f"{result.samples:,}",
-                    shown,
-                    f"{rate:,.1f}",
-                    f"{random_rate[name]:,.1f}",
-                    f"{ratio:.2f}",
-                ]
+            records.append(
+                {
+                    "kind": "claim",
+                    "scope": scope.name,
+                    "claim": name,
+                    "planned": result.coverage.planned,
+                    "unit": str(result.coverage.unit),
+                    "decided": result.samples,
+                    "verdict": str(result.verdict),
+                    "seconds": result.seconds,
+                    "random_samples": random_run[name][0],
+                    "random_seconds": random_run[name][1],
+                }
             )
-    return rows
+    return records
+
+
+def claim_cells(r: Record) -> list[object]:
+    rate = r["decided"] / r["seconds"] if r["seconds"] else 0.0
+    random_rate = r["random_samples"] / r["random_seconds"] if r["random_seconds"] else 0.0
+    unknown = r["verdict"] == str(ClaimVerdict.UNKNOWN)
+    return [
+        f"`{r['scope']}`",
+        f"`{r['claim']}`",
+        f"{r['planned']:,} {r['unit']}",
+        f"{r['decided']:,}",
+        "cut (unknown)" if unknown else r["verdict"],
+        f"{rate:,.1f}",
+        f"{random_rate:,.1f}",
+        f"{rate / random_rate:.2f}" if random_rate else "nan",
+    ]
+
+
+SCOPE_HEADER = ["scope", "programs", "programs (no reduction)", "pairs", "pairs (no reduction)"]
+SCOPE_HEADER += ["estimate", "enumeration pairs/s"]
+CLAIM_HEADER = ["scope", "claim", "inputs", "decided", "verdict", "exhaustive inputs/s"]
+CLAIM_HEADER += ["random samples/s", "ratio"]
+
+
+def scopes_table(records: Sequence[Record]) -> str:
+    """The table of scopes of ``docs/benchmarks.md`` from a run's records."""
+    rows = [scope_cells(r) for r in measurements(records, "scope")]
+    return markdown_table(SCOPE_HEADER, rows, align="lrrrrrr")
+
+
+def claims_table(records: Sequence[Record]) -> str:
+    """The table of claims of ``docs/benchmarks.md`` from a run's records."""
+    rows = [claim_cells(r) for r in measurements(records, "claim")]
+    return markdown_table(CLAIM_HEADER, rows, align="llrrlrrr")
 
 
 def main() -> None:
@@ -121,23 +174,28 @@ def main() -> None:
     parser.add_argument("--count-scope", action="append", default=None)
     parser.add_argument("--samples", type=int, default=200)
     parser.add_argument("--claim", action="append", default=None)
+    add_record_options(parser)
     args = parser.parse_args()
+    if args.from_records:
+        records = read_jsonl_gz(args.from_records)
+        print(scopes_table(records) + "\n\n" + claims_table(records))
+        return
     deadline = time.perf_counter() + args.budget
     scopes = [parse_scope(s) for s in (args.scope or ["tiny", "small"])]
     counted = [parse_scope(s) for s in (args.count_scope or list(SCOPES))]
     runnable, _skipped = split(args.claim or list(CLAIMS))
     claims = [claim.name for claim, _kind in runnable]
+    records = [run_record("theory_enumeration.py"), *scope_records(counted)]
+    records += claim_records(scopes, claims, args.samples, deadline)
+    if args.records:
+        write_jsonl_gz(args.records, records)
     print(f"`python {' '.join(['bench/theory_enumeration.py', *sys.argv[1:]])}`")
     machine = platform.processor() or platform.machine()
     print(f"({machine}, {os.cpu_count()} CPUs, Python {platform.python_version()}; one core)")
     print()
-    header = ["scope", "programs", "programs (no reduction)", "pairs", "pairs (no reduction)"]
-    header += ["estimate", "enumeration pairs/s"]
-    print(markdown_table(header, scope_rows(counted)))
+    print(scopes_table(records))
     print()
-    header = ["scope", "claim", "inputs", "decided", "verdict", "exhaustive inputs/s"]
-    header += ["random samples/s", "ratio"]
-    print(markdown_table(header, claim_rows(scopes, claims, args.samples, deadline)))
+    print(claims_table(records))
     print()
     print(
         "A cut row decided the scope's first (smallest) inputs only, in its share of the "
