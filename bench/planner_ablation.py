@@ -2,7 +2,7 @@
 
     python bench/planner_ablation.py --instances FILE.jsonl [--per-scene K] [--limit N]
         [--timeout 60] [--workers 2] [--reduced-off-sample K] [--out results.jsonl]
-        [--plot FIG.png]
+        [--plot FIG.png] [--records FILE.jsonl.gz] [--from-records FILE.jsonl.gz]
 
 The CLMASP paper's Table "Ablation study on the skeleton plan and loop-admissible
 reduction": T_ASP (grounding + solving), solvability R_sol, plan length L (mean /
@@ -21,6 +21,10 @@ Prints the markdown rows of docs/benchmarks.md ("CLMASP planner").
 the timeout it ran with, and a resume refuses to mix records of another commit or
 timeout, so the file stays one run of one planner (a run of -R and -S-R on 200+
 instances takes about 7 CPU-hours: 2 x 216 x 60 s, so it may span several sittings).
+
+``--records FILE`` also writes the records the table is made of (those of ``--out``) to
+a reproducible gzip file, the one ``docs/`` cites; ``--from-records FILE`` prints the
+table of such a file without running anything.
 """
 
 from __future__ import annotations
@@ -38,7 +42,7 @@ from pathlib import Path
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import markdown_table
+from common import Record, markdown_table, read_jsonl_gz, write_jsonl_gz
 
 from reduction_lab import jobs
 from reduction_lab.errors import ReductionLabError
@@ -253,6 +257,15 @@ def summarize(results: Sequence[EvalRow], timeout: float) -> str:
     return table
 
 
+def table(records: Sequence[Record]) -> str:
+    """The tables of ``docs/benchmarks.md`` from the records of one run (one timeout)."""
+    results = [EvalRow.from_json(record) for record in records]
+    budgets = {r.budget for r in results}
+    if len(budgets) != 1:
+        raise SystemExit(f"records of {len(budgets)} timeouts ({sorted(budgets)}): not one run")
+    return summarize(results, budgets.pop())
+
+
 def plot(results: Sequence[EvalRow], timeout: float, path: Path) -> None:
     import matplotlib
 
@@ -304,12 +317,19 @@ def main() -> None:
     parser.add_argument(
         "--summarize-only", action="store_true", help="Only summarize an existing --out file."
     )
+    parser.add_argument("--records", type=Path, help="Also write the records here (.jsonl.gz).")
+    parser.add_argument(
+        "--from-records", type=Path, help="Print the table of these records; run nothing."
+    )
     parser.add_argument(
         "--resume",
         action="store_true",
         help="Keep the records in --out (same commit and timeout) and run only the rest.",
     )
     args = parser.parse_args()
+    if args.from_records:
+        print(table(read_jsonl_gz(args.from_records)))
+        return
     if args.summarize_only:
         results = read_results(args.out)
     else:
@@ -355,6 +375,8 @@ def main() -> None:
             file=sys.stderr,
         )
     print(summarize(results, args.timeout))
+    if args.records is not None:
+        write_jsonl_gz(args.records, [r.to_json() for r in results])
     if args.plot is not None:
         plot(results, args.timeout, args.plot)
 

@@ -1,7 +1,8 @@
 """Samples per second of each claim of the theory battery, with 1 and 2 workers.
 
 Usage: python bench/theory_battery.py [--samples N] [--planning-samples M] [--seed S]
-                                     [--claim NAME ...] [--together]
+                                     [--claim NAME ...] [--together] [--records FILE]
+                                     [--from-records FILE]
 
 Prints a Markdown table (claim, samples, samples/s with 1 worker, with 2 workers,
 speed-up). Both runs of a claim use the same seed and samples, in the same
@@ -9,6 +10,8 @@ process, one right after the other, so the ratio is meaningful on the machine
 at hand; the absolute figures are not. ``--claim`` restricts the table to some
 claims; ``--together`` adds a row for the selected claims run as one battery (as
 ``reduction-lab verify`` runs them: a family's claims share each sample).
+``--records FILE`` writes the measurements (samples and seconds of each run);
+``--from-records FILE`` prints the table of such a file without measuring.
 """
 
 from __future__ import annotations
@@ -16,11 +19,52 @@ from __future__ import annotations
 import argparse
 import os
 import platform
+import sys
+from collections.abc import Sequence
+from pathlib import Path
 
 from reduction_lab.theory.battery import run_battery
 from reduction_lab.theory.claims import CLAIMS
 
+sys.path.insert(0, str(Path(__file__).parent))
+from common import (
+    Record,
+    add_record_options,
+    markdown_table,
+    measurements,
+    read_jsonl_gz,
+    run_record,
+    write_jsonl_gz,
+)
+
 PLANNING = {"skeleton-property", "skeleton-property-repaired", "planning-reduction-property"}
+
+
+def measure(names: list[str], samples: int, seed: int, label: str, fixed: bool) -> Record:
+    """One row: the same claims, seed and samples with 1 worker and then with 2."""
+    ones = run_battery(names, samples, seed, workers=1)
+    twos = run_battery(names, samples, seed, workers=2)
+    assert [(r.verdict, r.failures) for r in ones] == [(r.verdict, r.failures) for r in twos]
+    return {
+        "claim": label,
+        "fixed": fixed,
+        "samples": 1 if fixed else (ones[0].samples if len(names) == 1 else samples),
+        "seconds_1": sum(r.seconds for r in ones),
+        "seconds_2": sum(r.seconds for r in twos),
+    }
+
+
+def cells(r: Record) -> list[object]:
+    rate1, rate2 = r["samples"] / r["seconds_1"], r["samples"] / r["seconds_2"]
+    if r["fixed"]:
+        return [r["claim"], 1, f"{rate1:.1f}", f"{rate2:.1f}", "(one sample)"]
+    return [r["claim"], r["samples"], f"{rate1:.2f}", f"{rate2:.2f}", f"{rate2 / rate1:.2f}×"]
+
+
+def table(records: Sequence[Record]) -> str:
+    """The table of a run's records."""
+    header = ["claim", "samples", "samples/s (1 worker)", "samples/s (2 workers)", "speed-up"]
+    return markdown_table(header, [cells(r) for r in measurements(records)], align="lrrrr")
 
 
 def main() -> None:
@@ -30,34 +74,25 @@ def main() -> None:
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--claim", action="append", choices=sorted(CLAIMS), default=None)
     parser.add_argument("--together", action="store_true")
+    add_record_options(parser)
     args = parser.parse_args()
+    if args.from_records:
+        print(table(read_jsonl_gz(args.from_records)))
+        return
     selected = args.claim or list(CLAIMS)
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs")
-    print()
-    print("| claim | samples | samples/s (1 worker) | samples/s (2 workers) | speed-up |")
-    print("| --- | ---: | ---: | ---: | ---: |")
+    records = [run_record("theory_battery.py")]
     for name in selected:
-        claim = CLAIMS[name]
         samples = args.planning_samples if name in PLANNING else args.samples
-        (one,) = run_battery([name], samples, args.seed, workers=1)
-        (two,) = run_battery([name], samples, args.seed, workers=2)
-        assert (one.verdict, one.failures) == (two.verdict, two.failures)
-        if claim.fixed:
-            print(f"| {name} | 1 | {1 / one.seconds:.1f} | {1 / two.seconds:.1f} | (one sample) |")
-            continue
-        rate1, rate2 = one.samples / one.seconds, two.samples / two.seconds
-        print(f"| {name} | {one.samples} | {rate1:.2f} | {rate2:.2f} | {rate2 / rate1:.2f}× |")
+        records.append(measure([name], samples, args.seed, name, CLAIMS[name].fixed))
     if args.together:
         samples = max(args.planning_samples if n in PLANNING else args.samples for n in selected)
-        ones = run_battery(selected, samples, args.seed, workers=1)
-        twos = run_battery(selected, samples, args.seed, workers=2)
-        assert [(r.verdict, r.failures) for r in ones] == [(r.verdict, r.failures) for r in twos]
-        seconds1, seconds2 = sum(r.seconds for r in ones), sum(r.seconds for r in twos)
-        rate1, rate2 = samples / seconds1, samples / seconds2
-        label = " + ".join(selected)
-        print(
-            f"| {label} (together) | {samples} | {rate1:.2f} | {rate2:.2f} | {rate2 / rate1:.2f}× |"
-        )
+        label = " + ".join(selected) + " (together)"
+        records.append(measure(selected, samples, args.seed, label, False))
+    if args.records:
+        write_jsonl_gz(args.records, records)
+    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs")
+    print()
+    print(table(records))
 
 
 if __name__ == "__main__":

@@ -3,6 +3,7 @@
 Usage: python bench/theory_hit_rates.py [--samples N] [--planning-samples M] [--seed S]
                                         [--claim NAME ...] [--old-tree DIR]
                                         [--seeds K] [--run-samples R]
+                                        [--records FILE] [--from-records FILE]
 
 For each claim, the fraction of samples that are counterexamples (a witness, for an
 existential claim) on the first N samples of ``verify --seed S``'s stream, with the 95%
@@ -21,6 +22,8 @@ The table also gives, from the interval's low end p, the chance (1 − p)^R that
 R samples (``verify``'s default, 200) finds nothing. With ``--seeds K`` a second table
 checks, for each master seed 0 .. K−1, that the first R samples of each claim with hits
 contain one, and how many samples and seconds it took to reach the first.
+``--records FILE`` writes the counts behind both tables; ``--from-records FILE`` prints
+the tables of such a file without sampling.
 """
 
 from __future__ import annotations
@@ -32,6 +35,8 @@ import platform
 import subprocess
 import sys
 import time
+from collections.abc import Sequence
+from pathlib import Path
 
 from reduction_lab.generators.choices import RandomChooser
 from reduction_lab.generators.programs import ProgramSpec, build_program
@@ -43,7 +48,18 @@ from reduction_lab.theory.common import (
     sample_program_with_domain,
     shape_for,
 )
-from reduction_lab.theory.hit_rate import SampledHits, first_hit, hit_rates, wilson_interval
+from reduction_lab.theory.hit_rate import first_hit, hit_rates, wilson_interval
+
+sys.path.insert(0, str(Path(__file__).parent))
+from common import (
+    Record,
+    add_record_options,
+    markdown_table,
+    measurements,
+    read_jsonl_gz,
+    run_record,
+    write_jsonl_gz,
+)
 
 TARGETS = ("loop-admissible-implies-admissible", "loop-admissible-not-safe", "skeleton-property")
 PLANNING = {"skeleton-property", "skeleton-property-repaired", "planning-reduction-property"}
@@ -91,20 +107,14 @@ def _cell(hits: int, samples: int) -> str:
     return f"{hits}/{samples} = {100 * hits / samples:.2f}% [{100 * low:.2f}, {100 * high:.2f}]"
 
 
-def _miss(rate: SampledHits | tuple[int, int], run: int) -> str:
-    hits, samples = (rate.hits, rate.samples) if isinstance(rate, SampledHits) else rate
+def _miss(hits: int, samples: int, run: int) -> str:
     low = wilson_interval(hits, samples)[0]
     return f"{(1 - low) ** run:.2g}"
 
 
-def rates_table(args: argparse.Namespace, names: list[str]) -> None:
-    print(
-        "| claim | samples | old: hits, rate [95% Wilson] | new: hits, rate [95% Wilson] |", end=""
-    )
-    print(
-        f" old P(miss in {args.run_samples}) | new P(miss in {args.run_samples}) | new s/sample |"
-    )
-    print("| --- | ---: | --- | --- | ---: | ---: | ---: |")
+def rate_records(args: argparse.Namespace, names: list[str]) -> list[Record]:
+    """Per claim: the hits of the old and the new generator on the same samples."""
+    records: list[Record] = []
     for group in (
         [n for n in names if n not in PLANNING],
         [n for n in names if n in PLANNING],
@@ -119,32 +129,78 @@ def rates_table(args: argparse.Namespace, names: list[str]) -> None:
             old = hit_rates(group, samples, args.seed, samplers=OLD_SAMPLERS)
             old_hits = {r.claim: r.hits for r in old}
         for rate in new:
-            before = old_hits[rate.claim]
-            print(
-                f"| {rate.claim} | {samples} | {_cell(before, samples)} | "
-                f"{_cell(rate.hits, samples)} | {_miss((before, samples), args.run_samples)} | "
-                f"{_miss(rate, args.run_samples)} | {rate.seconds / samples:.4f} |"
+            records.append(
+                {
+                    "kind": "rate",
+                    "claim": rate.claim,
+                    "samples": samples,
+                    "old_hits": old_hits[rate.claim],
+                    "new_hits": rate.hits,
+                    "new_seconds": rate.seconds,
+                    "run_samples": args.run_samples,
+                }
             )
+    return records
 
 
-def seeds_table(args: argparse.Namespace, names: list[str]) -> None:
-    print()
-    print(f"First hit among the first {args.run_samples} samples, master seeds 0-{args.seeds - 1}:")
-    print()
-    print("| claim | seeds found | first hit at sample (per seed) | seconds to it (max) |")
-    print("| --- | ---: | --- | ---: |")
+def rates_table(records: Sequence[Record]) -> str:
+    """The table of hit rates of a run's records."""
+    rates = measurements(records, "rate")
+    run = rates[0]["run_samples"] if rates else 200
+    header = ["claim", "samples", "old: hits, rate [95% Wilson]", "new: hits, rate [95% Wilson]"]
+    header += [f"old P(miss in {run})", f"new P(miss in {run})", "new s/sample"]
+    rows = [
+        [
+            r["claim"],
+            r["samples"],
+            _cell(r["old_hits"], r["samples"]),
+            _cell(r["new_hits"], r["samples"]),
+            _miss(r["old_hits"], r["samples"], run),
+            _miss(r["new_hits"], r["samples"], run),
+            f"{r['new_seconds'] / r['samples']:.4f}",
+        ]
+        for r in rates
+    ]
+    return markdown_table(header, rows, align="lrllrrr")
+
+
+def seed_records(args: argparse.Namespace, names: list[str]) -> list[Record]:
+    """Per claim and master seed: the sample of the first hit (None: none) and the
+    seconds to it."""
+    records: list[Record] = []
     for name in names:
         claim = get_claim(name)
         if claim.fixed:
             continue
-        found, indices, slowest = 0, [], 0.0
         for seed in range(args.seeds):
             began = time.perf_counter()
             hit = first_hit(claim, args.run_samples, seed)
-            slowest = max(slowest, time.perf_counter() - began)
-            found += hit is not None
-            indices.append("-" if hit is None else str(hit[0]))
-        print(f"| {name} | {found}/{args.seeds} | {' '.join(indices)} | {slowest:.2f} |")
+            records.append(
+                {
+                    "kind": "seed",
+                    "claim": name,
+                    "seed": seed,
+                    "first_hit": None if hit is None else hit[0],
+                    "seconds": time.perf_counter() - began,
+                    "run_samples": args.run_samples,
+                }
+            )
+    return records
+
+
+def seeds_table(records: Sequence[Record]) -> str:
+    """The table of first hits per master seed of a run's records."""
+    by_claim: dict[str, list[Record]] = {}
+    for r in measurements(records, "seed"):
+        by_claim.setdefault(r["claim"], []).append(r)
+    rows = []
+    for name, found in by_claim.items():
+        hits = sum(r["first_hit"] is not None for r in found)
+        indices = " ".join("-" if r["first_hit"] is None else str(r["first_hit"]) for r in found)
+        slowest = max(r["seconds"] for r in found)
+        rows.append([name, f"{hits}/{len(found)}", indices, f"{slowest:.2f}"])
+    header = ["claim", "seeds found", "first hit at sample (per seed)", "seconds to it (max)"]
+    return markdown_table(header, rows, align="lrlr")
 
 
 def main() -> None:
@@ -156,16 +212,30 @@ def main() -> None:
     parser.add_argument("--old-tree", default=None, help="compute 'old' with this source tree")
     parser.add_argument("--seeds", type=int, default=0, help="also check master seeds 0..K-1")
     parser.add_argument("--run-samples", type=int, default=200)
+    add_record_options(parser)
     args = parser.parse_args()
-    names = args.claim or [n for n in CLAIMS if not CLAIMS[n].fixed]
-    print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs")
+    if args.from_records:
+        records = read_jsonl_gz(args.from_records)
+    else:
+        names = args.claim or [n for n in CLAIMS if not CLAIMS[n].fixed]
+        began = time.perf_counter()
+        records = [run_record("theory_hit_rates.py"), *rate_records(args, names)]
+        if args.seeds:
+            records += seed_records(args, [n for n in names if n in TARGETS])
+        print(f"machine: {platform.processor() or platform.machine()}, {os.cpu_count()} CPUs")
+        print(f"({time.perf_counter() - began:.0f} s in all, one process)")
+        if args.records:
+            write_jsonl_gz(args.records, records)
     print()
-    began = time.perf_counter()
-    rates_table(args, names)
-    if args.seeds:
-        seeds_table(args, [n for n in names if n in TARGETS])
-    print()
-    print(f"({time.perf_counter() - began:.0f} s in all, one process)")
+    print(rates_table(records))
+    seeds = measurements(records, "seed")
+    if seeds:
+        last = max(r["seed"] for r in seeds)
+        print()
+        run = seeds[0]["run_samples"]
+        print(f"First hit among the first {run} samples, master seeds 0-{last}:")
+        print()
+        print(seeds_table(records))
 
 
 if __name__ == "__main__":

@@ -165,6 +165,23 @@ def _registry() -> dict[str, Entry]:
         _bench("reductions-large", "reductions_large"),
         _bench("theory-enumeration-scopes", "theory_enumeration", "scopes_table"),
         _bench("theory-enumeration-claims", "theory_enumeration", "claims_table"),
+        # scripts that write records, whose runs are too long to redo here: their tables
+        # in docs/ are not marked until a run's records are committed
+        Entry(
+            "theory-battery",
+            (
+                RESULTS / "benchmarks/theory_battery.jsonl.gz",
+                RESULTS / "benchmarks/theory_battery_planning.jsonl.gz",
+            ),
+            lambda r: _bench_module("theory_battery").table(r[0] + r[1][1:]),
+        ),
+        _bench("theory-hit-rates", "theory_hit_rates", "rates_table"),
+        _bench("theory-hit-seeds", "theory_hit_rates", "seeds_table"),
+        _bench("planner-ablation", "planner_ablation"),
+        _bench("planner-ground-size", "planner_ground_size"),
+        _bench("vh-agreement-preparation", "vh_agreement", "preparation_table"),
+        _bench("vh-agreement-replay", "vh_agreement", "replay_table"),
+        _bench("vh-agreement-perturbation", "vh_agreement", "perturbation_table"),
     ]
     for level in ("low", "high"):
         entries += eval_entries(RESULTS / level, f"results-{level}")
