@@ -150,10 +150,10 @@ def eval_entries(directory: Path, prefix: str) -> list[Entry]:
 # --- the registry ----------------------------------------------------------------------
 
 
-def _bench(name: str, stem: str, function: str = "table") -> Entry:
-    """The table a bench script prints, from its ``--records`` file
-    ``docs/results/benchmarks/NAME.jsonl.gz``."""
-    path = RESULTS / "benchmarks" / f"{stem}.jsonl.gz"
+def _bench(name: str, stem: str, function: str = "table", record: str | None = None) -> Entry:
+    """The table a bench script (``bench/STEM.py``) prints, from its ``--records`` file
+    ``docs/results/benchmarks/RECORD.jsonl.gz`` (RECORD: STEM unless given)."""
+    path = RESULTS / "benchmarks" / f"{record or stem}.jsonl.gz"
     return Entry(name, (path,), lambda r: getattr(_bench_module(stem), function)(r[0]))
 
 
@@ -182,6 +182,10 @@ def _registry() -> dict[str, Entry]:
         _bench("vh-agreement-preparation", "vh_agreement", "preparation_table"),
         _bench("vh-agreement-replay", "vh_agreement", "replay_table"),
         _bench("vh-agreement-perturbation", "vh_agreement", "perturbation_table"),
+        *(
+            _bench(f"vh-agreement-300-{part}", "vh_agreement", f"{part}_table", "vh_agreement_300")
+            for part in ("preparation", "replay", "perturbation")
+        ),
     ]
     for level in ("low", "high"):
         entries += eval_entries(RESULTS / level, f"results-{level}")

@@ -1,0 +1,176 @@
+"""The tables of docs/ are their records' regeneration (tools/tables.py), byte for byte."""
+
+from __future__ import annotations
+
+import gzip
+import importlib.util
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+FIXTURE = Path("tests/fixtures/eval-high")
+
+spec = importlib.util.spec_from_file_location("tables_tool", ROOT / "tools/tables.py")
+assert spec is not None and spec.loader is not None
+tables = importlib.util.module_from_spec(spec)
+sys.modules["tables_tool"] = tables
+spec.loader.exec_module(tables)
+
+
+def test_every_marked_table_in_docs_is_its_records_regeneration() -> None:
+    assert tables.check() is None
+    assert tables.main(["--check"]) == 0
+
+
+def test_every_marked_table_has_committed_records() -> None:
+    for document in tables.DOCUMENTS:
+        lines = (ROOT / document).read_text(encoding="utf-8").splitlines()
+        for block in tables.blocks(document, lines):
+            entry = tables.REGISTRY[block.name]
+            for path in entry.records:
+                assert (ROOT / path).is_file(), (block.name, path)
+                assert path.parts[:2] == ("docs", "results"), path
+
+
+def _toy(tmp_path: Path, body: str) -> tuple[Path, dict[str, object]]:
+    """A repository root with one document and a registry of one table, ``toy``."""
+    (tmp_path / "docs/results").mkdir(parents=True)
+    records = Path("docs/results/toy.jsonl.gz")
+    with gzip.open(tmp_path / records, "wt", encoding="utf-8") as out:
+        out.write('{"x": 1}\n{"x": 22}\n')
+    entry = tables.Entry(
+        "toy", (records,), lambda r: "| x |\n|---|\n" + "\n".join(f"| {x['x']} |" for x in r[0])
+    )
+    (tmp_path / "docs/doc.md").write_text(body, encoding="utf-8")
+    return tmp_path, {"toy": entry}
+
+
+MARK = "<!-- table: toy (python tools/tables.py toy) -->"
+
+
+def test_check_names_the_first_difference_and_write_repairs_it(tmp_path: Path) -> None:
+    body = f"# Doc\n\n{MARK}\n| x |\n|---|\n| 1 |\n| 2 |\n<!-- end table -->\n\nprose 2\n"
+    root, registry = _toy(tmp_path, body)
+    documents = [Path("docs/doc.md")]
+    found = tables.check(documents, root, registry)
+    assert found is not None
+    assert found.startswith("docs/doc.md:7: table toy differs")
+    assert "'| 2 |'" in found and "'| 22 |'" in found
+    assert tables.write(documents, root, registry) == ["toy"]
+    assert tables.check(documents, root, registry) is None
+    text = (root / "docs/doc.md").read_text(encoding="utf-8")
+    assert text == body.replace("| 2 |", "| 22 |")
+    assert tables.write(documents, root, registry) == []  # already its regeneration
+
+
+def test_check_counts_missing_or_extra_lines(tmp_path: Path) -> None:
+    body = f"{MARK}\n| x |\n|---|\n| 1 |\n| 22 |\n| 3 |\n<!-- end table -->\n"
+    root, registry = _toy(tmp_path, body)
+    found = tables.check([Path("docs/doc.md")], root, registry)
+    assert found == "docs/doc.md:1: table toy has 5 lines, its records give 4"
+
+
+@pytest.mark.parametrize(
+    ("body", "message"),
+    [
+        (f"a\n{MARK}\n| x |\n", "docs/doc.md:2: table toy without <!-- end table -->"),
+        ("a\n<!-- end table -->\n", "docs/doc.md:2: <!-- end table --> without its table marker"),
+        (
+            "<!-- table: other (python tools/tables.py other) -->\n<!-- end table -->\n",
+            "docs/doc.md:1: unknown table other",
+        ),
+        ("<!-- table: toy -->\n", "docs/doc.md:1: malformed marker"),
+        (f"{MARK}\n{MARK}\n", "docs/doc.md:2: table marker inside table toy"),
+    ],
+)
+def test_bad_documents_are_named(tmp_path: Path, body: str, message: str) -> None:
+    root, registry = _toy(tmp_path, body)
+    with pytest.raises(tables.TableError) as raised:
+        tables.check([Path("docs/doc.md")], root, registry)
+    assert str(raised.value).startswith(message)
+
+
+def test_a_missing_record_is_named(tmp_path: Path) -> None:
+    root, registry = _toy(tmp_path, f"{MARK}\n<!-- end table -->\n")
+    (root / "docs/results/toy.jsonl.gz").unlink()
+    with pytest.raises(tables.TableError, match=r"toy\.jsonl\.gz: record not committed"):
+        tables.check([Path("docs/doc.md")], root, registry)
+
+
+def test_cli_exit_statuses(capsys: pytest.CaptureFixture[str]) -> None:
+    assert tables.main(["no-such-table"]) == 2
+    assert (
+        capsys.readouterr().err == "tables.py: error: no-such-table: unknown table (see --list)\n"
+    )
+    assert tables.main(["engine-answer-sets"]) == 0
+    assert capsys.readouterr().out.startswith("| program | ground rules |")
+
+
+def _sections(markdown: str) -> dict[str, str]:
+    """The body of each ``## `` section of ``tables.md``, without its heading."""
+    found = {}
+    for part in markdown.split("\n## ")[1:]:
+        title, _, body = part.partition("\n\n")
+        found[title] = body.rstrip("\n")
+    return found
+
+
+def test_eval_entries_give_the_tables_eval_wrote() -> None:
+    """On a small run of ``reduction-lab eval`` (the fixture: its rows, manifest and
+    ``tables.md``), each entry is the section of ``tables.md`` eval wrote."""
+    sections = _sections((ROOT / FIXTURE / "tables.md").read_text(encoding="utf-8"))
+    entries = tables.eval_entries(FIXTURE, "fixture")
+    assert [e.name for e in entries] == [
+        "fixture-table1",
+        "fixture-table2",
+        "fixture-table3",
+        "fixture-every",
+    ]
+    titles = [t for t in sections if t != "Legend"]
+    assert len(titles) == len(entries)
+    for title, entry in zip(titles, entries, strict=True):
+        assert tables.regenerate(entry) == sections[title], title
+
+
+def test_pack_eval_keeps_the_rows_byte_for_byte(tmp_path: Path) -> None:
+    run = tmp_path / "run"
+    run.mkdir()
+    with gzip.open(ROOT / FIXTURE / "results.jsonl.gz", "rb") as packed:
+        rows = packed.read()
+    (run / "results.jsonl").write_bytes(rows)
+    (run / "run.json").write_bytes((ROOT / FIXTURE / "run.json").read_bytes())
+    tables.pack_eval(run, tmp_path / "a")
+    tables.pack_eval(run, tmp_path / "b")
+    first = (tmp_path / "a/results.jsonl.gz").read_bytes()
+    assert first == (tmp_path / "b/results.jsonl.gz").read_bytes()  # no time in the header
+    assert first == (ROOT / FIXTURE / "results.jsonl.gz").read_bytes()
+    assert gzip.decompress(first) == rows
+    with pytest.raises(tables.TableError, match="not found"):
+        tables.pack_eval(tmp_path / "nothing", tmp_path / "c")
+
+
+def test_bench_records_are_reproducible_and_reprinted(tmp_path: Path) -> None:
+    sys.path.insert(0, str(ROOT / "bench"))
+    import common
+
+    records = [{"kind": "run", "date": "2026-01-01"}, {"a": 1.5, "b": "é"}]
+    common.write_jsonl_gz(tmp_path / "a.jsonl.gz", records)
+    common.write_jsonl_gz(tmp_path / "b.jsonl.gz", records)
+    assert (tmp_path / "a.jsonl.gz").read_bytes() == (tmp_path / "b.jsonl.gz").read_bytes()
+    assert common.read_jsonl_gz(tmp_path / "a.jsonl.gz") == records
+    assert common.measurements(records) == records[1:]
+    # a script's --from-records prints what the registry gives for the committed record
+    path = ROOT / "docs/results/benchmarks/engine_answer_sets.jsonl.gz"
+    printed = subprocess.run(
+        [sys.executable, "bench/engine_answer_sets.py", "--from-records", str(path)],
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=ROOT,
+    ).stdout
+    assert printed == tables.regenerate(tables.REGISTRY["engine-answer-sets"]) + "\n"
+    assert json.loads(gzip.decompress(path.read_bytes()).splitlines()[0])["kind"] == "run"
