@@ -2,12 +2,15 @@
 
     python bench/vh_agreement.py [--limit K] [--seed S] [--perturb P] [--workers J]
                                  [--instances FILE.jsonl.gz] [--out REPORT.json]
+                                 [--records FILE.jsonl.gz] [--from-records FILE.jsonl.gz]
 
 Without ``--limit`` every program (2,390) is mapped onto all six scenes, which takes
 hours on two cores; ``--limit K`` draws K programs with ``--seed``. Existing
 ``--instances`` are reused instead of prepared again. Prints a markdown summary (the
 rows of docs/benchmarks.md, "VirtualHome world model") and writes the full agreement
-report, with every disagreement and every false accept, to ``--out``.
+report, with every disagreement and every false accept, to ``--out``. ``--records``
+also writes the report, the preparation summary and the seconds to a reproducible gzip
+file; ``--from-records`` prints the tables of such a file without running anything.
 """
 
 from __future__ import annotations
@@ -17,11 +20,18 @@ import dataclasses
 import json
 import sys
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Sequence
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import markdown_table
+from common import (
+    Record,
+    markdown_table,
+    measurements,
+    read_jsonl_gz,
+    run_record,
+    write_jsonl_gz,
+)
 
 from reduction_lab.virtualhome import agreement, data, instances, simulator
 
@@ -51,7 +61,14 @@ def main() -> None:
     parser.add_argument("--data-dir", default=None)
     parser.add_argument("--instances", type=Path, default=None)
     parser.add_argument("--out", type=Path, default=Path("vh_agreement_report.json"))
+    parser.add_argument("--records", type=Path, help="Also write the records (.jsonl.gz).")
+    parser.add_argument(
+        "--from-records", type=Path, help="Print the tables of these records; run nothing."
+    )
     args = parser.parse_args()
+    if args.from_records:
+        print(tables(read_jsonl_gz(args.from_records)))
+        return
 
     located = data.resolve_data_dir(args.data_dir)
     simulator.configure(located.resources_dir)
@@ -94,25 +111,56 @@ def main() -> None:
     result = report.to_json()
     args.out.write_text(json.dumps(result, indent=2) + "\n")
 
-    replay = result["replay"]
-    print(f"instances: {path} ({replay['instances']})")
+    records: list[Record] = [run_record("vh_agreement.py")]
     if summary is not None and prepare_seconds is not None:
-        rows = [
-            (
-                scene,
-                entry["programs"],
-                entry["executable"],
-                entry["reasons"].get("unparsable", 0),
-                entry["programs"] - entry["executable"] - entry["reasons"].get("unparsable", 0),
-            )
-            for scene, entry in sorted(summary.items())
-        ]
-        print(
-            markdown_table(
-                ["scene", "programs", "executable", "unparsable", "not executable / error"], rows
-            )
+        records.append(
+            {
+                "kind": "preparation",
+                "scenes": {str(k): v for k, v in sorted(summary.items())},
+                "seconds": prepare_seconds,
+                "workers": args.workers,
+            }
         )
-        print(f"\npreparation: {prepare_seconds:.0f} s with {args.workers} processes")
+    records.append(
+        {
+            "kind": "agreement",
+            "report": result,
+            "seconds": agree_seconds,
+            "workers": args.workers,
+            "perturb": args.perturb,
+        }
+    )
+    if args.records:
+        write_jsonl_gz(args.records, records)
+    print(f"instances: {path} ({result['replay']['instances']})")
+    print(tables(records))
+    print(f"report in {args.out}")
+
+
+def preparation_table(records: Sequence[Record]) -> str:
+    """Per scene: programs, executable, unparsable, the rest (empty without preparation)."""
+    found = measurements(records, "preparation")
+    if not found:
+        return ""
+    rows = [
+        (
+            scene,
+            entry["programs"],
+            entry["executable"],
+            entry["reasons"].get("unparsable", 0),
+            entry["programs"] - entry["executable"] - entry["reasons"].get("unparsable", 0),
+        )
+        for scene, entry in found[0]["scenes"].items()
+    ]
+    header = ["scene", "programs", "executable", "unparsable", "not executable / error"]
+    return markdown_table(header, rows)
+
+
+def replay_table(records: Sequence[Record]) -> str:
+    """Per scene and in all: instances and those whose replay agrees."""
+    (found,) = measurements(records, "agreement")
+    result = found["report"]
+    replay = result["replay"]
     rows = [
         (
             scene,
@@ -130,13 +178,33 @@ def main() -> None:
             f"{100 * replay['agree'] / max(replay['instances'], 1):.1f}%",
         )
     )
-    print(markdown_table(["scene", "instances", "replay agrees", "rate"], rows))
-    confusion = result["perturbation"]
-    print("\n" + markdown_table(list(confusion), [list(confusion.values())]))
-    print(
-        f"\nagreement: {agree_seconds:.0f} s with {args.workers} processes "
-        f"({args.perturb} perturbations per instance); report in {args.out}"
+    return markdown_table(["scene", "instances", "replay agrees", "rate"], rows)
+
+
+def perturbation_table(records: Sequence[Record]) -> str:
+    """The perturbed scripts by (model, simulator) verdict."""
+    (found,) = measurements(records, "agreement")
+    confusion = found["report"]["perturbation"]
+    return markdown_table(list(confusion), [list(confusion.values())])
+
+
+def tables(records: Sequence[Record]) -> str:
+    """Everything the script prints from a run's records."""
+    out = []
+    preparation = measurements(records, "preparation")
+    if preparation:
+        seconds, workers = preparation[0]["seconds"], preparation[0]["workers"]
+        out += [
+            preparation_table(records),
+            f"\npreparation: {seconds:.0f} s with {workers} processes",
+        ]
+    (found,) = measurements(records, "agreement")
+    out += [replay_table(records), "", perturbation_table(records)]
+    out.append(
+        f"\nagreement: {found['seconds']:.0f} s with {found['workers']} processes "
+        f"({found['perturb']} perturbations per instance)"
     )
+    return "\n".join(out)
 
 
 if __name__ == "__main__":
