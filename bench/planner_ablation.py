@@ -298,7 +298,7 @@ def plot(results: Sequence[EvalRow], timeout: float, path: Path) -> None:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--instances", type=Path, required=True)
+    parser.add_argument("--instances", type=Path, help="Required unless --from-records.")
     parser.add_argument("--limit", type=int, default=None)
     parser.add_argument(
         "--per-scene",
@@ -332,6 +332,8 @@ def main() -> None:
         return
     if args.summarize_only:
         results = read_results(args.out)
+    elif args.instances is None:
+        parser.error("--instances is required (unless --from-records or --summarize-only)")
     else:
         stamp = {"commit": current_commit(), "timeout": args.timeout}
         done: list[EvalRow] = []
@@ -375,8 +377,9 @@ def main() -> None:
             file=sys.stderr,
         )
     print(summarize(results, args.timeout))
-    if args.records is not None:
-        write_jsonl_gz(args.records, [r.to_json() for r in results])
+    if args.records is not None:  # the records of --out as written, stamps and all
+        lines = args.out.read_text(encoding="utf-8").splitlines()
+        write_jsonl_gz(args.records, [json.loads(line) for line in lines if line.strip()])
     if args.plot is not None:
         plot(results, args.timeout, args.plot)
 

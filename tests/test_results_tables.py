@@ -174,3 +174,36 @@ def test_bench_records_are_reproducible_and_reprinted(tmp_path: Path) -> None:
     ).stdout
     assert printed == tables.regenerate(tables.REGISTRY["engine-answer-sets"]) + "\n"
     assert json.loads(gzip.decompress(path.read_bytes()).splitlines()[0])["kind"] == "run"
+
+
+def test_planner_ablation_records_keep_the_stamps_its_table_needs(tmp_path: Path) -> None:
+    """``--records`` of a (tiny) ablation run keeps the records of ``--out`` as written,
+    with their commit and timeout, so ``--from-records`` prints what ``--summarize-only``
+    prints from ``--out``."""
+    fixture = ROOT / "tests/fixtures/planner_ablation.jsonl.gz"
+    out = tmp_path / "out.jsonl"
+    out.write_bytes(gzip.decompress(fixture.read_bytes()))
+    script = ["bench/planner_ablation.py", "--out", str(out), "--timeout", "10"]
+
+    def printed(*arguments: str) -> str:
+        command = [sys.executable, *script, *arguments]
+        return subprocess.run(command, capture_output=True, text=True, check=True, cwd=ROOT).stdout
+
+    again = tmp_path / "again.jsonl.gz"
+    summarized = printed("--summarize-only", "--records", str(again))
+    assert summarized.startswith("| variant | instances | R_sol |")
+    assert again.read_bytes() == fixture.read_bytes()
+    assert printed("--from-records", str(fixture)) == summarized
+    records = tables.read_records(fixture)
+    assert {(r["timeout"], bool(r["commit"])) for r in records} == {(10.0, True)}
+
+
+def test_vh_agreement_tables_from_its_records() -> None:
+    """The record of a tiny run (2 programs on six scenes, one perturbation each)."""
+    records = tables.read_records(ROOT / "tests/fixtures/vh_agreement.jsonl.gz")
+    module = tables._bench_module("vh_agreement")
+    replay = module.replay_table(records).splitlines()
+    assert replay[0] == "| scene | instances | replay agrees | rate |"
+    assert replay[-1] == "| all | 6 | 6 | 100.0% |"
+    assert module.preparation_table(records).splitlines()[2] == "| 1 | 2 | 1 | 0 | 1 |"
+    assert module.perturbation_table(records).splitlines()[2] == "| 2 | 4 | 0 | 0 |"
