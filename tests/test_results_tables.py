@@ -207,3 +207,17 @@ def test_vh_agreement_tables_from_its_records() -> None:
     assert replay[-1] == "| all | 6 | 6 | 100.0% |"
     assert module.preparation_table(records).splitlines()[2] == "| 1 | 2 | 1 | 0 | 1 |"
     assert module.perturbation_table(records).splitlines()[2] == "| 2 | 4 | 0 | 0 |"
+
+
+def test_eval_dir_prints_a_table_of_any_eval_output(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``--eval-dir`` reads eval's ``--out`` as it is (``results.jsonl``, not packed)."""
+    with gzip.open(ROOT / FIXTURE / "results.jsonl.gz", "rb") as packed:
+        (tmp_path / "results.jsonl").write_bytes(packed.read())
+    (tmp_path / "run.json").write_bytes((ROOT / FIXTURE / "run.json").read_bytes())
+    assert tables.main(["--eval-dir", str(tmp_path), "table3"]) == 0
+    sections = _sections((ROOT / FIXTURE / "tables.md").read_text(encoding="utf-8"))
+    assert capsys.readouterr().out == sections["Table 3: SGR and ASP solving"] + "\n"
+    assert tables.main(["--eval-dir", str(tmp_path), "table9"]) == 2
+    assert "name one of table1, table2, table3, every" in capsys.readouterr().err

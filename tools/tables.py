@@ -17,6 +17,7 @@ from those records to the Markdown. Usage::
     python tools/tables.py --check          # exit 1 naming the first block that differs
     python tools/tables.py --write          # rewrite every block from its records
     python tools/tables.py --pack-eval RUN_DIR DEST_DIR   # eval's records, gzipped
+    python tools/tables.py --eval-dir RUN_DIR table2      # a table of any eval --out
 
 Bad input (an unknown name, a marker without its end, a missing record) is one line on
 stderr, ``tables.py: error: WHERE: WHAT``, and exit status 2.
@@ -89,6 +90,9 @@ def read_records(path: Path) -> list[Record]:
         if path.name.endswith(".jsonl.gz"):
             with gzip.open(path, "rt", encoding="utf-8") as lines:
                 return [json.loads(line) for line in lines if line.strip()]
+        if path.name.endswith(".jsonl"):
+            lines = path.read_text(encoding="utf-8").splitlines()
+            return [json.loads(line) for line in lines if line.strip()]
         return [json.loads(path.read_text(encoding="utf-8"))]
     except (OSError, ValueError, EOFError) as error:
         raise TableError(f"{path}: not a record file ({type(error).__name__}: {error})") from None
@@ -137,10 +141,12 @@ def eval_table(records: Records, which: int) -> str:
     return "\n".join(lines)
 
 
-def eval_entries(directory: Path, prefix: str) -> list[Entry]:
-    """The tables of the eval run whose records are in ``directory`` (as packed by
-    :func:`pack_eval`), named ``PREFIX-table1``, ``-table2``, ``-table3``, ``-every``."""
-    files = (directory / "results.jsonl.gz", directory / "run.json")
+def eval_entries(directory: Path, prefix: str, packed: bool = True) -> list[Entry]:
+    """The tables of the eval run whose records are in ``directory``, named
+    ``PREFIX-table1``, ``-table2``, ``-table3``, ``-every``: packed by :func:`pack_eval`
+    (``results.jsonl.gz``), or, not ``packed``, eval's ``--out`` itself (``results.jsonl``)."""
+    results = directory / ("results.jsonl.gz" if packed else "results.jsonl")
+    files = (results, directory / "run.json")
     return [
         Entry(f"{prefix}-{suffix}", files, lambda r, k=k: eval_table(r, k))
         for k, suffix in enumerate(EVAL_TABLES)
@@ -306,10 +312,21 @@ def main(argv: Sequence[str]) -> int:
     parser.add_argument("--check", action="store_true", help="exit 1 if a block differs")
     parser.add_argument("--write", action="store_true", help="rewrite every block")
     parser.add_argument("--pack-eval", nargs=2, type=Path, metavar=("RUN_DIR", "DEST_DIR"))
+    parser.add_argument(
+        "--eval-dir",
+        type=Path,
+        metavar="RUN_DIR",
+        help=f"print table NAME ({', '.join(EVAL_TABLES)}) of this --out of reduction-lab eval",
+    )
     arguments = parser.parse_args(argv)
     try:
         if arguments.pack_eval:
             pack_eval(*arguments.pack_eval)
+        elif arguments.eval_dir:
+            found = {e.name: e for e in eval_entries(arguments.eval_dir, "run", packed=False)}
+            if f"run-{arguments.name}" not in found:
+                raise TableError(f"--eval-dir: name one of {', '.join(EVAL_TABLES)}")
+            print(regenerate(found[f"run-{arguments.name}"], Path.cwd()))
         elif arguments.list:
             for entry in REGISTRY.values():
                 state = [
