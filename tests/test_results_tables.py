@@ -157,7 +157,7 @@ def test_bench_records_are_reproducible_and_reprinted(tmp_path: Path) -> None:
     sys.path.insert(0, str(ROOT / "bench"))
     import common
 
-    records = [{"kind": "run", "date": "2026-01-01"}, {"a": 1.5, "b": "é"}]
+    records: list[dict[str, object]] = [{"kind": "run", "date": "2026-01-01"}, {"a": 1.5, "b": "é"}]
     common.write_jsonl_gz(tmp_path / "a.jsonl.gz", records)
     common.write_jsonl_gz(tmp_path / "b.jsonl.gz", records)
     assert (tmp_path / "a.jsonl.gz").read_bytes() == (tmp_path / "b.jsonl.gz").read_bytes()

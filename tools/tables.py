@@ -88,8 +88,8 @@ def read_records(path: Path) -> list[Record]:
         raise TableError(f"{path}: record not committed")
     try:
         if path.name.endswith(".jsonl.gz"):
-            with gzip.open(path, "rt", encoding="utf-8") as lines:
-                return [json.loads(line) for line in lines if line.strip()]
+            with gzip.open(path, "rt", encoding="utf-8") as unpacked:
+                return [json.loads(line) for line in unpacked if line.strip()]
         if path.name.endswith(".jsonl"):
             lines = path.read_text(encoding="utf-8").splitlines()
             return [json.loads(line) for line in lines if line.strip()]
@@ -147,10 +147,11 @@ def eval_entries(directory: Path, prefix: str, packed: bool = True) -> list[Entr
     (``results.jsonl.gz``), or, not ``packed``, eval's ``--out`` itself (``results.jsonl``)."""
     results = directory / ("results.jsonl.gz" if packed else "results.jsonl")
     files = (results, directory / "run.json")
-    return [
-        Entry(f"{prefix}-{suffix}", files, lambda r, k=k: eval_table(r, k))
-        for k, suffix in enumerate(EVAL_TABLES)
-    ]
+
+    def render(which: int) -> Callable[[Records], str]:
+        return lambda records: eval_table(records, which)
+
+    return [Entry(f"{prefix}-{s}", files, render(k)) for k, s in enumerate(EVAL_TABLES)]
 
 
 # --- the registry ----------------------------------------------------------------------
