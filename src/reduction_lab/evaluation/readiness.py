@@ -37,14 +37,16 @@ def absolute(config: EvalConfig) -> EvalConfig:
     return replace(config, environment=replace(config.environment, data_dir=data_dir))
 
 
-def _minilm_installed() -> None:
-    """The extra and the model of ``--embeddings minilm``, without loading the model."""
-    if importlib.util.find_spec("sentence_transformers") is None:
-        raise ReductionLabError(
-            "--embeddings minilm needs sentence-transformers: "
-            "pip install 'reduction-lab[embeddings]'"
-        )
+def _minilm_installed(backend: embeddings.Backend) -> None:
+    """The packages and the model of a MiniLM backend, without loading the model."""
     embeddings.minilm_model_dir()
+    if backend is embeddings.Backend.MINILM_ST and (
+        importlib.util.find_spec("sentence_transformers") is None
+    ):
+        raise ReductionLabError(
+            "--embeddings minilm-st needs sentence-transformers (and so torch): "
+            "pip install sentence-transformers"
+        )
 
 
 @dataclass(frozen=True)
@@ -73,8 +75,8 @@ class EvalReadiness:
                 if config.skeletons != "llm":  # the LLM's endpoint is checked by its calls
                     skeleton_source(config)
                 embeddings.make_backend(config.embeddings)  # the endpoint's settings
-                if config.embeddings == "minilm":
-                    _minilm_installed()
+                if config.embeddings in (embeddings.Backend.MINILM, embeddings.Backend.MINILM_ST):
+                    _minilm_installed(embeddings.Backend(config.embeddings))
             except ReductionLabError as error:
                 problems.append(str(error))
         facts = (

@@ -105,7 +105,7 @@ def _margin(text: str) -> float | None:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--instances", type=Path, required=True)
-    parser.add_argument("--backend", default="lexical", choices=em.BACKENDS)
+    parser.add_argument("--backend", default="lexical", choices=em.CHOICES)
     parser.add_argument("--level", action="append", choices=sorted(ss.NOISE_LEVELS))
     parser.add_argument("--margin", action="append", type=_margin, help="a number, or off")
     parser.add_argument("--limit", type=int)
