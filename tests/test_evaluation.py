@@ -411,3 +411,26 @@ def test_cli_out_that_is_a_file_says_so(run_cli, tmp_path: Path, instances_file:
     assert result.exit_code == 2, result
     assert result.stderr.strip() == f"reduction-lab: error: --out {out}: is a file, not a directory"
     assert out.read_text(encoding="utf-8") == "mine\n"
+
+
+@pytest.mark.parametrize("strict", [False, True], ids=["soft", "strict"])
+def test_a_skeleton_with_no_groundable_step(tmp_path: Path, strict: bool) -> None:
+    """Every step of the initial plan names an object the scene lacks, so none is left
+    after -SGR's grounding: the paper's planner has nothing to plan for (unsolvable);
+    a soft skeleton drops every step, each listed, and plans for the goal condition."""
+    from reduction_lab.evaluation.evaluate import evaluate, forget_sources
+
+    (instance,) = _homes(1)
+    replay = tmp_path / "replay.jsonl"
+    record = {"instance": instance.id, "plan": ["[WALK] <unicorn> (1)", "[GRAB] <unicorn> (1)"]}
+    replay.write_text(json.dumps(record) + "\n")
+    config = replace(CONFIG, skeletons=f"replay:{replay}", strict_skeleton=strict)
+    forget_sources()
+    row = evaluate(instance, NO_SGR, config)
+    if strict:
+        assert row.status is Status.UNSOLVABLE and row.plan == ()
+        assert row.reason == "no step of the skeleton could be grounded"
+    else:
+        assert row.status is Status.SOLVED and row.plan
+        assert row.dropped is not None and len(row.dropped) == 2
+        assert all("could not be grounded" in text for text in row.dropped)

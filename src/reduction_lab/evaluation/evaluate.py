@@ -15,7 +15,7 @@ from reduction_lab.evaluation import metrics
 from reduction_lab.evaluation.config import EvalConfig, skeleton_source
 from reduction_lab.evaluation.rows import EvalRow
 from reduction_lab.planning.status import Status
-from reduction_lab.planning.variants import Variant
+from reduction_lab.planning.variants import Variant, planner_variant_of
 from reduction_lab.skeletons import embeddings, sgr
 from reduction_lab.skeletons import sources as ss
 from reduction_lab.virtualhome.environment import Environment
@@ -86,14 +86,18 @@ def evaluate(
         lines = tuple(grounded.lines)
         status, plan, t_asp, reason = Status.NO_ASP, tuple(grounded.script()), None, ""
         length = len(lines)
-    elif grounded is not None and not grounded.lines:
+    elif grounded is not None and not grounded.lines and config.strict_skeleton:
         lines, status, plan, t_asp, length = (), Status.UNSOLVABLE, (), 0.0, 0
         reason = "no step of the skeleton could be grounded"
     else:
+        planner_variant = chosen.planner_variant
+        if grounded is not None and not grounded.lines:
+            # A soft skeleton with every step dropped: what is left is the goal condition.
+            planner_variant = planner_variant_of(skeleton=False, reduction=chosen.reduction)
         result = pipeline.plan_instance(
             instance,
             grounded.lines if grounded is not None else None,
-            variant=chosen.planner_variant,
+            variant=planner_variant,
             environment=config.environment,
             tmax=config.tmax,
             timeout=config.timeout,
@@ -104,6 +108,11 @@ def evaluate(
         status, plan, t_asp = Status(result.status), tuple(result.plan), round(result.t_asp, 4)
         length, reason, domain = result.length, result.reason, result.domain_reduced
         dropped = result.dropped if chosen.skeleton else None
+        if grounded is not None and not grounded.lines and initial is not None:
+            dropped = tuple(
+                f"skeleton step {number} {step.format()}: could not be grounded in the scene"
+                for number, step in enumerate(initial.steps, start=1)
+            )
     outcome = execute(instance, lines, config.environment)
     return EvalRow(
         instance.id,
