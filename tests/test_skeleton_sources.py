@@ -249,3 +249,22 @@ def test_a_replay_file_that_is_not_text_is_an_error_at_its_line(
         ss.ReplaySource(path)
     assert str(error.value).startswith(str(path)) and message in str(error.value)
     assert "\n" not in str(error.value)
+
+
+def test_the_noise_levels_keep_their_rates_and_paper_is_high_scaled() -> None:
+    """`low` and `high` stay exactly as they were (before/after comparisons hold); `paper`
+    is `high` times the calibrated factor 1.2 (docs/sgr.md)."""
+    from dataclasses import asdict
+
+    assert asdict(ss.NOISE_LEVELS["low"]) == {
+        "drop_preparatory": 0.2, "swap": 0.05, "hallucinate": 0.05, "misname": 0.2,
+        "action_synonym": 0.05,
+    }  # fmt: skip
+    high = asdict(ss.NOISE_LEVELS["high"])
+    assert high == {
+        "drop_preparatory": 0.5, "swap": 0.15, "hallucinate": 0.15, "misname": 0.4,
+        "action_synonym": 0.15,
+    }  # fmt: skip
+    paper = asdict(ss.NOISE_LEVELS["paper"])
+    assert paper == {name: round(1.2 * value, 4) for name, value in high.items()}
+    assert ss.noise_model("paper") == ss.NOISE_LEVELS["paper"]

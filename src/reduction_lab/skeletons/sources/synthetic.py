@@ -117,11 +117,17 @@ NOISE_LEVELS: Mapping[str, NoiseModel] = {
     "high": NoiseModel(
         drop_preparatory=0.5, swap=0.15, hallucinate=0.15, misname=0.4, action_synonym=0.15
     ),
+    # `high` with every rate times 1.2: calibrated so that -ASP's whole-plan R_exec on the
+    # 209 instances of docs/results.md is the paper's GPT-4o figure, 15.24 % (14.35 %
+    # with the default SGR backend; `python tools/calibrate_noise.py`, docs/sgr.md).
+    "paper": NoiseModel(
+        drop_preparatory=0.6, swap=0.18, hallucinate=0.18, misname=0.48, action_synonym=0.18
+    ),
 }
 
 
 def noise_model(spec: str) -> NoiseModel:
-    """A named level (``none``, ``low``, ``high``) or ``key=value,...`` over a level:
+    """A named level (``none``, ``low``, ``high``, ``paper``) or ``key=value,...`` over a level:
     ``high,swap=0`` or ``misname=0.3``."""
     base, overrides = NOISE_LEVELS["none"], {}
     for part in filter(None, (p.strip() for p in spec.split(","))):
