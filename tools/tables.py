@@ -194,7 +194,7 @@ def _registry() -> dict[str, Entry]:
             for part in ("preparation", "replay", "perturbation")
         ),
     ]
-    for level in ("low", "high"):
+    for level in ("low", "high", "paper"):
         entries += eval_entries(RESULTS / level, f"results-{level}")
     return {entry.name: entry for entry in entries}
 

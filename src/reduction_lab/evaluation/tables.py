@@ -196,6 +196,9 @@ COMMON_LEGEND = (
     "from real LLMs' plans on 269 instances, runs cut at 2 h (its >2h); this run's "
     "skeletons and budget are its own (the title). Compare which variant is ahead, not the "
     "absolute numbers.",
+    "The paper's ± are not standard deviations over instances: a per-instance R_exec that "
+    "is about 1 where the instance is solved and 0 where not, with Full's R_sol of 84-94%, "
+    "spreads by at least 23-35 points, against the 9-15 it prints. Compare means only.",
     "Not reproduced: the DLV2 rows of Tables 2 and 3 (DLV2 cannot be installed here), and "
     "the baselines ProgPrompt (Singh et al. 2023) and EmbodiedGPT (Mu et al. 2024, a "
     "fine-tuned Llama-3.1), which need a real LLM.",
