@@ -196,7 +196,66 @@ def _registry() -> dict[str, Entry]:
     ]
     for level in ("low", "high", "paper"):
         entries += eval_entries(RESULTS / level, f"results-{level}")
+    entries.append(summary_entry())
     return {entry.name: entry for entry in entries}
+
+
+LEVELS = ("low", "high", "paper")
+SETTINGS = (
+    ("", "defaults"),
+    ("lexical-", "SGR lexical"),
+    ("strict-", "--strict-skeleton"),
+)
+"""The runs of docs/results.md: at each noise level, the defaults (directory LEVEL), the
+dependency-free SGR backend (lexical-LEVEL), the paper's strict planner (strict-LEVEL)."""
+
+
+def summary_entry() -> Entry:
+    """``results-summary``: the headline figures of every run of docs/results.md, one row
+    per (level, setting, variant), from the same rows and table code as each run."""
+    runs = [(level, prefix, name) for level in LEVELS for prefix, name in SETTINGS]
+    files = tuple(
+        path
+        for level, prefix, _ in runs
+        for path in (
+            RESULTS / f"{prefix}{level}/results.jsonl.gz",
+            RESULTS / f"{prefix}{level}/run.json",
+        )
+    )
+
+    def render(records: Records) -> str:
+        from reduction_lab.evaluation.rows import EvalRow
+        from reduction_lab.evaluation.tables import summarize
+
+        header = (
+            "level", "setting", "variant", "n", "R_sol", "R_exec whole plan", "mean GCR",
+            "T_ASP median", "timeouts", "ruled out",
+        )  # fmt: skip
+        lines = ["| " + " | ".join(header) + " |", "| " + " | ".join("---" for _ in header) + " |"]
+        for index, (level, _prefix, setting) in enumerate(runs):
+            results, (manifest,) = records[2 * index], records[2 * index + 1]
+            latest = {}
+            for record in results:
+                row = EvalRow.from_json(record)
+                latest[(row.instance, row.variant)] = row
+            for variant, summary in summarize(latest.values(), manifest["timeout"]).items():
+                planned = summary.t_asp.n > 0
+                cells = (
+                    level,
+                    setting,
+                    variant.name,
+                    str(summary.n),
+                    summary.solved.format(summary.r_sol_estimate.bound) if variant.asp else "n/a",
+                    summary.whole_plan.format(),
+                    f"{100 * summary.gcr.mean:.2f}%",
+                    summary.t_median.format(unit="s") if planned else "n/a",
+                    str(summary.t_asp.timeouts) if variant.asp else "n/a",
+                    str(summary.ruled_out) if variant.asp else "n/a",
+                )
+                lines.append("| " + " | ".join(cells) + " |")
+        return "\n".join(lines)
+
+    return Entry("results-summary", files, render)
 
 
 REGISTRY: Mapping[str, Entry] = _registry()
