@@ -139,6 +139,7 @@ def eval_command(
     from reduction_lab.evaluation.config import EvalConfig
     from reduction_lab.planning.status import Status
     from reduction_lab.skeletons import embeddings as em
+    from reduction_lab.skeletons import llm
     from reduction_lab.virtualhome import environment
 
     _require_extras(skeletons, embeddings, executor)
@@ -161,6 +162,16 @@ def eval_command(
         llm_cache=str(llm_cache or out / "llm-cache"),
         instances=str(instances_path),
         environment=environment.detect(data_dir),
+        # The endpoints are resolved here, from this machine's variables, and travel with
+        # the jobs: a worker reads none of its own (the key is never written to run.json).
+        llm_endpoint=(
+            llm.endpoint_settings(llm_base_url, llm_model, environ=os.environ)
+            if skeletons == "llm"
+            else None
+        ),
+        embedding_endpoint=(
+            em.openai_endpoint(environ=os.environ) if backend is em.Backend.OPENAI else None
+        ),
     )
     counts = {"total": 0, "done": 0}
     errors: Counter[str] = Counter()  # the reasons of the new rows with status "error"

@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.skeletons import embeddings as em
 from reduction_lab.skeletons import llm
 from reduction_lab.skeletons import sources as ss
 from reduction_lab.skeletons.embeddings import Backend
@@ -36,16 +38,45 @@ class EvalConfig:
     # The LLM endpoint as resolved where the run starts (flags, then that machine's
     # variables), so that a worker does not read its own; not part of the identity.
     llm_endpoint: llm.EndpointSettings | None = field(default=None, kw_only=True, repr=False)
+    # The same for ``--embeddings openai`` (:func:`reduction_lab.skeletons.embeddings.
+    # openai_endpoint`); ``None``: the client's default endpoint and model.
+    embedding_endpoint: llm.EndpointSettings | None = field(default=None, kw_only=True, repr=False)
 
     def identity(self) -> dict[str, Any]:
         """What must match for a run to resume another (not the key, not the cache): the
-        settings, then what of the machine the rows depend on (:meth:`Environment.record`)."""
+        settings, the embedding model of the ``openai`` backend, then what of the machine
+        the rows depend on (:meth:`Environment.record`)."""
         fields = asdict(self)
         fields.pop("llm_cache")
         fields.pop("instances")
         fields.pop("environment")
         fields.pop("llm_endpoint")
+        fields.pop("embedding_endpoint")
+        if self.embeddings is Backend.OPENAI:
+            fields["embedding_model"] = embedding_model(self)
         return fields | self.environment.record()
+
+
+def embedding_model(config: EvalConfig) -> str:
+    """The model ``--embeddings openai`` asks for in a run with ``config``."""
+    endpoint = config.embedding_endpoint
+    return (endpoint.model if endpoint else None) or em.DEFAULT_EMBEDDING_MODEL
+
+
+def embedding_backend(config: EvalConfig) -> em.EmbeddingBackend:
+    """SGR's backend for a run with ``config``: the ``openai`` backend with the endpoint
+    the run carries (nothing read from the environment of the process running it). One
+    per process and (backend, endpoint), so its in-memory vectors serve every job."""
+    return _backend(config.embeddings, config.embedding_endpoint)
+
+
+@functools.cache
+def _backend(backend: Backend, endpoint: llm.EndpointSettings | None) -> em.EmbeddingBackend:
+    if backend is not Backend.OPENAI or endpoint is None:
+        return em.make_backend(backend)
+    return em.make_backend(
+        backend, base_url=endpoint.base_url, model=endpoint.model, api_key=endpoint.api_key
+    )
 
 
 def skeleton_source(config: EvalConfig, pool: Sequence[Instance] = ()) -> ss.SkeletonSource:
@@ -66,8 +97,10 @@ def skeleton_source(config: EvalConfig, pool: Sequence[Instance] = ()) -> ss.Ske
     if spec.startswith("replay:"):
         return ss.ReplaySource(Path(spec.partition(":")[2]))
     if spec == "llm":
+        # Without an endpoint resolved by the CLI: the flags alone, never this process's
+        # variables (a worker's).
         settings = config.llm_endpoint or llm.endpoint_settings(
-            config.llm_base_url, config.llm_model
+            config.llm_base_url, config.llm_model, environ={}
         )
         cache = llm.ResponseCache(Path(config.llm_cache)) if config.llm_cache else None
         return ss.LLMSource(llm.ChatClient(settings, cache=cache), pool)

@@ -12,11 +12,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 
 from reduction_lab.evaluation import metrics
-from reduction_lab.evaluation.config import EvalConfig, skeleton_source
+from reduction_lab.evaluation.config import EvalConfig, embedding_backend, skeleton_source
 from reduction_lab.evaluation.rows import EvalRow
 from reduction_lab.planning.status import Status
 from reduction_lab.planning.variants import Variant, planner_variant_of
-from reduction_lab.skeletons import embeddings, sgr
+from reduction_lab.skeletons import sgr
 from reduction_lab.skeletons import sources as ss
 from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.instances import Instance
@@ -52,7 +52,6 @@ def execute(instance: Instance, lines: Sequence[ScriptLine], environment: Enviro
 
 
 _sources: dict[EvalConfig, ss.SkeletonSource] = {}
-_backends: dict[str, embeddings.EmbeddingBackend] = {}
 
 
 def forget_sources() -> None:
@@ -69,13 +68,11 @@ def evaluate(
 
     if config not in _sources:
         _sources[config] = skeleton_source(config, pool)
-    if config.embeddings not in _backends:
-        _backends[config.embeddings] = embeddings.make_backend(config.embeddings)
     initial = _sources[config].initial_plan(instance) if chosen.skeleton else None
     if initial is None:
         grounded = None
     elif chosen.sgr:
-        grounded = sgr.ground(initial, instance.initial, _backends[config.embeddings])
+        grounded = sgr.ground(initial, instance.initial, embedding_backend(config))
     else:
         grounded = sgr.ground_unrefined(initial, instance.initial)
     lines: tuple[ScriptLine, ...]

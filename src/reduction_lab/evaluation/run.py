@@ -115,9 +115,6 @@ def run(
             f"{instances_path} has no instance to evaluate", parameter="instances"
         )
     config = absolute(config)
-    if config.skeletons == "llm" and config.llm_endpoint is None:
-        endpoint = llm.endpoint_settings(config.llm_base_url, config.llm_model)
-        config = replace(config, llm_endpoint=endpoint)
     skeleton_source(config, pool if config.skeletons == "llm" else ())  # fail early
     forget_sources()
     where = jobs.Executor.parse(executor, workers)

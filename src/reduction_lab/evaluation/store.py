@@ -46,6 +46,7 @@ SETTING_FLAGS = {
     "certify": "--certify/--no-certify",
     "llm_base_url": "--llm-base-url",
     "llm_model": "--llm-model",
+    "embedding_model": "$REDUCTION_LAB_EMBEDDING_MODEL",
     "data_dir": "a VirtualHome data directory ($REDUCTION_LAB_DATA_DIR or ../shared/virtualhome):",
     "simulator": "VirtualHome's simulator:",
 }

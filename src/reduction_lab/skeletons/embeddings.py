@@ -16,7 +16,8 @@ embeddings (a) and environmental component embeddings (b)". The paper used OpenA
 - ``minilm-st``: the same model through sentence-transformers itself (torch), the
   reference the numpy pass is tested against.
 - ``openai``: any OpenAI-compatible ``/v1/embeddings`` endpoint through the official
-  ``openai`` client (the optional extra ``llm``), with an on-disk cache.
+  ``openai`` client (the optional extra ``llm``), with an on-disk cache; its endpoint is
+  resolved where the command runs (:func:`openai_endpoint`) and handed to the backend.
 
 ``--embeddings auto`` (the default) is ``minilm`` where it is installed, else ``lexical``
 (:func:`resolve_backend`); what ran is the backend's name, which SGR's results carry.
@@ -39,9 +40,12 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 from pathlib import Path
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from reduction_lab.errors import ReductionLabError
+
+if TYPE_CHECKING:
+    from reduction_lab.skeletons.llm import EndpointSettings
 
 Vector = Mapping[str, float] | Sequence[float]
 
@@ -294,8 +298,8 @@ class OpenAIBackend(_Cached):
         super().__init__()
         from reduction_lab.skeletons import llm
 
-        self._settings = llm.endpoint_settings(base_url, None, api_key)
-        self._model = model or os.environ.get(llm.ENV_EMBEDDING_MODEL) or DEFAULT_EMBEDDING_MODEL
+        self._model = model or DEFAULT_EMBEDDING_MODEL
+        self._settings = llm.EndpointSettings(base_url, self._model, api_key or "EMPTY")
         self._timeout = timeout
         self._max_retries = max_retries
         self._cache_dir = cache_dir
@@ -340,6 +344,24 @@ class OpenAIBackend(_Cached):
                         json.dumps({"model": self._model, "text": text, "embedding": list(vector)}),
                     )
         return [found[t] for t in texts]
+
+
+def openai_endpoint(
+    base_url: str | None = None,
+    model: str | None = None,
+    api_key: str | None = None,
+    *,
+    environ: Mapping[str, str],
+) -> EndpointSettings:
+    """The endpoint of ``--embeddings openai``, resolved once where the command runs: the
+    URL and key as the LLM's (:func:`reduction_lab.skeletons.llm.endpoint_settings`), the
+    model from ``model``, else ``$REDUCTION_LAB_EMBEDDING_MODEL`` of ``environ``, else
+    :data:`DEFAULT_EMBEDDING_MODEL`. The result is what :class:`OpenAIBackend` takes."""
+    from reduction_lab.skeletons import llm
+
+    found = llm.endpoint_settings(base_url, None, api_key, environ=environ)
+    chosen = model or environ.get(llm.ENV_EMBEDDING_MODEL) or DEFAULT_EMBEDDING_MODEL
+    return llm.EndpointSettings(found.base_url, chosen, found.api_key)
 
 
 def resolve_backend(choice: str) -> Backend:

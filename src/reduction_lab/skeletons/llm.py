@@ -11,12 +11,15 @@ reserves 23 of 292 task instances).
 :class:`ChatClient` talks to any OpenAI-compatible chat-completions endpoint (OpenAI,
 vLLM, llama.cpp's server, Ollama) through the official ``openai`` client (the
 optional extra ``llm``). The endpoint comes from arguments (the CLI's flags) or the
-environment (:data:`ENV_BASE_URL`, :data:`ENV_MODEL`, :data:`ENV_API_KEY`, falling
-back to ``OPENAI_BASE_URL`` and ``OPENAI_API_KEY``). Each request has a timeout; rate
-limits (429, honouring ``Retry-After``), server errors, timeouts, dropped connections
-and malformed answers are retried with exponential backoff; other client errors
-(401, 404, ...) fail at once. Answers are cached on disk keyed by the model and the
-whole request, so a run repeats without calling the model again.
+variables the CLI passes (:data:`ENV_BASE_URL`, :data:`ENV_MODEL`, :data:`ENV_API_KEY`,
+falling back to ``OPENAI_BASE_URL`` and ``OPENAI_API_KEY``), resolved once where the
+command runs: nothing here reads ``os.environ``, and the client is always given a base
+URL and a key, so the ``openai`` package does not read its own variables either. Each
+request has a timeout; rate limits (429, honouring ``Retry-After``), server errors,
+timeouts, dropped connections and malformed answers are retried with exponential
+backoff; other client errors (401, 404, ...) fail at once. Answers are cached on disk
+keyed by the model and the whole request, so a run repeats without calling the model
+again.
 """
 
 from __future__ import annotations
@@ -127,10 +130,12 @@ def endpoint_settings(
     base_url: str | None = None,
     model: str | None = None,
     api_key: str | None = None,
-    environ: Mapping[str, str] | None = None,
+    *,
+    environ: Mapping[str, str],
 ) -> EndpointSettings:
-    """Flags first, then ``REDUCTION_LAB_LLM_*``, then ``OPENAI_BASE_URL``/``OPENAI_API_KEY``."""
-    env = os.environ if environ is None else environ
+    """Flags first, then ``REDUCTION_LAB_LLM_*``, then ``OPENAI_BASE_URL``/``OPENAI_API_KEY``
+    of ``environ`` (the CLI passes its process's variables; ``{}``: the flags alone)."""
+    env = environ
     base = base_url or env.get(ENV_BASE_URL) or env.get("OPENAI_BASE_URL") or None
     key = api_key or env.get(ENV_API_KEY) or env.get("OPENAI_API_KEY") or "EMPTY"
     return EndpointSettings(base, model or env.get(ENV_MODEL) or None, key)
@@ -165,12 +170,19 @@ def _import_openai() -> Any:
     return openai
 
 
+OPENAI_BASE_URL = "https://api.openai.com/v1"
+"""The ``openai`` client's own default endpoint, passed explicitly: given no base URL the
+client would read ``$OPENAI_BASE_URL`` of the process it runs in (a worker's)."""
+
+
 def _client(settings: EndpointSettings, timeout: float) -> Any:
     openai = _import_openai()
-    kwargs: dict[str, Any] = {"api_key": settings.api_key, "timeout": timeout, "max_retries": 0}
-    if settings.base_url:
-        kwargs["base_url"] = settings.base_url
-    return openai.OpenAI(**kwargs)
+    return openai.OpenAI(
+        api_key=settings.api_key,
+        base_url=settings.base_url or OPENAI_BASE_URL,
+        timeout=timeout,
+        max_retries=0,
+    )
 
 
 def write_atomic(path: Path, text: str) -> None:
