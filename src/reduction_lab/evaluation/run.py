@@ -11,7 +11,10 @@ had. On a Dask cluster each instance is sent once, not once per variant.
 
 from __future__ import annotations
 
+import json
 import os
+import threading
+import uuid
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -27,33 +30,56 @@ from reduction_lab.evaluation.report import write_report
 from reduction_lab.evaluation.rows import EvalRow
 from reduction_lab.evaluation.tables import summarize, tables_markdown
 from reduction_lab.evaluation.tables import tables as tables_of
+from reduction_lab.jobs import worker_check
+from reduction_lab.jobs.worker_check import WorkerInfo
 from reduction_lab.planning.status import Status
 from reduction_lab.planning.variants import Variant
 from reduction_lab.skeletons import llm
 from reduction_lab.virtualhome.instances import Instance
 
+_reported: set[tuple[str, str]] = set()
+"""The (run, worker address) pairs whose worker record a job has sent back."""
+_reported_lock = threading.Lock()
+
+
+@dataclass(frozen=True)
+class _Finished:
+    """A pair's row, and with the first row a worker makes for a run, that worker's
+    record (what its check found: :func:`reduction_lab.jobs.worker_check.probe`)."""
+
+    row: EvalRow
+    worker: WorkerInfo | None = None
+
 
 @dataclass(frozen=True)
 class _Job:
     """One (instance, variant) pair evaluated, in whichever process runs it; a library
-    error becomes the pair's error row."""
+    error becomes the pair's error row. ``run`` names the run, so that each worker sends
+    its record once (a worker that joined the cluster after the start included)."""
 
     config: EvalConfig
     pool: Sequence[Instance]
+    run: str = ""
 
-    def __call__(self, pair: tuple[Instance, Variant]) -> EvalRow:
+    def __call__(self, pair: tuple[Instance, Variant]) -> _Finished:
         instance, variant = pair
         try:
-            return evaluate(instance, variant, self.config, self.pool)
+            row = evaluate(instance, variant, self.config, self.pool)
         except ReductionLabError as error:
-            return EvalRow.error(instance.id, variant, str(error))
+            row = EvalRow.error(instance.id, variant, str(error))
+        address = worker_check.current_address()
+        with _reported_lock:
+            if (self.run, address) in _reported:
+                return _Finished(row)
+            _reported.add((self.run, address))
+        return _Finished(row, worker_check.probe(EvalReadiness(self.config), address))
 
 
 def _results(
     pairs: list[tuple[Instance, Variant]],
     job: _Job,
-    pool: jobs.Pool[tuple[Instance, Variant], EvalRow],
-) -> Iterator[EvalRow]:
+    pool: jobs.Pool[tuple[Instance, Variant], _Finished],
+) -> Iterator[_Finished]:
     """The rows of the pairs as they finish. In this process each pair runs in a daemon
     thread, so that Ctrl-C interrupts clingo's C code at once (:func:`jobs.abandoned`)."""
     try:
@@ -64,6 +90,11 @@ def _results(
             "the rows written so far stay, the same command resumes",
             parameter="workers",
         ) from None
+
+
+def _key(worker: WorkerInfo) -> str:
+    """A worker's record as text, to tell records apart."""
+    return json.dumps(worker.to_json(), sort_keys=True)
 
 
 def _append(descriptor: int, data: bytes) -> None:
@@ -118,7 +149,7 @@ def run(
     skeleton_source(config, pool if config.skeletons == "llm" else ())  # fail early
     forget_sources()
     where = jobs.Executor.parse(executor, workers)
-    workers_pool = jobs.Pool[tuple[Instance, Variant], EvalRow](
+    workers_pool = jobs.Pool[tuple[Instance, Variant], _Finished](
         where, threaded=True, check=EvalReadiness(config)
     )
     with store.exclusive(out), workers_pool:
@@ -147,13 +178,20 @@ def run(
         resumed = len(chosen) * len(variants) - len(pairs)
         advance = progress(len(chosen) * len(variants), resumed) if progress else None
         new = 0
-        job = _Job(config, pool if config.skeletons == "llm" else [])
+        job = _Job(config, pool if config.skeletons == "llm" else [], uuid.uuid4().hex)
+        known = {_key(w) for w in workers_pool.workers}
         try:
             descriptor = os.open(results, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
         except OSError as error:
             raise ReductionLabError(f"{results}: {error.strerror}") from None
         try:
-            for row in _results(pairs, job, workers_pool):
+            for finished in _results(pairs, job, workers_pool):
+                if finished.worker is not None and _key(finished.worker) not in known:
+                    # A worker that joined during the run: run.json lists it too.
+                    known.add(_key(finished.worker))
+                    with jobs.interrupts_deferred():
+                        store.add_workers(out, [finished.worker])
+                row = finished.row
                 row = replace(row, instance_digest=fingerprint(by_id[row.instance]))
                 line = store.row_line(row)
                 try:

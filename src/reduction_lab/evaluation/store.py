@@ -269,6 +269,21 @@ def check_run(directory: Path, config: EvalConfig, workers: Sequence[WorkerInfo]
         write_atomic(path, json.dumps(updated, indent=1) + "\n")
 
 
+def add_workers(directory: Path, workers: Sequence[WorkerInfo]) -> None:
+    """Add ``workers`` to the list in ``run.json`` (:data:`WORKERS`) of a run that
+    :func:`check_run` recorded or checked: a worker that joined the cluster during the
+    run. A record already there is not added twice; nothing else is changed."""
+    path = directory / MANIFEST
+    try:
+        recorded = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as error:
+        kind = type(error).__name__
+        raise ReductionLabError(f"{path}: cannot record a worker ({kind})") from None
+    updated = _with_workers(recorded, workers)
+    if updated != recorded:
+        write_atomic(path, json.dumps(updated, indent=1) + "\n")
+
+
 def check_fingerprints(
     rows: Iterable[EvalRow],
     chosen: Sequence[Instance],

@@ -1,6 +1,8 @@
 """Whether a worker can serve a run, and what it had: checked on every worker before
 the first job (and by a worker that joins later, before its first job), so that a
-worker without what the run needs stops the run instead of giving degraded rows.
+worker without what the run needs stops the run instead of giving degraded rows. A run
+records every worker that made rows (:func:`current_address` names the one a job runs
+on, so that a worker that joined later is recorded too).
 
 A run supplies a *check*: a picklable callable, run on the worker, returning a
 :class:`Readiness` (what is missing there, and the facts to record, e.g. whether the
@@ -12,6 +14,7 @@ serve the run either (its rows could differ).
 from __future__ import annotations
 
 import platform
+import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import metadata
@@ -68,6 +71,18 @@ def probe(check: Check | None, address: str = "local") -> WorkerInfo:
         readiness.facts,
         readiness.problems,
     )
+
+
+def current_address() -> str:
+    """The address of the Dask worker running this code, else ``local`` (this process or a
+    local worker process, as :func:`probe` names them by default)."""
+    distributed = sys.modules.get("distributed")  # a Dask worker has imported it
+    if distributed is None:
+        return "local"
+    try:
+        return str(distributed.get_worker().address)
+    except ValueError:  # not in a Dask worker's task
+        return "local"
 
 
 def _dask_probe(check: Check | None, dask_worker: Any = None) -> WorkerInfo:
