@@ -102,7 +102,11 @@ def instances_command(
     workers: int,
     out: Path,
 ) -> None:
-    """Map programs onto scenes with VirtualHome's check_script; keep executable ones."""
+    """Map programs onto scenes with VirtualHome's check_script; keep executable ones.
+
+    Resumes: rerunning the same command on an --out it was interrupted on keeps the
+    instances there and prepares the others.
+    """
     from reduction_lab.virtualhome import agreement, data, instances
 
     _require_simulator()
@@ -112,12 +116,19 @@ def instances_command(
     programs = instances.select_programs(data.load_programs(located), sample, seed)
     if not out.parent.exists():
         raise ReductionLabError(f"--out: directory {out.parent} does not exist")
-    outcomes: list[instances.Outcome] = []
+    resumed = instances.resume(out, instances.Settings(chosen, sample, seed))
+    if resumed.notice is not None:
+        click.echo(f"reduction-lab: notice: {resumed.notice}", err=True)
+    # The pairs prepared before count as executable (only those are in the file).
+    outcomes = [instances.Outcome(p, scene, None, "executable") for p, scene in resumed.done]
 
     def executable() -> Iterator[instances.Instance]:
         # Stream: an instance is ~0.7 MB of graphs; keep only the outcomes' reasons.
-        with progress_bar("preparing", len(programs) * len(chosen)) as bar:
-            for outcome in instances.generate(located, chosen, sample, seed, processes=workers):
+        total = len(programs) * len(chosen)
+        with progress_bar("preparing", total, completed=len(resumed.done)) as bar:
+            for outcome in instances.generate(
+                located, chosen, sample, seed, processes=workers, skip=resumed.done
+            ):
                 outcomes.append(
                     instances.Outcome(outcome.program_id, outcome.scene, None, outcome.reason)
                 )
@@ -125,7 +136,7 @@ def instances_command(
                 if outcome.instance is not None:
                     yield outcome.instance
 
-    written = instances.write_jsonl(executable(), out)
+    written = instances.write_jsonl(executable(), out, append=True)
     summary = instances.summarize(outcomes)
     for scene, entry in sorted(summary.items()):
         click.echo(
@@ -134,7 +145,8 @@ def instances_command(
         )
         for reason, count in entry["reasons"].most_common():
             click.echo(f"    {count:5d}  {reason}", err=True)
-    click.echo(f"wrote {written} instances to {out}", err=True)
+    before = f" ({len(resumed.done)} more from before)" if resumed.done else ""
+    click.echo(f"wrote {written} instances to {out}{before}", err=True)
 
 
 @vh.command(

@@ -18,9 +18,11 @@ from __future__ import annotations
 
 import gzip
 import json
+import os
 import zlib
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
+from dataclasses import dataclass
 from pathlib import Path
 from typing import IO, Any, BinaryIO, cast
 
@@ -104,31 +106,101 @@ def iter_lines(path: Path) -> Iterator[tuple[int, str]]:
         raise _cannot(path, "read", error) from None
 
 
-def _open_for_writing(path: Path) -> IO[str]:
+def _open_for_writing(path: Path, mode: str = "w") -> IO[str]:
     # The caller closes it in its own `with`, after the open has been checked.
     if path.suffix == ".gz":
-        return cast(IO[str], gzip.open(path, "wt", encoding="utf-8"))
-    return path.open("w", encoding="utf-8")
+        return cast(IO[str], gzip.open(path, f"{mode}t", encoding="utf-8"))
+    return path.open(mode, encoding="utf-8")
 
 
 @contextmanager
-def writing(path: Path) -> Iterator[IO[str]]:
-    """A text file open for writing (gzipped when its name ends in ``.gz``).
+def writing(path: Path, *, append: bool = False) -> Iterator[IO[str]]:
+    """A text file open for writing (gzipped when its name ends in ``.gz``; ``append``:
+    after what it holds, in a gzip file as a new gzip member).
 
     Failing to open or write it is an error naming it; on any error (not an interrupt,
-    which keeps what was written) the file is removed, so none is left half-written.
+    which keeps what was written) a new file is removed, so none is left half-written
+    (a file appended to keeps what it held: :func:`read_whole_lines` drops a line cut
+    short).
     """
     path = Path(path)
     try:
-        handle = _open_for_writing(path)
+        handle = _open_for_writing(path, "a" if append else "w")
     except OSError as error:
         raise _cannot(path, "write", error) from None
     try:
         with handle:
             yield handle
     except OSError as error:
-        path.unlink(missing_ok=True)
+        if not append:
+            path.unlink(missing_ok=True)
         raise _cannot(path, "write", error) from None
     except Exception:
-        path.unlink(missing_ok=True)
+        if not append:
+            path.unlink(missing_ok=True)
         raise
+
+
+@dataclass(frozen=True)
+class WholeLines:
+    """The whole lines of a file (each without its newline), and what was cut short
+    after them: a last line without its newline, or a gzip stream that ends early."""
+
+    lines: tuple[bytes, ...]
+    dropped: int = 0  # bytes of text after the last newline
+    stream_cut: bool = False  # a gzip stream cut short or damaged after these lines
+
+    @property
+    def clean(self) -> bool:
+        return not self.dropped and not self.stream_cut
+
+
+def _gunzip_prefix(path: Path, raw: bytes) -> tuple[bytes, bool]:
+    """What the gzip members of ``raw`` decompress to, up to where they are cut short,
+    and whether they are."""
+    if raw and not raw.startswith(b"\x1f\x8b"):
+        raise ReductionLabError(f"{path}: not a gzip file, though named .gz")
+    text, rest = bytearray(), raw
+    while rest:
+        member = zlib.decompressobj(wbits=31)
+        try:
+            text += member.decompress(rest)
+        except zlib.error:
+            return bytes(text), True
+        if not member.eof:
+            return bytes(text), True
+        rest = member.unused_data
+    return bytes(text), False
+
+
+def read_whole_lines(path: Path) -> WholeLines:
+    """A file's whole lines (gunzipped when its name ends in ``.gz``), tolerating an end
+    cut short by a hard kill during a write: what follows the last whole line is
+    reported, not read."""
+    path = Path(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as error:
+        raise _cannot(path, "read", error) from None
+    text, cut = _gunzip_prefix(path, raw) if path.suffix == ".gz" else (raw, False)
+    keep = text.rfind(b"\n") + 1
+    return WholeLines(tuple(text[:keep].split(b"\n")[:-1]), len(text) - keep, cut)
+
+
+def replace_lines(path: Path, lines: Iterable[bytes]) -> None:
+    """Write ``lines`` (each without its newline) as the whole file, to a temporary file
+    beside it renamed over it: an interrupt leaves the old file or the new one."""
+    path = Path(path)
+    temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        with temporary.open("wb") as raw:
+            if path.suffix == ".gz":
+                with gzip.GzipFile(fileobj=raw, mode="wb") as packed:
+                    packed.writelines(line + b"\n" for line in lines)
+            else:
+                raw.writelines(line + b"\n" for line in lines)
+        os.replace(temporary, path)
+    except OSError as error:
+        raise _cannot(path, "write", error) from None
+    finally:
+        temporary.unlink(missing_ok=True)

@@ -22,7 +22,7 @@ from pathlib import Path
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError, SourceLocation
-from reduction_lab.jobs import Executor, run
+from reduction_lab.jobs import Executor, interrupts_deferred, run
 from reduction_lab.virtualhome import data, files, simulator
 from reduction_lab.virtualhome.data import DataDir, Program
 from reduction_lab.virtualhome.scene import SceneGraph, graph_problem
@@ -192,15 +192,26 @@ def _prepare(program: Program, scene: int, scene_graph: dict[str, Any], seed: in
 
 
 def generate(
-    located: DataDir, scenes: Iterable[int], limit: int | None, seed: int, processes: int = 1
+    located: DataDir,
+    scenes: Iterable[int],
+    limit: int | None,
+    seed: int,
+    processes: int = 1,
+    skip: frozenset[tuple[str, int]] = frozenset(),
 ) -> Iterator[Outcome]:
-    """Prepare the selected programs on each scene, in order (scene, then program id)."""
+    """Prepare the selected programs on each scene, in order (scene, then program id),
+    but the (program id, scene) pairs of ``skip`` (prepared before: :func:`resume`)."""
     scenes = tuple(scenes)
     for scene in scenes:
         data.load_scene(located, scene)  # fail early on a missing or malformed scene file
     simulator.configure(located.resources_dir)  # and on a bad resource file
     programs = select_programs(data.load_programs(located), limit, seed)
-    jobs = ((program, scene, seed) for scene in scenes for program in programs)
+    jobs = (
+        (program, scene, seed)
+        for scene in scenes
+        for program in programs
+        if (program.id, scene) not in skip
+    )
     yield from run(
         _prepare_one,
         jobs,
@@ -210,17 +221,141 @@ def generate(
     )
 
 
-def write_jsonl(instances: Iterable[Instance], path: Path) -> int:
-    """Write instances one JSON object a line (gzipped if ``path`` ends in .gz).
+def write_jsonl(
+    instances: Iterable[Instance],
+    path: Path,
+    settings: Settings | None = None,
+    *,
+    append: bool = False,
+) -> int:
+    """Write instances one JSON object a line (gzipped if ``path`` ends in .gz), after a
+    first line recording ``settings`` when given; ``append``: after what ``path`` holds.
 
-    A file that cannot be written is an error naming it, and leaves no file behind.
+    Each line is written whole (Ctrl-C is held back meanwhile). A new file that cannot
+    be written is an error naming it, and leaves no file behind.
     """
     count = 0
-    with files.writing(path) as handle:
+    with files.writing(path, append=append) as handle:
+        if settings is not None:
+            handle.write(_line(settings.to_json()))
         for instance in instances:
-            handle.write(json.dumps(instance.to_json(), separators=(",", ":")) + "\n")
+            line = _line(instance.to_json())
+            with interrupts_deferred():
+                handle.write(line)
+                handle.flush()
             count += 1
     return count
+
+
+def _line(record: dict[str, Any]) -> str:
+    return json.dumps(record, separators=(",", ":")) + "\n"
+
+
+HEADER = "vh_instances"
+"""The key of the first line of a file ``vh instances`` writes: the settings it was made
+with, so that the same command resumes it (other readers skip that line)."""
+
+
+@dataclass(frozen=True)
+class Settings:
+    """What an instances file was made with: the scenes, ``--sample`` and ``--seed``
+    (its records are a function of these and the data directory)."""
+
+    scenes: tuple[int, ...]
+    sample: int | None
+    seed: int
+
+    def to_json(self) -> dict[str, Any]:
+        return {HEADER: {"scenes": sorted(self.scenes), "sample": self.sample, "seed": self.seed}}
+
+    def differences(self, recorded: dict[str, Any]) -> list[str]:
+        """The flags whose value differs from ``recorded`` (a header's settings), as
+        ``--flag HERE here, THERE there``."""
+        here = self.to_json()[HEADER]
+        shown = {"scenes": "--scene", "sample": "--sample", "seed": "--seed"}
+        return [
+            f"{shown[key]} {_show(here[key])} here, {_show(recorded.get(key))} there"
+            for key in here
+            if recorded.get(key) != here[key]
+        ]
+
+
+def _show(value: Any) -> str:
+    if isinstance(value, list):
+        return ",".join(map(str, value))
+    return "unset" if value is None else str(value)
+
+
+def _is_header(line: str | bytes) -> bool:
+    prefix = '{"' + HEADER + '"'
+    return line.startswith(prefix.encode() if isinstance(line, bytes) else prefix)
+
+
+@dataclass(frozen=True)
+class Resumed:
+    """An instances file made ready to be continued: the (program id, scene) pairs it
+    holds, and a notice when a line cut short by a hard kill was dropped."""
+
+    done: frozenset[tuple[str, int]]
+    notice: str | None = None
+
+
+def resume(path: Path, settings: Settings) -> Resumed:
+    """For ``vh instances --out path``: a new (or empty) file gets its settings line; a
+    file made with the same ``settings`` keeps its whole records (a last one cut short
+    is dropped, with a notice) and says which pairs it holds. A file made with other
+    settings, or not by ``vh instances`` (no settings line), is refused, naming the
+    flag: its records are not those this run would add to."""
+    found = files.read_whole_lines(path) if path.exists() else files.WholeLines(())
+    lines = found.lines
+    if not lines:  # new, or not even its settings line was written whole
+        write_jsonl((), path, settings)
+        return Resumed(frozenset())
+    if not _is_header(lines[0]):
+        raise ReductionLabError(
+            f"{path} holds no record of the settings it was made with "
+            "(not written by this version of vh instances); remove it or use another --out",
+            parameter="out",
+        )
+    try:
+        recorded = json.loads(lines[0])[HEADER]
+    except (ValueError, TypeError, KeyError):
+        raise ReductionLabError(
+            "not a settings line of vh instances", SourceLocation(str(path), 1, 1)
+        ) from None
+    if changed := settings.differences(recorded if isinstance(recorded, dict) else {}):
+        raise ReductionLabError(
+            f"{path} holds instances made with other settings ({'; '.join(changed)}); "
+            "rerun with its settings or use another --out",
+            parameter="out",
+        )
+    done = set()
+    for number, raw in enumerate(lines[1:], start=2):
+        if not raw.strip():
+            continue
+        text = files.decode_text(raw, str(path), number)
+        try:
+            record = json.loads(text)
+            identifier, scene = str(record["id"]), int(record["scene"])
+        except (ValueError, TypeError, KeyError):
+            raise ReductionLabError(
+                "not an instance record; remove it or use another --out",
+                SourceLocation(str(path), number, 1),
+            ) from None
+        done.add((identifier.rsplit("@scene", 1)[0], scene))
+    notice = None
+    if not found.clean:
+        files.replace_lines(path, lines)
+        what = (
+            f"a truncated last line ({found.dropped} bytes"
+            if found.dropped
+            else "the end of a gzip stream ("
+        )
+        notice = (
+            f"{path}:{len(lines) + 1}: dropped {what}, cut short by an interrupted write); "
+            "its instance is prepared again"
+        )
+    return Resumed(frozenset(done), notice)
 
 
 def _existing(path: Path) -> Path:
@@ -232,7 +367,7 @@ def _existing(path: Path) -> Path:
 def iter_jsonl(path: Path) -> Iterator[Instance]:
     """Read an instances file written by :func:`write_jsonl`, one instance at a time."""
     for number, line in files.iter_lines(_existing(path)):
-        if line.strip():
+        if line.strip() and not (number == 1 and _is_header(line)):
             yield _parse_record(line, path, number)
 
 
@@ -259,7 +394,11 @@ def read_jsonl(path: Path) -> list[Instance]:
 def count_jsonl(path: Path) -> int:
     """The number of instances in a file (without parsing them; the whole file is read,
     so a file that is not UTF-8 or a truncated gzip file is an error before any work)."""
-    return sum(1 for _, line in files.iter_lines(_existing(path)) if line.strip())
+    return sum(
+        1
+        for number, line in files.iter_lines(_existing(path))
+        if line.strip() and not (number == 1 and _is_header(line))
+    )
 
 
 def find_instance(path: Path, instance_id: str) -> Instance | None:
