@@ -106,11 +106,17 @@ def iter_lines(path: Path) -> Iterator[tuple[int, str]]:
         raise _cannot(path, "read", error) from None
 
 
-def _open_for_writing(path: Path, mode: str = "w") -> IO[str]:
+def _open_for_writing(path: Path) -> IO[str]:
     # The caller closes it in its own `with`, after the open has been checked.
     if path.suffix == ".gz":
-        return cast(IO[str], gzip.open(path, f"{mode}t", encoding="utf-8"))
-    return path.open(mode, encoding="utf-8")
+        return cast(IO[str], gzip.open(path, "wt", encoding="utf-8"))
+    return path.open("w", encoding="utf-8")
+
+
+def _open_for_appending(path: Path) -> IO[str]:
+    if path.suffix == ".gz":  # a new gzip member: readers see one stream
+        return cast(IO[str], gzip.open(path, "at", encoding="utf-8"))
+    return path.open("a", encoding="utf-8")
 
 
 @contextmanager
@@ -125,7 +131,7 @@ def writing(path: Path, *, append: bool = False) -> Iterator[IO[str]]:
     """
     path = Path(path)
     try:
-        handle = _open_for_writing(path, "a" if append else "w")
+        handle = _open_for_appending(path) if append else _open_for_writing(path)
     except OSError as error:
         raise _cannot(path, "write", error) from None
     try:
