@@ -288,7 +288,9 @@ def _show(value: Any) -> str:
 
 def _is_header(line: str | bytes) -> bool:
     prefix = '{"' + HEADER + '"'
-    return line.startswith(prefix.encode() if isinstance(line, bytes) else prefix)
+    if isinstance(line, bytes):
+        return line.startswith(prefix.encode())
+    return line.startswith(prefix)
 
 
 @dataclass(frozen=True)
