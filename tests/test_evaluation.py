@@ -343,7 +343,8 @@ def test_damaged_or_foreign_outputs_are_one_line_errors(
     other = tmp_path / "other.jsonl"
     homes = _homes(2)
     initial = homes[0].initial
-    changed = replace(initial, nodes=initial.nodes[:-1]).to_json()
+    changed = initial.to_json()  # one more state on a node: a well-formed other graph
+    changed["nodes"][-1] = {**changed["nodes"][-1], "states": ["DIRTY"]}
     write_jsonl([replace(homes[0], init_graph=changed), homes[1]], other)
     run_cli(*args, "--out", str(tmp_path / "fresh"))
     result = run_cli(*args[:2], str(other), *args[3:], "--out", str(tmp_path / "fresh"))
