@@ -153,11 +153,39 @@ def _home_with_a_towel_on_the_chair() -> Instance:
     return Instance("test/chair", 0, "Sit on the chair", "", graph, graph, ())
 
 
-def test_a_rejected_plan_widens_the_domain_and_is_never_returned() -> None:
-    # D* at level 0 misses the towel ON the chair, so the chair looks free; over all
-    # objects it is full (one seat). The certificate rejects the plan, D* widens.
+def test_the_occupancy_of_a_seat_is_in_d_star_from_the_start() -> None:
+    # The towel ON the one-seat chair is in D* at level 0 (ON backwards into something
+    # sittable): the chair is seen full at once and the towel is moved first.
     instance = _home_with_a_towel_on_the_chair()
-    result = pipeline.plan_instance(instance, parse_skeleton("sit(13)"), environment=OFFLINE)
+    assert 14 in reducer.reduce_domain(instance.initial, {13}, level=0).domain
+    result = pipeline.plan_instance(
+        instance, parse_skeleton("sit(13)"), environment=OFFLINE, isolate=False
+    )
+    assert result.status == Status.SOLVED and result.widenings == 0
+    assert result.plan[-1] == "[SIT] <chair> (13)" and "[GRAB] <towel> (14)" in result.plan
+    assert result.certified_full_program is True
+
+
+def _without_occupancy(graph, level=0):  # type: ignore[no-untyped-def]
+    """ℛ as if level 0 left out what is ON a seat: a D* that misses a precondition."""
+    pairs = _RELATION_PAIRS(graph, level)
+    if level >= 1:
+        return pairs
+    return frozenset(p for p in pairs if not (p[0] == 13 and p[1] == 14))
+
+
+_RELATION_PAIRS = reducer.relation_pairs
+
+
+def test_a_rejected_plan_widens_the_domain_and_is_never_returned(monkeypatch) -> None:  # type: ignore[no-untyped-def]
+    # A D* that misses the towel ON the chair (the reduction made blind to it here) lets
+    # the chair look free; over all objects it is full (one seat). The certificate
+    # rejects the plan, D* widens.
+    monkeypatch.setattr(reducer, "relation_pairs", _without_occupancy)
+    instance = _home_with_a_towel_on_the_chair()
+    result = pipeline.plan_instance(
+        instance, parse_skeleton("sit(13)"), environment=OFFLINE, isolate=False
+    )
     assert result.status == Status.SOLVED and result.ended == Ended.PLAN
     assert result.widenings >= 1
     assert "not executable over all objects (full)" in result.notes[0]
@@ -167,12 +195,12 @@ def test_a_rejected_plan_widens_the_domain_and_is_never_returned() -> None:
     assert result.reason == f"simulator not checked: {OFFLINE.simulator_problem}"
 
 
-def test_the_simulator_certifies_the_widened_plan() -> None:
+def test_the_simulator_certifies_the_plan_that_frees_the_seat() -> None:
     located = virtualhome_simulator_or_skip()
     with_simulator = environment.Environment(located, None)
     instance = _home_with_a_towel_on_the_chair()
     result = pipeline.plan_instance(instance, parse_skeleton("sit(13)"), environment=with_simulator)
-    assert result.status == Status.SOLVED and result.widenings >= 1
+    assert result.status == Status.SOLVED and "[GRAB] <towel> (14)" in result.plan
     assert result.certified_full_program is True and result.certified_simulator is True
     assert result.reason == ""
 

@@ -12,14 +12,17 @@ D* (``docs/planner.md`` explains each against ``encodings/step.lp``). Level 0:
 
 * INSIDE and ON, forwards: an object's containers and support decide its room
   (walk), whether it is inside something closed (grab) and where a grab records
-  it came from; HOLDS from the character (a held object takes a hand).
+  it came from; HOLDS from the character (a held object takes a hand);
+* ON backwards into something one can sit or lie on: its occupancy (``sit_limit``,
+  ``lie_limit`` in ``step.lp`` count what is on it), which a D* without those objects
+  undercounts, so that a plan would sit on a full couch that the simulator refuses.
 
 Widening, when a plan over D* fails the full-program certificate, adds at level 1
 
 * CLOSE from the character and from objects it can hold (``close_to`` through a
   neighbour; a grab's origin may be a CLOSE neighbour);
-* ON backwards into something one can sit or lie on (its occupancy), and INSIDE
-  backwards into something that opens (a walk to it comes close to its contents);
+* INSIDE backwards into something that opens (a walk to it comes close to its
+  contents);
 
 at level 2 one hop of CLOSE and FACING from every member, and at level 3 it gives
 up reducing (every object).
@@ -78,12 +81,12 @@ def relation_pairs(
             continue
         if kind in ("INSIDE", "ON") or (kind in ("HOLDS_RH", "HOLDS_LH") and a in character):
             pairs.add((a, b))
+        if kind == "ON" and props(b) & {"SITTABLE", "LIEABLE"}:
+            pairs.add((b, a))
         if level < 1:
             continue
         if (kind == "CLOSE" and a in character) or (kind == "CLOSE" and holdable(a)):
             pairs.add((a, b))
-        if kind == "ON" and props(b) & {"SITTABLE", "LIEABLE"}:
-            pairs.add((b, a))
         if kind == "INSIDE" and "CAN_OPEN" in props(b) and not scene.node(b).is_room:
             pairs.add((b, a))
     return frozenset(pairs)
