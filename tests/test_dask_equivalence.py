@@ -237,3 +237,39 @@ def test_the_first_element_is_sent_once_not_per_job(cluster: str) -> None:
     assert shared == each == expected
     assert once == len(bigs)
     assert per_job >= len(pairs)  # what share_first saves (Dask may pickle a job twice)
+
+
+@pytest.mark.parametrize("how", ["SIGINT", "SIGTERM"])
+def test_a_dask_run_stops_at_once(cluster: str, how: str) -> None:
+    """Ctrl-C (SIGINT to the command's process group) or SIGTERM (to the command alone)
+    ends a ``verify`` on the cluster within 2 s, exit 130, one line, no traceback; the
+    cluster's workers are the cluster's, and serve the next run."""
+    import signal
+
+    argv = ["verify", "--samples", "100000", "--seed", "1", "--executor", cluster]
+    process = subprocess.Popen(
+        [sys.executable, "-m", "reduction_lab", *argv],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        start_new_session=True,
+    )
+    time.sleep(6)  # connected, checked the workers, and busy with samples
+    assert process.poll() is None, process.communicate()
+    sent = time.monotonic()
+    if how == "SIGINT":
+        os.killpg(process.pid, signal.SIGINT)
+    else:
+        process.send_signal(signal.SIGTERM)
+    try:
+        _stdout, stderr = process.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        os.killpg(process.pid, signal.SIGKILL)
+        pytest.fail(f"still running 30 s after {how}")
+    seconds = time.monotonic() - sent
+    assert "Traceback" not in stderr, stderr
+    assert process.returncode == 130, stderr
+    assert stderr.strip().splitlines()[-1].startswith("reduction-lab: interrupted"), stderr
+    assert seconds < 2.0, f"took {seconds:.2f} s after {how}"
+    again = _cli("verify", "--claim", "lin-zhao", "--samples", "5", "--executor", cluster)
+    assert again.returncode == 0, again.stderr
