@@ -89,7 +89,7 @@ def test_demo_runs_without_data(run_cli) -> None:
         (["ground", "{prog}", "--mode", "fast"], "reduction-lab: error: --mode: "),
         (["models", "{prog}", "-n", "x"], "reduction-lab: error: -n: "),
         (["ground", "{bad}"], "bad.lp:2:5: syntax error"),
-        (["ground", "{unsupported}"], "unsupported.lp:1:1: disjunctive head"),
+        (["ground", "{unsupported}"], "unsupported.lp:1:6: theory atom"),
         (["ground", "{prog}", "--max-ground-rules", "2"], "--max-ground-rules"),
     ],
 )
@@ -97,7 +97,7 @@ def test_bad_input_is_one_line_and_exit_2(run_cli, write_program, args, message)
     files = {
         "{prog}": write_program(PI_PRIME),
         "{bad}": write_program("ok.\np(X :- q.\n", "bad.lp"),
-        "{unsupported}": write_program("a ; b.\n", "unsupported.lp"),
+        "{unsupported}": write_program("a :- &diff { x } <= 1.\n", "unsupported.lp"),
     }
     result = run_cli(*(files.get(arg, arg) for arg in args))
     assert result.exit_code == 2

@@ -28,16 +28,9 @@ def test_accepts_the_fragment() -> None:
 @pytest.mark.parametrize(
     ("text", "construct", "column"),
     [
-        ("p.\na ; b.", "disjunctive head", 1),
-        ("p :- #count { X : q(X) } > 1.", "body aggregate", 6),
-        ("#external e.", "#external", 1),
-        ("p :- q : r.", "conditional literal", 6),
-        ("p :- not not q.", "double negation", 6),
         ("p :- @f(1) = 1.", "script function call", 6),
-        ("#program step(t).", "#program step", 1),
-        ("#minimize { 1,X : p(X) }.", "optimisation", 13),
         ("a :- &diff { x } <= 1.", "theory atom", 6),
-        ("{ a } != 1.", "!=", 1),
+        ("p :- #count { X : q(X) } > @f(1).", "script function call", 28),
     ],
 )
 def test_refuses_constructs_outside_the_fragment(text: str, construct: str, column: int) -> None:
@@ -45,8 +38,30 @@ def test_refuses_constructs_outside_the_fragment(text: str, construct: str, colu
         parse_program(text, "prog.lp")
     message = str(caught.value)
     assert construct in message
+    assert message.startswith(f"prog.lp:1:{column}:")
+
+
+@pytest.mark.parametrize(
+    ("text", "construct", "column"),
+    [
+        ("p.\na ; b.", "disjunctive head", 1),
+        ("p :- #count { X : q(X) } > 1.", "body aggregate", 6),
+        ("#external e.", "#external", 1),
+        ("p :- q : r.", "conditional literal", 6),
+        ("p :- not not q.", "double negation", 6),
+        ("#program step(t).", "program part", 1),
+        ("#minimize { 1,X : p(X) }.", "optimisation", 13),
+        ("{ a } != 1.", "!=", 1),
+    ],
+)
+def test_extended_constructs_are_named_where_they_first_occur(
+    text: str, construct: str, column: int
+) -> None:
+    program = parse_program(text, "prog.lp")
+    assert program.extended
     line = 2 if text.startswith("p.\n") else 1
-    assert message.startswith(f"prog.lp:{line}:{column}:")
+    assert construct in program.describe_extensions()
+    assert f"(prog.lp:{line}:{column})" in program.describe_extensions()
 
 
 def test_script_is_refused(tmp_path) -> None:
@@ -78,8 +93,8 @@ def test_several_files_are_one_program(tmp_path) -> None:
 def test_error_in_second_file_names_that_file(tmp_path) -> None:
     first, second = tmp_path / "a.lp", tmp_path / "b.lp"
     first.write_text("p(1).\n")
-    second.write_text("q.\na ; b.\n")
-    with pytest.raises(UnsupportedConstructError, match=r"b\.lp:2:1: disjunctive head"):
+    second.write_text("q.\na :- @f(1) = 1.\n")
+    with pytest.raises(UnsupportedConstructError, match=r"b\.lp:2:6: script function call"):
         load_program([first, second])
 
 

@@ -22,9 +22,33 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Literal
 
-from clingo import Symbol
+from clingo import Symbol, SymbolType
 
 GroundingMode = Literal["exact", "clingo"]
+
+AUXILIARY = "__rl_aux"
+"""The predicate of the atoms a translation adds (clingo's own auxiliary atoms, the
+counters of weight rules): reserved, and projected away from every answer set printed."""
+
+
+def is_auxiliary(atom: Symbol) -> bool:
+    """Whether ``atom`` is an auxiliary atom of a translation (``__rl_aux(...)``)."""
+    return atom.type is SymbolType.Function and atom.name == AUXILIARY
+
+
+@dataclass(frozen=True, order=True)
+class ShownSymbol:
+    """One line of clingo's output table: ``symbol`` is printed in an answer set I iff
+    ``positive`` ⊆ I and ``negative`` ∩ I = ∅ (``#show p/1``, ``#show t : body``)."""
+
+    symbol: Symbol
+    positive: tuple[Symbol, ...] = ()
+    negative: tuple[Symbol, ...] = ()
+
+    def holds(self, answer: frozenset[Symbol]) -> bool:
+        return all(a in answer for a in self.positive) and not any(
+            a in answer for a in self.negative
+        )
 
 
 def _sorted_unique(atoms: Iterable[Symbol]) -> tuple[Symbol, ...]:
@@ -125,11 +149,19 @@ class GroundProgram:
 
     ``domain`` is the set D of constants it was grounded over and ``mode`` the
     grounding mode (``exact`` or ``clingo``, see :mod:`reduction_lab.grounding`).
+
+    A program translated from clingo's grounding of an extended program
+    (:mod:`reduction_lab.grounding.translate`) has ``translated`` set, its ``domain``
+    empty, its output table in ``shown`` (what clingo prints of an answer set) and in
+    ``notes`` the directives that do not change its answer sets (``#minimize``, ...).
     """
 
     rules: tuple[GroundRule, ...]
     domain: frozenset[Symbol] = field(default_factory=frozenset)
     mode: GroundingMode = "exact"
+    translated: bool = False
+    shown: tuple[ShownSymbol, ...] | None = None
+    notes: tuple[str, ...] = ()
 
     @staticmethod
     def from_rules(
@@ -139,6 +171,13 @@ class GroundProgram:
     ) -> GroundProgram:
         """Build a program, dropping duplicate rules but keeping first-seen order."""
         return GroundProgram(tuple(dict.fromkeys(rules)), frozenset(domain), mode)
+
+    def project(self, answer: frozenset[Symbol], show_all: bool = False) -> frozenset[Symbol]:
+        """An answer set as printed: the atoms of clingo's output table that hold in it
+        (with ``show_all``, or without a table, every atom but the auxiliary ones)."""
+        if show_all or self.shown is None:
+            return frozenset(atom for atom in answer if not is_auxiliary(atom))
+        return frozenset(entry.symbol for entry in self.shown if entry.holds(answer))
 
     def __iter__(self) -> Iterator[GroundRule]:
         return iter(self.rules)

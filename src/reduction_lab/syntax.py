@@ -10,7 +10,8 @@ clingo syntax. The fragment is
 * choice rules ``l { a(X) : d(X); b } u :- body.`` with optional bounds;
 * classical negation ``-p(X)`` (an atom of its own, with the implicit
   constraint ``:- p(X), -p(X).``);
-* ``#show`` (accepted and ignored: the engine always works on all atoms).
+* ``#show`` (read for programs outside the fragment, below; ignored inside it: the engine
+  then works on all atoms).
 
 Programs are UTF-8 text. clingo's identifiers are ASCII, so a non-ASCII character
 outside a string or a comment (``p(été).``) is refused, as clingo refuses it, with a
@@ -18,12 +19,16 @@ outside a string or a comment (``p(été).``) is refused, as clingo refuses it, 
 count bytes, as clingo's do); so are bytes that are not UTF-8. Terms may be nested at
 most :data:`MAX_TERM_DEPTH` deep (``f(f(...))``): the engine's term walkers recurse.
 
-Everything else (disjunction, body aggregates, conditional literals in bodies,
-double negation, ``#external``, theory atoms, ``#script``, ``#program`` parts
-other than ``base``, optimisation statements, ``@``-functions) is refused with
-an :class:`~reduction_lab.errors.UnsupportedConstructError`,
+The constructs of :data:`TRANSLATED` (aggregates, conditional literals, disjunction,
+``not not``, ``#true``/``not`` in heads, ``#external``, ``#minimize``, ``#heuristic``,
+``#project``, ``#program`` parts) make the program *extended*: it is accepted, its
+:attr:`Program.extensions` name them, and it is grounded by clingo and translated into
+normal and choice rules (:mod:`reduction_lab.grounding.translate`). The rest (theory
+atoms, ``#theory``, ``#script``, ``@``-functions, ``#edge``) is refused with an
+:class:`~reduction_lab.errors.UnsupportedConstructError`,
 ``file:line:column: CONSTRUCT is not supported: REASON``, the construct and its reason
-taken from the one table :data:`reduction_lab.unsupported.UNSUPPORTED`.
+taken from the one table :data:`reduction_lab.unsupported.UNSUPPORTED`. ``#defined``
+only silences clingo's warnings and is skipped.
 
 >>> program = parse_program("f(a). f(b). g(a,b). :- g(X,Y), f(X), f(Y).")
 >>> [str(rule) for rule in program.rules]
@@ -44,9 +49,21 @@ from reduction_lab.errors import (
     ProgramSyntaxError,
     ReductionLabError,
     SourceLocation,
-    UnsupportedConstructError,
 )
+from reduction_lab.source_text import check_characters, decode_program
 from reduction_lab.unsupported import Construct, refusal
+
+__all__ = [
+    "MAX_TERM_DEPTH",
+    "TRANSLATED",
+    "Program",
+    "check_characters",
+    "check_depth",
+    "decode_program",
+    "load_program",
+    "location_of",
+    "parse_program",
+]
 
 _T = ast.ASTType
 
@@ -64,18 +81,55 @@ _CLINGO_MESSAGE = re.compile(
 )
 
 
+TRANSLATED = frozenset(
+    {
+        Construct.DISJUNCTION,
+        Construct.HEAD_AGGREGATE,
+        Construct.BODY_AGGREGATE,
+        Construct.CONDITIONAL_LITERAL,
+        Construct.EXTERNAL,
+        Construct.OPTIMISATION,
+        Construct.HEURISTIC,
+        Construct.PROJECT,
+        Construct.PROGRAM_PART,
+        Construct.NEGATED_HEAD,
+        Construct.TRUE_HEAD,
+        Construct.NOT_EQUAL_BOUND,
+        Construct.NON_ATOM_ELEMENT,
+        Construct.DOUBLE_NEGATION,
+    }
+)
+"""The constructs outside the fragment that the engine accepts through clingo's grounding
+and the translation of :mod:`reduction_lab.grounding.translate`."""
+
+
 @dataclass(frozen=True)
 class Program:
     """A program with variables: its rules and ``#const`` definitions.
 
     ``rules`` holds clingo AST ``Rule`` nodes with pools already expanded
     (``p(a;b).`` becomes two rules), in source order. ``definitions`` holds the
-    ``#const`` statements; clingo applies them when it grounds.
+    ``#const`` statements; clingo applies them when it grounds. ``statements`` is every
+    statement as parsed (what clingo grounds for an extended program), ``extensions`` the
+    first place each construct of :data:`TRANSLATED` occurs (empty inside the fragment)
+    and ``parts`` the ``#program`` parts other than ``base`` (name, arity).
     """
 
     rules: tuple[ast.AST, ...]
     definitions: tuple[ast.AST, ...]
     sources: tuple[str, ...]
+    statements: tuple[ast.AST, ...] = ()
+    extensions: tuple[tuple[Construct, SourceLocation], ...] = ()
+    parts: frozenset[tuple[str, int]] = frozenset()
+
+    @property
+    def extended(self) -> bool:
+        """Whether the program uses a construct outside the fragment (:data:`TRANSLATED`)."""
+        return bool(self.extensions)
+
+    def describe_extensions(self) -> str:
+        """The constructs that make the program extended, each at its first place."""
+        return ", ".join(f"{construct} ({where})" for construct, where in self.extensions)
 
     def text(self) -> str:
         """The program in clingo syntax (definitions first)."""
@@ -95,86 +149,6 @@ def parse_program(text: str, name: str = "<string>") -> Program:
     """Parse a program given as text; ``name`` is used in error locations."""
     check_characters(text, name)
     return _parse([(name, text)])
-
-
-def decode_program(data: bytes, name: str) -> str:
-    """Program bytes as text: UTF-8, else a :class:`ProgramSyntaxError` at the first bad byte.
-
-    >>> decode_program(b"p(a).\\n\\xffq.", "x.lp")
-    Traceback (most recent call last):
-    ...
-    reduction_lab.errors.ProgramSyntaxError: x.lp:2:1: byte 0xff is not UTF-8 ...
-    """
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as error:
-        start = error.start
-        line_start = data.rfind(b"\n", 0, start) + 1
-        location = SourceLocation(name, data.count(b"\n", 0, start) + 1, start - line_start + 1)
-        raise ProgramSyntaxError(
-            f"byte 0x{data[start]:02x} is not UTF-8 (programs are read as UTF-8)", location
-        ) from None
-
-
-def check_characters(text: str, name: str) -> None:
-    """Refuse a non-ASCII character outside strings, comments and ``#script`` blocks.
-
-    clingo's lexer refuses such a character too, but its message then holds a partial
-    UTF-8 sequence that its Python logger cannot decode; so the engine looks first.
-
-    >>> check_characters('p("été"). % été', "x.lp")
-    >>> check_characters("p(été).", "x.lp")
-    Traceback (most recent call last):
-    ...
-    reduction_lab.errors.ProgramSyntaxError: x.lp:1:3: lexer error, unexpected 'é' ...
-    """
-    if text.isascii():
-        return
-    index = _first_foreign_character(text)
-    if index is None:
-        return
-    line_start = text.rfind("\n", 0, index) + 1
-    line = text.count("\n", 0, index) + 1
-    column = len(text[line_start:index].encode("utf-8", "surrogatepass")) + 1
-    character = text[index]
-    shown = repr(character)[1:-1] if character.isprintable() else f"U+{ord(character):04X}"
-    raise ProgramSyntaxError(
-        f"lexer error, unexpected '{shown}' (clingo's identifiers are ASCII; other "
-        "characters may occur only in strings and comments)",
-        SourceLocation(name, line, column),
-    )
-
-
-def _first_foreign_character(text: str) -> int | None:
-    """The index of the first non-ASCII character that clingo's lexer would read as a token."""
-    index, length, depth = 0, len(text), 0
-    while index < length:
-        character = text[index]
-        if depth:  # inside %* ... *%, which nests
-            if text.startswith("%*", index):
-                depth, index = depth + 1, index + 2
-            elif text.startswith("*%", index):
-                depth, index = depth - 1, index + 2
-            else:
-                index += 1
-        elif text.startswith("%*", index):
-            depth, index = 1, index + 2
-        elif character == "%":
-            end = text.find("\n", index)
-            index = length if end < 0 else end
-        elif character == '"':
-            index += 1
-            while index < length and text[index] not in '"\n':
-                index += 2 if text[index] == "\\" else 1
-            index += 1
-        elif text.startswith("#script", index):
-            end = text.find("#end", index)
-            index = length if end < 0 else end + 4
-        elif not character.isascii():
-            return index
-        else:
-            index += 1
-    return None
 
 
 def check_depth(statement: ast.AST, name: str | None = None) -> None:
@@ -284,29 +258,91 @@ def _rename_locations(node: ast.AST, name: str) -> ast.AST:
     return node.update(**changes)
 
 
+class _Extended(Exception):
+    """Raised by the checks at a construct of :data:`TRANSLATED` (the statement is kept)."""
+
+    def __init__(self, construct: Construct, location: SourceLocation) -> None:
+        super().__init__(str(construct))
+        self.construct = construct
+        self.location = location
+
+
+def _outside(construct: Construct, location: SourceLocation, shown: str | None = None) -> Exception:
+    """The exception for a construct outside the fragment: translated, or refused."""
+    if construct in TRANSLATED:
+        return _Extended(construct, location)
+    return refusal(construct, location, shown)
+
+
+_STATEMENT_CONSTRUCTS = {
+    _T.External: Construct.EXTERNAL,
+    _T.Minimize: Construct.OPTIMISATION,
+    _T.Heuristic: Construct.HEURISTIC,
+    _T.ProjectAtom: Construct.PROJECT,
+    _T.ProjectSignature: Construct.PROJECT,
+}
+
+
 def _build(statements: list[ast.AST], names: tuple[str, ...]) -> Program:
     rules: list[ast.AST] = []
     definitions: list[ast.AST] = []
+    extensions: dict[Construct, SourceLocation] = {}
+    parts: set[tuple[str, int]] = set()
     for statement in statements:
         check_depth(statement)
         kind = statement.ast_type
-        if kind == _T.Rule:
-            _check_rule(statement)
-            rules.extend(statement.unpool())
-        elif kind == _T.Definition:
-            definitions.append(statement)
-        elif kind == _T.Program:
-            if statement.name != "base" or len(statement.parameters) > 0:
-                raise refusal(
-                    Construct.PROGRAM_PART,
-                    location_of(statement),
-                    f"program part '#program {statement.name}'",
-                )
-        elif kind in (_T.ShowSignature, _T.ShowTerm) or kind == getattr(_T, "Comment", None):
-            continue
-        else:
-            raise _refuse(statement, statement)
-    return Program(tuple(rules), tuple(definitions), names)
+        try:
+            if kind == _T.Rule:
+                _check_rule(statement)
+                rules.extend(statement.unpool())
+            elif kind == _T.Definition:
+                definitions.append(statement)
+            elif kind == _T.Program:
+                if statement.name != "base" or len(statement.parameters) > 0:
+                    parts.add((statement.name, len(statement.parameters)))
+                    raise _Extended(Construct.PROGRAM_PART, location_of(statement))
+            elif kind in _STATEMENT_CONSTRUCTS:
+                _check_untranslatable(statement)
+                raise _Extended(_STATEMENT_CONSTRUCTS[kind], location_of(statement))
+            elif kind in (_T.ShowSignature, _T.ShowTerm, _T.Defined) or kind == getattr(
+                _T, "Comment", None
+            ):
+                _check_untranslatable(statement)
+            else:
+                raise _refuse(statement, statement)
+        except _Extended as found:
+            extensions.setdefault(found.construct, found.location)
+            _check_untranslatable(statement)
+            if kind == _T.Rule:
+                rules.extend(statement.unpool())
+    return Program(
+        tuple(rules),
+        tuple(definitions),
+        names,
+        tuple(statements),
+        tuple(extensions.items()),
+        frozenset(parts),
+    )
+
+
+def _check_untranslatable(statement: ast.AST) -> None:
+    """Refuse what no translation covers anywhere in a statement: theory atoms and
+    ``@``-function calls."""
+    stack = [statement]
+    while stack:
+        node = stack.pop()
+        if node.ast_type == _T.TheoryAtom:
+            raise refusal(Construct.THEORY_ATOM, location_of(node))
+        if node.ast_type == _T.Function and node.external:
+            raise refusal(
+                Construct.SCRIPT_CALL, location_of(node), f"script function call '@{node.name}'"
+            )
+        for key in node.keys():  # noqa: SIM118 (a clingo AST node, not a dict)
+            value = getattr(node, key)
+            if isinstance(value, ast.AST):
+                stack.append(value)
+            elif isinstance(value, ast.ASTSequence):
+                stack.extend(value)
 
 
 def _syntax_error(messages: list[str], name: str) -> ProgramSyntaxError:
@@ -339,36 +375,36 @@ _CONSTRUCTS = {
 """The construct of each clingo AST node type outside the fragment."""
 
 
-def _refuse(node: ast.AST, at: ast.AST, where: str = "") -> UnsupportedConstructError:
+def _refuse(node: ast.AST, at: ast.AST, where: str = "") -> Exception:
     """The refusal of ``node``'s construct at ``at``'s location (``where``: "in a rule
-    head" for a node that is refused there only)."""
+    head" for a node that is refused there only), or its translation."""
     name = str(node.ast_type).split(".")[-1]
     construct = _CONSTRUCTS.get(name, Construct.OTHER)
     shown = f"{name if construct is Construct.OTHER else construct}{where}"
-    return refusal(construct, location_of(at), shown)
+    return _outside(construct, location_of(at), shown)
 
 
 def _check_rule(rule: ast.AST) -> None:
     head = rule.head
     if head.ast_type == _T.Literal:
         if head.sign != ast.Sign.NoSign:
-            raise refusal(Construct.NEGATED_HEAD, location_of(head))
+            raise _outside(Construct.NEGATED_HEAD, location_of(head))
         if head.atom.ast_type not in (_T.SymbolicAtom, _T.BooleanConstant):
             raise _refuse(head.atom, head, " in a rule head")
         if head.atom.ast_type == _T.BooleanConstant and head.atom.value:
-            raise refusal(Construct.TRUE_HEAD, location_of(head))
+            raise _outside(Construct.TRUE_HEAD, location_of(head))
         if head.atom.ast_type == _T.SymbolicAtom:
             _check_terms(head.atom)
     elif head.ast_type == _T.Aggregate:
         for guard in (head.left_guard, head.right_guard):
             if guard is not None:
                 if guard.comparison == ast.ComparisonOperator.NotEqual:
-                    raise refusal(Construct.NOT_EQUAL_BOUND, location_of(head))
+                    raise _outside(Construct.NOT_EQUAL_BOUND, location_of(head))
                 _check_terms(guard.term)
         for element in head.elements:
             literal = element.literal
             if literal.sign != ast.Sign.NoSign or literal.atom.ast_type != _T.SymbolicAtom:
-                raise refusal(Construct.NON_ATOM_ELEMENT, location_of(literal))
+                raise _outside(Construct.NON_ATOM_ELEMENT, location_of(literal))
             _check_terms(literal.atom)
             for condition in element.condition:
                 _check_body_literal(condition)
@@ -383,7 +419,7 @@ def _check_body_literal(literal: ast.AST) -> None:
         raise _refuse(literal, literal)
     atom = literal.atom
     if literal.sign == ast.Sign.DoubleNegation:
-        raise refusal(Construct.DOUBLE_NEGATION, location_of(literal))
+        raise _outside(Construct.DOUBLE_NEGATION, location_of(literal))
     if atom.ast_type == _T.SymbolicAtom or atom.ast_type == _T.Comparison:
         _check_terms(atom)
     elif atom.ast_type == _T.BooleanConstant:

@@ -1,14 +1,16 @@
 """The constructs outside the fragment the theory engine handles, and why, in one table.
 
 The fragment is the paper's (Section "Answer Set Programming with Variables": normal rules,
-then choice rules, Section "ASP Encoding"); :mod:`reduction_lab.syntax` and
-:mod:`reduction_lab.grounding` refuse everything else through :func:`refusal`, so every
-refusal reads the same, ``WHERE: CONSTRUCT is not supported: REASON``, and supporting a
-construct later means deleting its row of :data:`UNSUPPORTED` and the one check that
-raises it.
+then choice rules, Section "ASP Encoding"). The constructs of
+:data:`reduction_lab.syntax.TRANSLATED` (aggregates, conditional literals, ``not not``,
+``#external``, ...) are accepted through clingo's grounding and a translation into normal
+rules (:mod:`reduction_lab.grounding.translate`) and have no row here;
+:mod:`reduction_lab.syntax`, :mod:`reduction_lab.grounding` and the translation refuse
+everything else through :func:`refusal`, so every refusal reads the same,
+``WHERE: CONSTRUCT is not supported: REASON``.
 
->>> print(refusal(Construct.PROGRAM_PART, shown="program part '#program step'").message)
-program part '#program step' is not supported: only the base part is grounded
+>>> print(refusal(Construct.SCRIPT, shown="#script (python)").message)
+#script (python) is not supported: the engine runs no embedded code
 """
 
 from __future__ import annotations
@@ -51,37 +53,18 @@ class Construct(StrEnum):
     OTHER = "construct"
 
 
-_NORMAL = (
-    "the engine's semantics (completion, loop formulas, reduct) are those of normal and "
-    "choice rules"
-)
 _DIRECTIVE = "a solver directive the engine's three semantics do not share"
 
 UNSUPPORTED: Mapping[Construct, str] = {
-    Construct.DISJUNCTION: _NORMAL,
-    Construct.HEAD_AGGREGATE: _NORMAL,
-    Construct.BODY_AGGREGATE: (
-        "the completion, the loop formulas and the reduct are built for literals, not aggregates"
-    ),
-    Construct.CONDITIONAL_LITERAL: (
-        "the completion, the loop formulas and the reduct are built for literals, not conditions"
+    Construct.DISJUNCTION: (
+        "a disjunctive program with a head cycle is Σ₂ᴾ-complete and has no polynomial "
+        "translation into normal rules; only head-cycle-free disjunction is shifted"
     ),
     Construct.THEORY_ATOM: "theory atoms need a theory solver outside the engine",
     Construct.THEORY_DEFINITION: "theory atoms need a theory solver outside the engine",
-    Construct.EXTERNAL: "the engine grounds and solves closed programs",
     Construct.SCRIPT: "the engine runs no embedded code",
     Construct.SCRIPT_CALL: "the engine runs no embedded code",
-    Construct.OPTIMISATION: "the engine computes answer sets, not optimal ones",
-    Construct.HEURISTIC: _DIRECTIVE,
     Construct.EDGE: _DIRECTIVE,
-    Construct.PROJECT: _DIRECTIVE,
-    Construct.DEFINED: _DIRECTIVE,
-    Construct.PROGRAM_PART: "only the base part is grounded",
-    Construct.NEGATED_HEAD: "a head is an atom, a choice or empty",
-    Construct.TRUE_HEAD: "a head is an atom, a choice or empty",
-    Construct.NOT_EQUAL_BOUND: "a choice's bounds are an interval of cardinalities",
-    Construct.NON_ATOM_ELEMENT: "a choice element is an atom",
-    Construct.DOUBLE_NEGATION: "a body literal is an atom, its default negation or a comparison",
     Construct.DEEP_TERM: "the engine's term walkers recurse",
     Construct.ANONYMOUS_IN_NEGATIVE: (
         "clingo projects it away, which is not an instantiation over D; name the variable "

@@ -24,6 +24,7 @@ from reduction_lab.cli.options import (
     symbols,
     universe_option,
 )
+from reduction_lab.cli.program_options import part_option
 from reduction_lab.dependency_graph import (
     DependencyGraph,
     dependency_graph,
@@ -31,9 +32,10 @@ from reduction_lab.dependency_graph import (
     strongly_connected_components,
 )
 from reduction_lab.formulas import loop_formula_sympy
-from reduction_lab.ground_program import GroundingMode
+from reduction_lab.ground_program import GroundingMode, GroundProgram
+from reduction_lab.grounding import Part
 from reduction_lab.loops import count_loops, enumerate_loops, external_supports
-from reduction_lab.semantics import ORACLES, sorted_answer_sets
+from reduction_lab.semantics import ORACLES, printed_answer_sets
 from reduction_lab.universe import UniverseKind
 
 LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
@@ -52,6 +54,7 @@ LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 @mode_option
 @universe_option
 @max_rules_option
+@part_option
 @format_option("text", "json")
 def ground_command(
     files: tuple[str, ...],
@@ -59,11 +62,12 @@ def ground_command(
     mode: GroundingMode,
     universe_kind: UniverseKind,
     max_rules: int,
+    parts: tuple[Part, ...],
     output_format: str,
 ) -> None:
     """Print Π|_D, the ground program of PROG.lp over D."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind
+        files, domain_text, mode, max_rules, universe_kind, parts
     )
     if output_format == "json":
         emit_json(
@@ -75,9 +79,25 @@ def ground_command(
             }
         )
         return
-    click.echo(f"% Π|_D over D = {{{', '.join(symbols(ground_program.domain))}}} ({mode} mode)")
+    if ground_program.translated:
+        click.echo(TRANSLATED_HEADER)
+    else:
+        domain = ", ".join(symbols(ground_program.domain))
+        click.echo(f"% Π|_D over D = {{{domain}}} ({mode} mode)")
     click.echo(f"% {len(ground_program)} rules, {len(ground_program.atoms)} atoms")
+    _echo_notes(ground_program)
     click.echo(ground_program.text(), nl=False)
+
+
+TRANSLATED_HEADER = (
+    "% clingo's grounding of Π, translated into normal and choice rules (auxiliary atoms "
+    "__rl_aux(...); docs/definitions.md)"
+)
+
+
+def _echo_notes(program: GroundProgram) -> None:
+    for note in program.notes:
+        click.echo(f"% {note}")
 
 
 @main_group.command(
@@ -89,6 +109,7 @@ def ground_command(
 @mode_option
 @universe_option
 @max_rules_option
+@part_option
 @format_option("text", "json", "dot")
 def graph_command(
     files: tuple[str, ...],
@@ -96,11 +117,12 @@ def graph_command(
     mode: GroundingMode,
     universe_kind: UniverseKind,
     max_rules: int,
+    parts: tuple[Part, ...],
     output_format: str,
 ) -> None:
     """Print the positive dependency graph G_Π of Π|_D: atoms, arcs and SCCs."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind
+        files, domain_text, mode, max_rules, universe_kind, parts
     )
     graph = dependency_graph(ground_program)
     components = strongly_connected_components(graph)
@@ -154,6 +176,7 @@ def _dot(graph: DependencyGraph, components: list[frozenset[Symbol]]) -> str:
 @mode_option
 @universe_option
 @max_rules_option
+@part_option
 @limit_option("loops, in the order they are enumerated")
 @click.option("--formulas", is_flag=True, help="Print each loop's external supports and LF(L, Π).")
 @format_option("text", "json")
@@ -163,13 +186,14 @@ def loops_command(
     mode: GroundingMode,
     universe_kind: UniverseKind,
     max_rules: int,
+    parts: tuple[Part, ...],
     limit: int | None,
     formulas: bool,
     output_format: str,
 ) -> None:
     """Enumerate the loops of Π|_D (singletons included), SCC by SCC."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind
+        files, domain_text, mode, max_rules, universe_kind, parts
     )
     graph = dependency_graph(ground_program)
     loops = list(enumerate_loops(graph, limit=None if limit is None else limit + 1))
@@ -215,6 +239,7 @@ when there is one, as for every command that did its job)."""
 @mode_option
 @universe_option
 @max_rules_option
+@part_option
 @click.option(
     "--oracle",
     type=click.Choice(list(ORACLES)),
@@ -230,6 +255,15 @@ when there is one, as for every command that did its job)."""
     show_default=True,
     help="At most N answer sets (0: all).",
 )
+@click.option(
+    "--show",
+    "show",
+    type=click.Choice(["shown", "all"]),
+    default="shown",
+    show_default=True,
+    help="shown: each answer set as clingo prints it (#show), for an extended program; "
+    "all: every atom. Auxiliary atoms (__rl_aux) are never printed.",
+)
 @format_option("text", "json")
 def models_command(
     files: tuple[str, ...],
@@ -237,18 +271,32 @@ def models_command(
     mode: GroundingMode,
     universe_kind: UniverseKind,
     max_rules: int,
+    parts: tuple[Part, ...],
     oracle: str,
     number: int,
+    show: str,
     output_format: str,
 ) -> None:
     """Compute the answer sets of Π|_D with one of the three oracles (exit 20: none)."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind
+        files, domain_text, mode, max_rules, universe_kind, parts
     )
-    answers = sorted_answer_sets(ground_program, oracle, number or None)  # type: ignore[arg-type]
+    answers = printed_answer_sets(
+        ground_program,
+        oracle,  # type: ignore[arg-type]
+        number or None,
+        show_all=show == "all",
+    )
     if output_format == "json":
-        emit_json({"oracle": oracle, "answer_sets": [[str(a) for a in s] for s in answers]})
+        found: dict[str, Any] = {
+            "oracle": oracle,
+            "answer_sets": [[str(a) for a in s] for s in answers],
+        }
+        if ground_program.notes:
+            found["notes"] = list(ground_program.notes)
+        emit_json(found)
     else:
+        _echo_notes(ground_program)
         for index, answer in enumerate(answers, start=1):
             click.echo(f"Answer {index}: {{{', '.join(str(a) for a in answer)}}}")
         click.echo(f"% {len(answers)} answer set{'s' if len(answers) != 1 else ''} ({oracle})")

@@ -19,6 +19,7 @@ PARAMETER_FLAGS: dict[str, str] = {
     "seed": "--seed",
     "relations": "--relation",
     "mode": "--mode",
+    "part": "--part",
     "max_rules": "--max-ground-rules",
     "oracle": "--oracle",
     "variant": "--variant",

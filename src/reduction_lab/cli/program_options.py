@@ -1,5 +1,5 @@
 """The program-input options: ``PROG.lp...`` (``-`` for stdin), ``--domain``, ``--mode``,
-``--max-ground-rules``, and reading and grounding the program they name.
+``--max-ground-rules``, ``--part``, and reading and grounding the program they name.
 
 The theory engine's commands (``ground``, ``graph``, ``loops``, ``models``) and the
 reduction checker's (``check``, ``reduce``) share them: Π is read once, its intervals
@@ -14,16 +14,18 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 import click
+import clingo
 from clingo import Symbol
 
 from reduction_lab.cli.params import POSITIVE
 from reduction_lab.cli.universe import resolve_universe
-from reduction_lab.errors import ReductionLabError
+from reduction_lab.errors import ReductionLabError, SourceLocation
 from reduction_lab.ground_program import GroundingMode, GroundProgram
-from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, check_intervals, ground
+from reduction_lab.grounding import BASE, DEFAULT_MAX_GROUND_RULES, Part, check_intervals, ground
 from reduction_lab.herbrand import herbrand_universe, parse_domain
 from reduction_lab.syntax import Program, decode_program, load_program, parse_program
 from reduction_lab.universe import UniverseKind
+from reduction_lab.unsupported import Construct
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -76,6 +78,38 @@ def max_rules_option(function: F) -> F:
     )(function)
 
 
+class PartType(click.ParamType):
+    """``NAME`` or ``NAME(ARG,...)``: a ``#program`` part and its arguments, clingo terms."""
+
+    name = "part"
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        if isinstance(value, Part):
+            return value
+        try:
+            term = clingo.parse_term(str(value))
+        except RuntimeError:
+            self.fail("not a part name with arguments, e.g. step(1)", param, ctx)
+        if term.type is not clingo.SymbolType.Function or term.negative or not term.name:
+            self.fail("not a part name with arguments, e.g. step(1)", param, ctx)
+        return Part(term.name, tuple(term.arguments))
+
+
+PART = PartType()
+
+
+def part_option(function: F) -> F:
+    return click.option(
+        "--part",
+        "parts",
+        type=PART,
+        multiple=True,
+        metavar="NAME(ARGS)",
+        help="A #program part to ground (repeatable; default: base), as clingo's "
+        "multi-shot users ground them; it makes the program an extended one.",
+    )(function)
+
+
 def read_program(files: Iterable[str]) -> Program:
     """The program of the files, ``-`` meaning standard input (named ``<stdin>``)."""
     paths = list(files)
@@ -90,10 +124,17 @@ def read_program(files: Iterable[str]) -> Program:
         parse_program(_read_stdin(), STDIN_NAME) if path == STDIN else load_program([path])
         for path in paths
     ]
+    extensions: dict[Construct, SourceLocation] = {}
+    for part in parts:
+        for construct, location in part.extensions:
+            extensions.setdefault(construct, location)
     return Program(
         tuple(rule for part in parts for rule in part.rules),
         tuple(definition for part in parts for definition in part.definitions),
         tuple(STDIN_NAME if path == STDIN else path for path in paths),
+        tuple(statement for part in parts for statement in part.statements),
+        tuple(extensions.items()),
+        frozenset().union(*(part.parts for part in parts)),
     )
 
 
@@ -125,9 +166,19 @@ def ground_from_options(
     mode: GroundingMode,
     max_rules: int,
     universe_kind: UniverseKind = UniverseKind.REACHED,
+    parts: tuple[Part, ...] = (),
 ) -> tuple[Program, GroundProgram]:
-    """Π and Π|_D, the universe computed once (after the intervals are sized)."""
+    """Π and Π|_D, the universe computed once (after the intervals are sized).
+
+    An extended program (or one grounded with ``--part``) is grounded by clingo and
+    translated (:mod:`reduction_lab.grounding.translate`): over the universe clingo
+    reaches, so ``--domain`` is refused for it, as is ``--mode exact``.
+    """
     program = read_program(files)
+    chosen = parts or BASE
+    if program.extended or chosen != BASE:
+        domain_given = None if domain_text is None else frozenset()
+        return program, ground(program, domain_given, mode, max_rules, chosen)
     check_intervals(program, max_rules)
     universe = resolve_universe(program, universe_kind, max_rules).terms
     domain = resolve_domain(program, domain_text, universe=universe)
@@ -140,12 +191,14 @@ def symbols(atoms: Iterable[Symbol]) -> list[str]:
 
 
 __all__ = [
+    "PART",
     "STDIN",
     "STDIN_NAME",
     "domain_option",
     "ground_from_options",
     "max_rules_option",
     "mode_option",
+    "part_option",
     "program_arguments",
     "read_program",
     "resolve_domain",

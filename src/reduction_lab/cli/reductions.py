@@ -35,7 +35,7 @@ from reduction_lab.grounding import check_intervals
 from reduction_lab.herbrand import parse_domain
 from reduction_lab.reductions.check import check_instance_interruptibly
 from reduction_lab.reductions.domain_closure import Signature, compute_closure
-from reduction_lab.reductions.instance import prepare_instance
+from reduction_lab.reductions.instance import prepare_instance, refuse_extended
 from reduction_lab.reductions.verdicts import PAPER_PROPERTIES, CheckReport, Property
 from reduction_lab.syntax import Program
 from reduction_lab.universe import UniverseKind
@@ -146,6 +146,7 @@ def check_command(
     PROG.lp `-` reads the program from standard input.
     """
     program = read_program(files)
+    refuse_extended(program)
     check_intervals(program, max_rules)
     universe = resolve_universe(program, universe_kind, max_rules).terms
     domain = parse_domain(domain_text, universe)
@@ -197,6 +198,7 @@ def reduce_command(
     PROG.lp `-` reads the program from standard input.
     """
     program = read_program(files)
+    refuse_extended(program)
     check_intervals(program, max_rules)
     universe = resolve_universe(program, universe_kind, max_rules).terms
     seed = parse_domain(seed_text, universe, parameter="seed")

@@ -40,6 +40,12 @@ Details that matter for the theory (see ``docs/definitions.md``):
 * anonymous variables ``_`` are ordinary variables, except in negative literals,
   where clingo's projection semantics differs from instantiation and they are refused.
 
+An *extended* program (one using a construct of :data:`reduction_lab.syntax.TRANSLATED`:
+aggregates, conditional literals, disjunction, ...) has no Π|_D in the paper's sense: it
+is grounded by clingo over the universe clingo reaches and translated into normal and
+choice rules (:mod:`reduction_lab.grounding.translate`); ``exact`` mode and a domain D
+are refused for it, with the reason.
+
 >>> from reduction_lab.syntax import parse_program
 >>> from clingo import Function
 >>> program = parse_program("f(a). f(b). g(a,b). :- g(X,Y), f(X), f(Y).")
@@ -58,7 +64,11 @@ from collections.abc import Iterable
 import clingo
 from clingo import Symbol
 
-from reduction_lab.errors import GroundingLimitError, ReductionLabError
+from reduction_lab.errors import (
+    GroundingLimitError,
+    ReductionLabError,
+    UnsupportedConstructError,
+)
 from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding.compile import (
     DomainContext,
@@ -74,6 +84,7 @@ from reduction_lab.grounding.compile import (
 from reduction_lab.grounding.decode import decode_atom, identity, read_rules
 from reduction_lab.grounding.estimate import RuleSize, check_estimate, rule_sizes, total_estimate
 from reduction_lab.grounding.plan import RulePlan, plan_rule
+from reduction_lab.grounding.translate import BASE, Part, translate
 from reduction_lab.limits import (
     DEFAULT_MAX_GROUND_RULES,
     STATEMENTS_PER_RULE,
@@ -83,7 +94,19 @@ from reduction_lab.limits import (
 from reduction_lab.syntax import Program
 from reduction_lab.universe import program_universe
 
-__all__ = ["DEFAULT_MAX_GROUND_RULES", "check_intervals", "ground"]
+__all__ = ["BASE", "DEFAULT_MAX_GROUND_RULES", "Part", "check_intervals", "ground"]
+
+EXTENDED_EXACT = (
+    "exact mode reads the paper's r|_D literally, which is defined for normal and choice "
+    "rules only; the program uses {constructs}: use --mode clingo, which grounds it with "
+    "clingo and translates it into normal and choice rules (docs/definitions.md)"
+)
+EXTENDED_DOMAIN = (
+    "a domain D restricts the paper's Π|_D, defined for normal and choice rules only; the "
+    "program uses {constructs}: it is grounded over the universe clingo reaches (leave out "
+    "--domain)"
+)
+NO_PART = "the program has no part '#program {name}' with {arity} parameter(s)"
 
 _PREPARED: weakref.WeakKeyDictionary[Program, tuple[list[RulePlan], list[RuleSize]]] = (
     weakref.WeakKeyDictionary()
@@ -105,7 +128,10 @@ def _prepared(program: Program) -> tuple[list[RulePlan], list[RuleSize]]:
 def check_intervals(program: Program, max_rules: int = DEFAULT_MAX_GROUND_RULES) -> None:
     """Refuse, with :class:`GroundingLimitError`, a program whose intervals alone give more
     than ``max_rules`` rule instances; cheap, and to be called before HU(Π) is computed
-    (which expands every ground interval)."""
+    (which expands every ground interval). An extended program is not sized here: clingo
+    grounds it, under the same limit."""
+    if program.extended:
+        return
     check_estimate(*_prepared(program), max_rules)
 
 
@@ -114,6 +140,7 @@ def ground(
     domain: Iterable[Symbol] | None = None,
     mode: GroundingMode = "exact",
     max_rules: int = DEFAULT_MAX_GROUND_RULES,
+    parts: tuple[Part, ...] = BASE,
 ) -> GroundProgram:
     """Π|_D for D = ``domain`` (when ``None``, the universe clingo reaches, which is HU(Π)
     for a program whose terms create no values; see :mod:`reduction_lab.universe`).
@@ -127,11 +154,36 @@ def ground(
     more than :data:`STATEMENTS_PER_RULE` statements per allowed rule (plus |D|), unless
     ``|D|^variables`` already bounds it. An unknown ``mode`` is a :class:`ReductionLabError`
     naming the parameter ``mode``.
+
+    ``parts`` are the ``#program`` parts to ground (default: ``base``); a part other than
+    ``base`` makes the program extended. An extended program (``program.extended``) is
+    grounded by :func:`~reduction_lab.grounding.translate.translate`, in ``clingo`` mode
+    and without a domain only (else an :class:`UnsupportedConstructError` naming the
+    parameter ``mode`` or ``domain``, with the reason).
     """
     if mode not in ("exact", "clingo"):
         raise ReductionLabError(
             "unknown grounding mode (exact or clingo)", parameter="mode", value=repr(mode)
         )
+    for part in parts:
+        known = part.name == "base" or (part.name, len(part.arguments)) in program.parts
+        if not known:
+            raise ReductionLabError(
+                NO_PART.format(name=part.name, arity=len(part.arguments)),
+                parameter="part",
+                value=str(part),
+            )
+    if program.extended or parts != BASE:
+        constructs = program.describe_extensions() or "program parts"
+        if mode == "exact":
+            raise UnsupportedConstructError(
+                EXTENDED_EXACT.format(constructs=constructs), parameter="mode", value="exact"
+            )
+        if domain is not None:
+            raise UnsupportedConstructError(
+                EXTENDED_DOMAIN.format(constructs=constructs), parameter="domain"
+            )
+        return translate(program, parts, max_rules)
     plans, sizes = _prepared(program)
     check_estimate(plans, sizes, max_rules)
     if domain is None:

@@ -3,6 +3,10 @@
 Every check compares ``full`` = Π|_HU(Π) with ``reduced`` = Π|_D, both grounded
 in the same mode (see :mod:`reduction_lab.grounding`). In ``exact`` mode
 Π|_D ⊆ Π|_HU(Π) rule by rule, as the paper assumes.
+
+An extended program (aggregates, conditional literals, disjunction, ...:
+:data:`reduction_lab.syntax.TRANSLATED`) has no Π|_D in the paper's sense, so none of
+Definitions 1–3 is decided for it: :func:`refuse_extended` says so, with the reason.
 """
 
 from __future__ import annotations
@@ -14,7 +18,7 @@ from functools import cached_property
 from clingo import Symbol
 
 from reduction_lab.dependency_graph import DependencyGraph, dependency_graph
-from reduction_lab.errors import DomainError
+from reduction_lab.errors import DomainError, UnsupportedConstructError
 from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import DEFAULT_MAX_GROUND_RULES, ground
 from reduction_lab.herbrand import describe_universe, herbrand_universe
@@ -43,6 +47,20 @@ class ReductionInstance:
         if self.reduced is self.full:
             return self.full_graph
         return dependency_graph(self.reduced)
+
+
+EXTENDED_REFUSAL = (
+    "{construct} is not supported by check and reduce: Definitions 1-3 (admissible, safe, "
+    "loop-admissible) compare Π|_D with Π|_HU(Π), and the paper defines Π|_D for normal and "
+    "choice rules only, so all three are undecided for this program (docs/definitions.md)"
+)
+
+
+def refuse_extended(program: Program) -> None:
+    """Refuse an extended program for the reduction checker, at its first extension."""
+    if program.extended:
+        construct, location = program.extensions[0]
+        raise UnsupportedConstructError(EXTENDED_REFUSAL.format(construct=construct), location)
 
 
 def validate_domain(
@@ -75,6 +93,7 @@ def prepare_instance(
     ``universe`` is HU(Π) when the caller has computed it already (it is computed
     once, here, otherwise).
     """
+    refuse_extended(program)
     if universe is None:
         universe = herbrand_universe(program)
     constants = validate_domain(domain, universe)

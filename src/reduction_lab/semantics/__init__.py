@@ -5,6 +5,9 @@
 * ``reduct``: the Gelfond-Lifschitz definition, by testing candidates.
 
 All three must agree on every program (the paper's Theorem 1, due to Lin and Zhao).
+
+The answer sets of a translated program (:mod:`reduction_lab.grounding.translate`) hold its
+auxiliary atoms; :func:`printed_answer_sets` projects them as clingo prints them.
 """
 
 from __future__ import annotations
@@ -32,6 +35,7 @@ __all__ = [
     "clingo_answer_sets",
     "is_answer_set",
     "is_model",
+    "printed_answer_sets",
     "sat_answer_sets",
     "sorted_answer_sets",
 ]
@@ -60,3 +64,18 @@ def sorted_answer_sets(
 ) -> list[list[Symbol]]:
     """Answer sets as sorted lists of atoms, in a canonical order (for output and comparison)."""
     return sorted(sorted(answer) for answer in answer_sets(program, oracle, limit))
+
+
+def printed_answer_sets(
+    program: GroundProgram,
+    oracle: Oracle = "clingo",
+    limit: int | None = None,
+    show_all: bool = False,
+) -> list[list[Symbol]]:
+    """The answer sets as printed, in a canonical order: each one projected by the
+    program's output table (``#show``; with ``show_all``, or for a program inside the
+    fragment, every atom), auxiliary atoms dropped. One entry per answer set, as clingo
+    prints one per model: two may print alike when they differ only in hidden atoms."""
+    return sorted(
+        sorted(program.project(answer, show_all)) for answer in answer_sets(program, oracle, limit)
+    )
