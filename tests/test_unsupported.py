@@ -96,9 +96,7 @@ def test_translated_construct_is_accepted_in_clingo_mode_only(construct: Constru
         (["models", "PROG", "--mode", "clingo", "--part", "step(1)"], "--part step(1): the"),
     ],
 )
-def test_refusals_are_one_line_with_exit_2(
-    tmp_path, run_cli, args: list[str], where: str
-) -> None:
+def test_refusals_are_one_line_with_exit_2(tmp_path, run_cli, args: list[str], where: str) -> None:
     path = tmp_path / "prog.lp"
     path.write_text(PROGRAMS[Construct.DISJUNCTION] + "\n")
     result = run_cli(*(str(path) if arg == "PROG" else arg for arg in args))
