@@ -3,8 +3,10 @@
 Each program is grounded over its default universe (the one clingo reaches,
 :mod:`reduction_lab.universe`) in both modes, solved by the three oracles and compared
 with clingo's own answer sets of the same files, over every atom
-(``Model.symbols(atoms=True)``; the engine ignores ``#show``). A combination the engine
-refuses is listed with its one-line reason, which the test asserts. Over HU(Π) as the
+(``Model.symbols(atoms=True)``, auxiliary atoms of a translation projected away) and, for
+an extended program (aggregates, conditions, directives: translated, in clingo mode
+only), also as clingo prints them (``#show``). A combination the engine refuses is listed
+with its one-line reason, which the test asserts. Over HU(Π) as the
 paper defines it (``--universe text``) the upstream programs give other answer sets:
 the reason the reached universe is the default.
 """
@@ -22,7 +24,7 @@ from clingo import Symbol
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.ground_program import GroundingMode
 from reduction_lab.grounding import ground
-from reduction_lab.semantics import ORACLES, Oracle, sorted_answer_sets
+from reduction_lab.semantics import ORACLES, Oracle, printed_answer_sets, sorted_answer_sets
 from reduction_lab.syntax import load_program
 from reduction_lab.universe import UniverseKind, program_universe
 
@@ -46,6 +48,13 @@ GBIE_EXACT = (
     "{gbie}:12:1: 4100625 instances over 45 constants and 4 variables, 4100635 with the "
     "rules before it); use --mode clingo or raise --max-ground-rules"
 )
+
+
+EXACT_EXTENDED = (
+    r"mode exact: exact mode reads the paper's r\|_D literally, which is defined for normal "
+    r"and choice rules only; the program uses .+: use --mode clingo, .+"
+)
+"""Exact mode's refusal of an extended program."""
 
 
 @dataclass(frozen=True)
@@ -91,17 +100,30 @@ ENTRIES = (
     Entry("count_up", ("ours/count_up.lp",), upstream=False),
     Entry("compound_choice", ("ours/compound_choice.lp",), upstream=False),
     Entry("assigned", ("ours/assigned.lp",), upstream=False),
+    Entry(
+        "aggregates",
+        ("ours/aggregates.lp",),
+        {("exact", None): EXACT_EXTENDED, ("clingo", "reduct"): REDUCT_REFUSAL},
+        upstream=False,
+    ),
+    Entry("conditions", ("ours/conditions.lp",), {("exact", None): EXACT_EXTENDED}, False),
+    Entry("directives", ("ours/directives.lp",), {("exact", None): EXACT_EXTENDED}, False),
 )
 
 
-def clingo_reference(paths: list[str]) -> set[frozenset[Symbol]]:
-    """clingo's answer sets of the files, every atom."""
-    control = clingo.Control(["0", "--warn=none"])
+def clingo_reference(paths: list[str], shown: bool = False) -> set[frozenset[Symbol]]:
+    """clingo's answer sets of the files, every atom (or as it prints them); all of them,
+    not only the optimal ones (``--opt-mode=ignore``)."""
+    control = clingo.Control(["0", "--warn=none", "--opt-mode=ignore"])
     for path in paths:
         control.load(path)
     control.ground([("base", [])])
     found: set[frozenset[Symbol]] = set()
-    control.solve(on_model=lambda model: found.add(frozenset(model.symbols(atoms=True))))
+    control.solve(
+        on_model=lambda model: found.add(
+            frozenset(model.symbols(shown=True) if shown else model.symbols(atoms=True))
+        )
+    )
     return found
 
 
@@ -124,14 +146,18 @@ def test_corpus_program_has_clingos_answer_sets(entry: Entry, mode: GroundingMod
         assert_refused(error, entry.refused.get((mode, None)))
         return
     assert (mode, None) not in entry.refused, "grounding was expected to be refused"
+    printed = clingo_reference(entry.paths(), shown=True) if ground_program.translated else None
     for oracle in ORACLES:
         try:
-            answers = sorted_answer_sets(ground_program, oracle)  # type: ignore[arg-type]
+            answers = printed_answer_sets(ground_program, oracle, show_all=True)  # type: ignore[arg-type]
         except ReductionLabError as error:
             assert_refused(error, entry.refused.get((mode, oracle)))  # type: ignore[arg-type]
             continue
         assert (mode, oracle) not in entry.refused, f"{oracle} was expected to refuse"
         assert {frozenset(answer) for answer in answers} == expected, oracle
+        if printed is not None:
+            shown = printed_answer_sets(ground_program, oracle)  # type: ignore[arg-type]
+            assert {frozenset(answer) for answer in shown} == printed, oracle
 
 
 @pytest.mark.parametrize("entry", [e for e in ENTRIES if e.upstream], ids=lambda e: e.name)
