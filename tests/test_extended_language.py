@@ -14,11 +14,13 @@ from __future__ import annotations
 from collections import Counter
 
 import clingo
+import pytest
 from clingo import Symbol
 from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
+from reduction_lab.errors import ReductionLabError
 from reduction_lab.ground_program import GroundProgram, is_auxiliary
 from reduction_lab.grounding import Part, ground
 from reduction_lab.semantics import printed_answer_sets
@@ -136,3 +138,8 @@ def test_head_cycle_free_disjunction_is_shifted_and_head_cycles_refused() -> Non
     program = assert_faithful("a ; b :- c. c. a :- d. d :- a.")
     components = strongly_connected_components(dependency_graph(program))
     assert all(not {"a", "b"} <= {str(a) for a in component} for component in components)
+
+
+def test_the_auxiliary_predicate_is_reserved() -> None:
+    with pytest.raises(ReductionLabError, match=r"the predicate __rl_aux is reserved"):
+        ground(parse_program("__rl_aux(1). a :- not not b."), mode="clingo")

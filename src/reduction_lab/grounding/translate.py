@@ -55,7 +55,13 @@ from clingo import Function, Number, Symbol, TruthValue, ast
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
 from reduction_lab.errors import GroundingLimitError, ReductionLabError, SourceLocation
-from reduction_lab.ground_program import AUXILIARY, GroundProgram, GroundRule, ShownSymbol
+from reduction_lab.ground_program import (
+    AUXILIARY,
+    GroundProgram,
+    GroundRule,
+    ShownSymbol,
+    is_auxiliary,
+)
 from reduction_lab.limits import DEFAULT_MAX_GROUND_RULES
 from reduction_lab.syntax import Program
 from reduction_lab.unsupported import Construct, refusal
@@ -277,6 +283,12 @@ def translate(
         raise ReductionLabError(f"clingo could not ground the program: {error}") from None
     names: dict[int, Symbol] = {}
     for symbolic in control.symbolic_atoms:
+        if is_auxiliary(symbolic.symbol):
+            raise ReductionLabError(
+                f"the predicate {AUXILIARY} is reserved for the translation's auxiliary "
+                f"atoms; rename it (atom {symbolic.symbol})",
+                program.extensions[0][1] if program.extensions else None,
+            )
         names.setdefault(symbolic.literal, symbolic.symbol)
     translation = _Translation(names, max_rules)
     for rule in reader.rules:
