@@ -20,7 +20,7 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
-from reduction_lab.errors import ReductionLabError
+from reduction_lab.errors import GroundingLimitError, ReductionLabError
 from reduction_lab.ground_program import GroundProgram, is_auxiliary
 from reduction_lab.grounding import Part, ground
 from reduction_lab.semantics import printed_answer_sets
@@ -143,3 +143,27 @@ def test_head_cycle_free_disjunction_is_shifted_and_head_cycles_refused() -> Non
 def test_the_auxiliary_predicate_is_reserved() -> None:
     with pytest.raises(ReductionLabError, match=r"the predicate __rl_aux is reserved"):
         ground(parse_program("__rl_aux(1). a :- not not b."), mode="clingo")
+
+
+@pytest.mark.parametrize(
+    ("text", "limit", "message"),
+    [
+        ("{ p(1..50) }. a :- #count { X : p(X) } >= 2.", 10, "clingo's grounding passed"),
+        ("{ p(1..50) }. a :- #count { X : p(X) } >= 40.", 1000, "the weight counter"),
+    ],
+)
+def test_the_translation_is_bounded(text: str, limit: int, message: str) -> None:
+    with pytest.raises(GroundingLimitError, match=message):
+        ground(parse_program(text), mode="clingo", max_rules=limit)
+
+
+def test_models_prints_as_clingo_and_notes_ignored_directives(run_cli, write_program) -> None:
+    path = write_program(
+        "{ p(1..2) }. c :- #count { X : p(X) } = 2. #show c/0.\n#minimize { 1 : c }."
+    )
+    shown = run_cli("models", path, "--mode", "clingo")
+    assert shown.exit_code == 0, shown
+    assert "% #minimize and weak constraints: ignored" in shown.stdout
+    assert shown.stdout.count("Answer") == 4 and shown.stdout.count("{c}") == 1
+    every = run_cli("models", path, "--mode", "clingo", "--show", "all", "--format", "json")
+    assert "__rl_aux" not in every.stdout and "p(1)" in every.stdout

@@ -177,7 +177,7 @@ def ground_from_options(
     program = read_program(files)
     chosen = parts or BASE
     if program.extended or chosen != BASE:
-        domain_given = None if domain_text is None else frozenset()
+        domain_given: frozenset[Symbol] | None = None if domain_text is None else frozenset()
         return program, ground(program, domain_given, mode, max_rules, chosen)
     check_intervals(program, max_rules)
     universe = resolve_universe(program, universe_kind, max_rules).terms

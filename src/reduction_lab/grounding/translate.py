@@ -168,7 +168,8 @@ class _Translation:
         return name
 
     def split(self, body: Iterable[int]) -> tuple[list[Symbol], list[Symbol]]:
-        positive, negative = [], []
+        positive: list[Symbol] = []
+        negative: list[Symbol] = []
         for literal in body:
             (positive if literal > 0 else negative).append(self.atom(abs(literal)))
         return positive, negative
