@@ -23,7 +23,7 @@ from reduction_lab.dependency_graph import dependency_graph, strongly_connected_
 from reduction_lab.errors import GroundingLimitError, ReductionLabError
 from reduction_lab.ground_program import GroundProgram, is_auxiliary
 from reduction_lab.grounding import Part, ground
-from reduction_lab.semantics import printed_answer_sets
+from reduction_lab.semantics import optimal_answer_sets, printed_answer_sets
 from reduction_lab.semantics.reduct import DEFAULT_MAX_CANDIDATE_ATOMS
 from reduction_lab.syntax import parse_program
 
@@ -167,3 +167,44 @@ def test_models_prints_as_clingo_and_notes_ignored_directives(run_cli, write_pro
     assert shown.stdout.count("Answer") == 4 and shown.stdout.count("{c}") == 1
     every = run_cli("models", path, "--mode", "clingo", "--show", "all", "--format", "json")
     assert "__rl_aux" not in every.stdout and "p(1)" in every.stdout
+
+
+@st.composite
+def optimisation_programs(draw: st.DrawFn) -> str:
+    """A choice with constraints and #minimize / weak constraints at two priorities."""
+    lines = ["{ p(1..3) }.", ":- not p(1), not p(2)."]
+    for x in "123":
+        weight, priority = draw(st.integers(-2, 3)), draw(st.integers(0, 1))
+        if draw(st.booleans()):
+            lines.append(f"#minimize {{ {weight}@{priority},{x} : p({x}) }}.")
+        else:
+            lines.append(f":~ not p({x}). [{weight}@{priority},{x}]")
+    return "\n".join(lines)
+
+
+def clingo_optimal(text: str) -> tuple[list[int], Printed]:
+    control = clingo.Control(["0", "--warn=none", "--opt-mode=optN"])
+    control.add("base", [], text)
+    control.ground([("base", [])])
+    found: Printed = Counter()
+    cost: list[int] = []
+
+    def on_model(model: clingo.Model) -> None:
+        if model.optimality_proven:
+            cost[:] = model.cost
+            found[frozenset(model.symbols(shown=True))] += 1
+
+    control.solve(on_model=on_model)
+    return cost, found
+
+
+@settings(max_examples=30)
+@given(optimisation_programs())
+@example("{ p(1..3) }. #minimize { 1,X : p(X) }. :~ not p(3). [2@1]")
+def test_optimal_answer_sets_are_clingos(text: str) -> None:
+    program = ground(parse_program(text), mode="clingo")
+    expected_cost, expected = clingo_optimal(text)
+    for oracle in ("clingo", "sat", "reduct"):
+        best, answers = optimal_answer_sets(program, oracle)  # type: ignore[arg-type]
+        assert Counter(program.project(answer) for answer in answers) == expected, oracle
+        assert best is not None and list(best) == expected_cost, oracle

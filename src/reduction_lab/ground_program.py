@@ -37,6 +37,20 @@ def is_auxiliary(atom: Symbol) -> bool:
 
 
 @dataclass(frozen=True, order=True)
+class CostTerm:
+    """One weighted literal of ``#minimize`` or a weak constraint, after clingo's grounding:
+    an answer set pays ``weight`` at ``priority`` when the literal holds in it."""
+
+    priority: int
+    atom: Symbol
+    positive: bool
+    weight: int
+
+    def paid(self, answer: frozenset[Symbol]) -> int:
+        return self.weight if (self.atom in answer) == self.positive else 0
+
+
+@dataclass(frozen=True, order=True)
 class ShownSymbol:
     """One line of clingo's output table: ``symbol`` is printed in an answer set I iff
     ``positive`` ⊆ I and ``negative`` ∩ I = ∅ (``#show p/1``, ``#show t : body``)."""
@@ -153,7 +167,8 @@ class GroundProgram:
     A program translated from clingo's grounding of an extended program
     (:mod:`reduction_lab.grounding.translate`) has ``translated`` set, its ``domain``
     empty, its output table in ``shown`` (what clingo prints of an answer set) and in
-    ``notes`` the directives that do not change its answer sets (``#minimize``, ...).
+    ``notes`` the directives that do not change its answer sets (``#minimize``, ...), and
+    in ``costs`` its ``#minimize`` and weak constraint terms.
     """
 
     rules: tuple[GroundRule, ...]
@@ -162,6 +177,7 @@ class GroundProgram:
     translated: bool = False
     shown: tuple[ShownSymbol, ...] | None = None
     notes: tuple[str, ...] = ()
+    costs: tuple[CostTerm, ...] = ()
 
     @staticmethod
     def from_rules(
@@ -178,6 +194,19 @@ class GroundProgram:
         if show_all or self.shown is None:
             return frozenset(atom for atom in answer if not is_auxiliary(atom))
         return frozenset(entry.symbol for entry in self.shown if entry.holds(answer))
+
+    @cached_property
+    def priorities(self) -> tuple[int, ...]:
+        """The priorities of the cost terms, the most important (highest) first."""
+        return tuple(sorted({term.priority for term in self.costs}, reverse=True))
+
+    def cost(self, answer: frozenset[Symbol]) -> tuple[int, ...]:
+        """The cost of an answer set, one sum per priority (highest first), as clingo's
+        ``Optimization:`` line prints it; answer sets compare by it lexicographically."""
+        return tuple(
+            sum(term.paid(answer) for term in self.costs if term.priority == priority)
+            for priority in self.priorities
+        )
 
     def __iter__(self) -> Iterator[GroundRule]:
         return iter(self.rules)

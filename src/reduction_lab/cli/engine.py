@@ -31,11 +31,12 @@ from reduction_lab.dependency_graph import (
     is_nontrivial,
     strongly_connected_components,
 )
+from reduction_lab.errors import ReductionLabError
 from reduction_lab.formulas import loop_formula_sympy
 from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import Part
 from reduction_lab.loops import count_loops, enumerate_loops, external_supports
-from reduction_lab.semantics import ORACLES, printed_answer_sets
+from reduction_lab.semantics import ORACLES, optimal_answer_sets, printed_answer_sets
 from reduction_lab.universe import UniverseKind
 
 LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
@@ -264,6 +265,12 @@ when there is one, as for every command that did its job)."""
     help="shown: each answer set as clingo prints it (#show), for an extended program; "
     "all: every atom. Auxiliary atoms (__rl_aux) are never printed.",
 )
+@click.option(
+    "--optimal",
+    is_flag=True,
+    help="Only the answer sets of least cost (#minimize, weak constraints), picked out of "
+    "all of them (not with -n).",
+)
 @format_option("text", "json")
 def models_command(
     files: tuple[str, ...],
@@ -275,28 +282,47 @@ def models_command(
     oracle: str,
     number: int,
     show: str,
+    optimal: bool,
     output_format: str,
 ) -> None:
     """Compute the answer sets of Π|_D with one of the three oracles (exit 20: none)."""
     _program, ground_program = ground_from_options(
         files, domain_text, mode, max_rules, universe_kind, parts
     )
-    answers = printed_answer_sets(
-        ground_program,
-        oracle,  # type: ignore[arg-type]
-        number or None,
-        show_all=show == "all",
-    )
+    if optimal and number:
+        raise ReductionLabError(
+            "--optimal picks the least cost out of all answer sets; leave out -n",
+            parameter="-n",
+            value=str(number),
+        )
+    notes = [n for n in ground_program.notes if not (optimal and n.startswith("#minimize"))]
+    best: tuple[int, ...] | None = None
+    if optimal:
+        best, full = optimal_answer_sets(ground_program, oracle)  # type: ignore[arg-type]
+        answers = sorted(sorted(ground_program.project(a, show == "all")) for a in full)
+    else:
+        answers = printed_answer_sets(
+            ground_program,
+            oracle,  # type: ignore[arg-type]
+            number or None,
+            show_all=show == "all",
+        )
     if output_format == "json":
         found: dict[str, Any] = {
             "oracle": oracle,
             "answer_sets": [[str(a) for a in s] for s in answers],
         }
-        if ground_program.notes:
-            found["notes"] = list(ground_program.notes)
+        if notes:
+            found["notes"] = notes
+        if optimal:
+            found["optimal_cost"] = None if best is None else list(best)
         emit_json(found)
     else:
-        _echo_notes(ground_program)
+        for note in notes:
+            click.echo(f"% {note}")
+        if optimal:
+            cost = "none" if best is None else " ".join(map(str, best)) or "0 (no cost terms)"
+            click.echo(f"% optimal answer sets only, of cost {cost} (highest priority first)")
         for index, answer in enumerate(answers, start=1):
             click.echo(f"Answer {index}: {{{', '.join(str(a) for a in answer)}}}")
         click.echo(f"% {len(answers)} answer set{'s' if len(answers) != 1 else ''} ({oracle})")

@@ -29,7 +29,8 @@ formulas and the three oracles apply to it unchanged:
 * ``#minimize``, weak constraints, ``#heuristic`` and ``#project`` change which answer sets
   clingo reports or how it searches, not the answer sets: they are noted and ignored
   (all answer sets are listed, as ``clingo --opt-mode=ignore`` and clingo without
-  ``--project`` list them);
+  ``--project`` list them); the cost terms are kept (:attr:`GroundProgram.costs`), so
+  that the optimal answer sets can be picked out on request;
 * the output table (``#show``) is kept as :attr:`GroundProgram.shown`.
 
 >>> from reduction_lab.syntax import parse_program
@@ -57,6 +58,7 @@ from reduction_lab.dependency_graph import dependency_graph, strongly_connected_
 from reduction_lab.errors import GroundingLimitError, ReductionLabError, SourceLocation
 from reduction_lab.ground_program import (
     AUXILIARY,
+    CostTerm,
     GroundProgram,
     GroundRule,
     ShownSymbol,
@@ -109,6 +111,7 @@ class _Reader(clingo.Observer):
         self.output: list[tuple[Symbol, tuple[int, ...]]] = []
         self.externals: list[tuple[int, TruthValue]] = []
         self.directives: set[str] = set()
+        self.costs: list[tuple[int, int, int]] = []
 
     def _count(self) -> None:
         if len(self.rules) > self.limit:
@@ -135,6 +138,7 @@ class _Reader(clingo.Observer):
 
     def minimize(self, priority: int, literals: Sequence[tuple[int, int]]) -> None:
         self.directives.add("#minimize and weak constraints")
+        self.costs += [(priority, literal, weight) for literal, weight in literals]
 
     def heuristic(self, *_args: object) -> None:
         self.directives.add("#heuristic")
@@ -322,6 +326,10 @@ def translate(
         translated=True,
         shown=tuple(shown),
         notes=notes,
+        costs=tuple(
+            CostTerm(priority, translation.atom(abs(literal)), literal > 0, weight)
+            for priority, literal, weight in reader.costs
+        ),
     )
     try:
         _check_head_cycle_free(result, translation.disjunctive)

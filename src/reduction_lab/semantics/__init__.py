@@ -35,6 +35,7 @@ __all__ = [
     "clingo_answer_sets",
     "is_answer_set",
     "is_model",
+    "optimal_answer_sets",
     "printed_answer_sets",
     "sat_answer_sets",
     "sorted_answer_sets",
@@ -71,11 +72,36 @@ def printed_answer_sets(
     oracle: Oracle = "clingo",
     limit: int | None = None,
     show_all: bool = False,
+    optimal: bool = False,
 ) -> list[list[Symbol]]:
     """The answer sets as printed, in a canonical order: each one projected by the
     program's output table (``#show``; with ``show_all``, or for a program inside the
     fragment, every atom), auxiliary atoms dropped. One entry per answer set, as clingo
-    prints one per model: two may print alike when they differ only in hidden atoms."""
-    return sorted(
-        sorted(program.project(answer, show_all)) for answer in answer_sets(program, oracle, limit)
-    )
+    prints one per model: two may print alike when they differ only in hidden atoms.
+
+    With ``optimal``, only the answer sets of least cost (``#minimize``, weak constraints:
+    :meth:`GroundProgram.cost`, compared lexicographically, the highest priority first);
+    they are picked out of all answer sets, so ``limit`` must then be ``None``."""
+    if optimal:
+        if limit is not None:
+            raise ReductionLabError(
+                "the optimal answer sets are picked out of all of them; leave out -n",
+                parameter="limit",
+            )
+        found = list(optimal_answer_sets(program, oracle)[1])
+    else:
+        found = list(answer_sets(program, oracle, limit))
+    return sorted(sorted(program.project(answer, show_all)) for answer in found)
+
+
+def optimal_answer_sets(
+    program: GroundProgram, oracle: Oracle = "clingo"
+) -> tuple[tuple[int, ...] | None, list[frozenset[Symbol]]]:
+    """The least cost (``None`` without answer sets) and the answer sets that have it,
+    picked out of all answer sets: the costs of :meth:`GroundProgram.cost`, compared
+    lexicographically, the highest priority first, as clingo's optimisation does."""
+    found = list(answer_sets(program, oracle))
+    if not found:
+        return None, []
+    best = min(program.cost(answer) for answer in found)
+    return best, [answer for answer in found if program.cost(answer) == best]
