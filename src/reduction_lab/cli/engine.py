@@ -71,14 +71,16 @@ def ground_command(
         files, domain_text, mode, max_rules, universe_kind, parts
     )
     if output_format == "json":
-        emit_json(
-            {
-                "domain": symbols(ground_program.domain),
-                "mode": mode,
-                "atoms": symbols(ground_program.atoms),
-                "rules": [str(rule) for rule in ground_program.sorted_rules()],
-            }
-        )
+        record: dict[str, Any] = {
+            "domain": symbols(ground_program.domain),
+            "mode": mode,
+            "atoms": symbols(ground_program.atoms),
+            "rules": [str(rule) for rule in ground_program.sorted_rules()],
+        }
+        if ground_program.translated:
+            record["translated"] = True
+            record["notes"] = list(ground_program.notes)
+        emit_json(record)
         return
     if ground_program.translated:
         click.echo(TRANSLATED_HEADER)
