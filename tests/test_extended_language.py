@@ -112,6 +112,8 @@ def extended_programs(draw: st.DrawFn) -> str:
 @example("{ p; q }. a :- p : q. b :- not not p.")
 @example("a ; b. c :- a. #show c/0.")
 @example("#external e. #external f. [true] #external g. [free] a :- e. b :- f. c :- g.")
+@example("#external e. e :- a. { a }. b :- e.")
+@example('{ p(1..2) }. z :- not not p(1). #show 5. #show "s" : p(1). #show -q/1. -q(1) :- p(2).')
 @example("1 { p(1..3) } 2. #minimize { 1,X : p(X) }. #heuristic p(1). [1,level]")
 def test_translation_has_clingos_answer_sets(text: str) -> None:
     assert_faithful(text)

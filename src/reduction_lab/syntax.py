@@ -121,6 +121,8 @@ class Program:
     statements: tuple[ast.AST, ...] = ()
     extensions: tuple[tuple[Construct, SourceLocation], ...] = ()
     parts: frozenset[tuple[str, int]] = frozenset()
+    has_show: bool = False
+    """Whether the program has ``#show`` statements (applied only to extended programs)."""
 
     @property
     def extended(self) -> bool:
@@ -288,6 +290,7 @@ def _build(statements: list[ast.AST], names: tuple[str, ...]) -> Program:
     definitions: list[ast.AST] = []
     extensions: dict[Construct, SourceLocation] = {}
     parts: set[tuple[str, int]] = set()
+    has_show = False
     for statement in statements:
         check_depth(statement)
         kind = statement.ast_type
@@ -304,9 +307,10 @@ def _build(statements: list[ast.AST], names: tuple[str, ...]) -> Program:
             elif kind in _STATEMENT_CONSTRUCTS:
                 _check_untranslatable(statement)
                 raise _Extended(_STATEMENT_CONSTRUCTS[kind], location_of(statement))
-            elif kind in (_T.ShowSignature, _T.ShowTerm, _T.Defined) or kind == getattr(
-                _T, "Comment", None
-            ):
+            elif kind in (_T.ShowSignature, _T.ShowTerm):
+                _check_untranslatable(statement)
+                has_show = True
+            elif kind == _T.Defined or kind == getattr(_T, "Comment", None):
                 _check_untranslatable(statement)
             else:
                 raise _refuse(statement, statement)
@@ -322,6 +326,7 @@ def _build(statements: list[ast.AST], names: tuple[str, ...]) -> Program:
         tuple(statements),
         tuple(extensions.items()),
         frozenset(parts),
+        has_show,
     )
 
 

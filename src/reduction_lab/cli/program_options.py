@@ -135,6 +135,7 @@ def read_program(files: Iterable[str]) -> Program:
         tuple(statement for part in parts for statement in part.statements),
         tuple(extensions.items()),
         frozenset().union(*(part.parts for part in parts)),
+        any(part.has_show for part in parts),
     )
 
 

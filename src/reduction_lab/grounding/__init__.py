@@ -60,6 +60,7 @@ from __future__ import annotations
 
 import weakref
 from collections.abc import Iterable
+from dataclasses import replace
 
 import clingo
 from clingo import Symbol
@@ -105,6 +106,10 @@ EXTENDED_DOMAIN = (
     "a domain D restricts the paper's Π|_D, defined for normal and choice rules only; the "
     "program uses {constructs}: it is grounded over the universe clingo reaches (leave out "
     "--domain)"
+)
+SHOW_IGNORED = (
+    "#show: not applied, the program is inside the fragment and grounded as Π|_D: every "
+    "atom is printed (docs/definitions.md)"
 )
 NO_PART = "the program has no part '#program {name}' with {arity} parameter(s)"
 
@@ -221,4 +226,5 @@ def ground(
     except RuntimeError as error:
         raise ReductionLabError(f"clingo could not ground the program: {error}") from None
     rules = read_rules(control, plans, needs_facts, max_rules, decode)
-    return GroundProgram.from_rules(rules, constants, mode)
+    result = GroundProgram.from_rules(rules, constants, mode)
+    return replace(result, notes=(SHOW_IGNORED,)) if program.has_show else result
