@@ -210,3 +210,15 @@ def test_optimal_answer_sets_are_clingos(text: str) -> None:
         best, answers = optimal_answer_sets(program, oracle)  # type: ignore[arg-type]
         assert Counter(program.project(answer) for answer in answers) == expected, oracle
         assert best is not None and list(best) == expected_cost, oracle
+
+
+def test_assign_overrides_an_externals_declaration(run_cli, write_program) -> None:
+    path = write_program("#external rain. [free]\n#external sun.\nwet :- rain.\n:- wet, sun.\n")
+    declared = run_cli("models", path, "--mode", "clingo")
+    assert declared.stdout.count("Answer") == 2
+    assigned = run_cli("models", path, "--mode", "clingo", "--assign", "sun=true")
+    assert assigned.stdout.splitlines()[0] == "Answer 1: {sun}"
+    assert assigned.stdout.count("Answer") == 1
+    wrong = run_cli("models", path, "--mode", "clingo", "--assign", "wet=true")
+    assert wrong.exit_code == 2
+    assert wrong.stderr.startswith("reduction-lab: error: --assign wet=true: not an external")

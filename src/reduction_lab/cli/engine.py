@@ -24,7 +24,7 @@ from reduction_lab.cli.options import (
     symbols,
     universe_option,
 )
-from reduction_lab.cli.program_options import part_option
+from reduction_lab.cli.program_options import assign_option, part_option
 from reduction_lab.dependency_graph import (
     DependencyGraph,
     dependency_graph,
@@ -34,7 +34,7 @@ from reduction_lab.dependency_graph import (
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.formulas import loop_formula_sympy
 from reduction_lab.ground_program import GroundingMode, GroundProgram
-from reduction_lab.grounding import Part
+from reduction_lab.grounding import Assignment, Part
 from reduction_lab.loops import count_loops, enumerate_loops, external_supports
 from reduction_lab.semantics import ORACLES, optimal_answer_sets, printed_answer_sets
 from reduction_lab.universe import UniverseKind
@@ -56,6 +56,7 @@ LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 @universe_option
 @max_rules_option
 @part_option
+@assign_option
 @format_option("text", "json")
 def ground_command(
     files: tuple[str, ...],
@@ -64,11 +65,12 @@ def ground_command(
     universe_kind: UniverseKind,
     max_rules: int,
     parts: tuple[Part, ...],
+    assignments: tuple[Assignment, ...],
     output_format: str,
 ) -> None:
     """Print Π|_D, the ground program of PROG.lp over D."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind, parts
+        files, domain_text, mode, max_rules, universe_kind, parts, assignments
     )
     if output_format == "json":
         record: dict[str, Any] = {
@@ -113,6 +115,7 @@ def _echo_notes(program: GroundProgram) -> None:
 @universe_option
 @max_rules_option
 @part_option
+@assign_option
 @format_option("text", "json", "dot")
 def graph_command(
     files: tuple[str, ...],
@@ -121,11 +124,12 @@ def graph_command(
     universe_kind: UniverseKind,
     max_rules: int,
     parts: tuple[Part, ...],
+    assignments: tuple[Assignment, ...],
     output_format: str,
 ) -> None:
     """Print the positive dependency graph G_Π of Π|_D: atoms, arcs and SCCs."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind, parts
+        files, domain_text, mode, max_rules, universe_kind, parts, assignments
     )
     graph = dependency_graph(ground_program)
     components = strongly_connected_components(graph)
@@ -180,6 +184,7 @@ def _dot(graph: DependencyGraph, components: list[frozenset[Symbol]]) -> str:
 @universe_option
 @max_rules_option
 @part_option
+@assign_option
 @limit_option("loops, in the order they are enumerated")
 @click.option("--formulas", is_flag=True, help="Print each loop's external supports and LF(L, Π).")
 @format_option("text", "json")
@@ -190,13 +195,14 @@ def loops_command(
     universe_kind: UniverseKind,
     max_rules: int,
     parts: tuple[Part, ...],
+    assignments: tuple[Assignment, ...],
     limit: int | None,
     formulas: bool,
     output_format: str,
 ) -> None:
     """Enumerate the loops of Π|_D (singletons included), SCC by SCC."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind, parts
+        files, domain_text, mode, max_rules, universe_kind, parts, assignments
     )
     graph = dependency_graph(ground_program)
     loops = list(enumerate_loops(graph, limit=None if limit is None else limit + 1))
@@ -243,6 +249,7 @@ when there is one, as for every command that did its job)."""
 @universe_option
 @max_rules_option
 @part_option
+@assign_option
 @click.option(
     "--oracle",
     type=click.Choice(list(ORACLES)),
@@ -281,6 +288,7 @@ def models_command(
     universe_kind: UniverseKind,
     max_rules: int,
     parts: tuple[Part, ...],
+    assignments: tuple[Assignment, ...],
     oracle: str,
     number: int,
     show: str,
@@ -289,7 +297,7 @@ def models_command(
 ) -> None:
     """Compute the answer sets of Π|_D with one of the three oracles (exit 20: none)."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind, parts
+        files, domain_text, mode, max_rules, universe_kind, parts, assignments
     )
     if optimal and number:
         raise ReductionLabError(

@@ -20,6 +20,7 @@ PARAMETER_FLAGS: dict[str, str] = {
     "relations": "--relation",
     "mode": "--mode",
     "part": "--part",
+    "assign": "--assign",
     "max_rules": "--max-ground-rules",
     "oracle": "--oracle",
     "variant": "--variant",

@@ -21,7 +21,15 @@ from reduction_lab.cli.params import POSITIVE
 from reduction_lab.cli.universe import resolve_universe
 from reduction_lab.errors import ReductionLabError, SourceLocation
 from reduction_lab.ground_program import GroundingMode, GroundProgram
-from reduction_lab.grounding import BASE, DEFAULT_MAX_GROUND_RULES, Part, check_intervals, ground
+from reduction_lab.grounding import (
+    BASE,
+    DEFAULT_MAX_GROUND_RULES,
+    Assignment,
+    ExternalValue,
+    Part,
+    check_intervals,
+    ground,
+)
 from reduction_lab.herbrand import herbrand_universe, parse_domain
 from reduction_lab.syntax import Program, decode_program, load_program, parse_program
 from reduction_lab.universe import UniverseKind
@@ -98,6 +106,39 @@ class PartType(click.ParamType):
 PART = PartType()
 
 
+class AssignmentType(click.ParamType):
+    """``ATOM=true``, ``ATOM=false`` or ``ATOM=free``: an external atom's value."""
+
+    name = "assignment"
+
+    def convert(self, value: Any, param: click.Parameter | None, ctx: click.Context | None) -> Any:
+        if isinstance(value, Assignment):
+            return value
+        atom_text, _, value_text = str(value).rpartition("=")
+        try:
+            chosen = ExternalValue(value_text)
+            atom = clingo.parse_term(atom_text)
+        except (ValueError, RuntimeError):
+            self.fail("not ATOM=true, ATOM=false or ATOM=free", param, ctx)
+        if atom.type is not clingo.SymbolType.Function or not atom.name:
+            self.fail("not ATOM=true, ATOM=false or ATOM=free (ATOM an atom)", param, ctx)
+        return Assignment(atom, chosen)
+
+
+ASSIGNMENT = AssignmentType()
+
+
+def assign_option(function: F) -> F:
+    return click.option(
+        "--assign",
+        "assignments",
+        type=ASSIGNMENT,
+        multiple=True,
+        metavar="ATOM=true|false|free",
+        help="Give an #external atom a value other than its declaration's (repeatable).",
+    )(function)
+
+
 def part_option(function: F) -> F:
     return click.option(
         "--part",
@@ -168,6 +209,7 @@ def ground_from_options(
     max_rules: int,
     universe_kind: UniverseKind = UniverseKind.REACHED,
     parts: tuple[Part, ...] = (),
+    assignments: tuple[Assignment, ...] = (),
 ) -> tuple[Program, GroundProgram]:
     """Π and Π|_D, the universe computed once (after the intervals are sized).
 
@@ -179,7 +221,9 @@ def ground_from_options(
     chosen = parts or BASE
     if program.extended or chosen != BASE:
         domain_given: frozenset[Symbol] | None = None if domain_text is None else frozenset()
-        return program, ground(program, domain_given, mode, max_rules, chosen)
+        return program, ground(program, domain_given, mode, max_rules, chosen, assignments)
+    if assignments:
+        ground(program, None, mode, max_rules, chosen, assignments)  # refuses them
     check_intervals(program, max_rules)
     universe = resolve_universe(program, universe_kind, max_rules).terms
     domain = resolve_domain(program, domain_text, universe=universe)
@@ -192,9 +236,11 @@ def symbols(atoms: Iterable[Symbol]) -> list[str]:
 
 
 __all__ = [
+    "ASSIGNMENT",
     "PART",
     "STDIN",
     "STDIN_NAME",
+    "assign_option",
     "domain_option",
     "ground_from_options",
     "max_rules_option",

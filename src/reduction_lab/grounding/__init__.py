@@ -85,7 +85,7 @@ from reduction_lab.grounding.compile import (
 from reduction_lab.grounding.decode import decode_atom, identity, read_rules
 from reduction_lab.grounding.estimate import RuleSize, check_estimate, rule_sizes, total_estimate
 from reduction_lab.grounding.plan import RulePlan, plan_rule
-from reduction_lab.grounding.translate import BASE, Part, translate
+from reduction_lab.grounding.translate import BASE, Assignment, ExternalValue, Part, translate
 from reduction_lab.limits import (
     DEFAULT_MAX_GROUND_RULES,
     STATEMENTS_PER_RULE,
@@ -95,7 +95,15 @@ from reduction_lab.limits import (
 from reduction_lab.syntax import Program
 from reduction_lab.universe import program_universe
 
-__all__ = ["BASE", "DEFAULT_MAX_GROUND_RULES", "Part", "check_intervals", "ground"]
+__all__ = [
+    "BASE",
+    "DEFAULT_MAX_GROUND_RULES",
+    "Assignment",
+    "ExternalValue",
+    "Part",
+    "check_intervals",
+    "ground",
+]
 
 EXTENDED_EXACT = (
     "exact mode reads the paper's r|_D literally, which is defined for normal and choice "
@@ -146,6 +154,7 @@ def ground(
     mode: GroundingMode = "exact",
     max_rules: int = DEFAULT_MAX_GROUND_RULES,
     parts: tuple[Part, ...] = BASE,
+    assignments: tuple[Assignment, ...] = (),
 ) -> GroundProgram:
     """Π|_D for D = ``domain`` (when ``None``, the universe clingo reaches, which is HU(Π)
     for a program whose terms create no values; see :mod:`reduction_lab.universe`).
@@ -161,9 +170,10 @@ def ground(
     naming the parameter ``mode``.
 
     ``parts`` are the ``#program`` parts to ground (default: ``base``); a part other than
-    ``base`` makes the program extended. An extended program (``program.extended``) is
-    grounded by :func:`~reduction_lab.grounding.translate.translate`, in ``clingo`` mode
-    and without a domain only (else an :class:`UnsupportedConstructError` naming the
+    ``base`` makes the program extended; ``assignments`` give its externals values. An
+    extended program (``program.extended``) is grounded by
+    :func:`~reduction_lab.grounding.translate.translate`, in ``clingo`` mode and without a
+    domain only (else an :class:`UnsupportedConstructError` naming the
     parameter ``mode`` or ``domain``, with the reason).
     """
     if mode not in ("exact", "clingo"):
@@ -178,6 +188,10 @@ def ground(
                 parameter="part",
                 value=str(part),
             )
+    if assignments and not program.extended:
+        raise ReductionLabError(
+            "the program declares no #external atoms", parameter="assign", value=str(assignments[0])
+        )
     if program.extended or parts != BASE:
         constructs = program.describe_extensions() or "program parts"
         if mode == "exact":
@@ -188,7 +202,7 @@ def ground(
             raise UnsupportedConstructError(
                 EXTENDED_DOMAIN.format(constructs=constructs), parameter="domain"
             )
-        return translate(program, parts, max_rules)
+        return translate(program, parts, max_rules, assignments)
     plans, sizes = _prepared(program)
     check_estimate(plans, sizes, max_rules)
     if domain is None:

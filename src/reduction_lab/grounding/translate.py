@@ -25,7 +25,8 @@ formulas and the three oracles apply to it unchanged:
   refused (disjunction with head cycles is Σ₂ᴾ-complete, with no polynomial translation
   into normal rules unless the hierarchy collapses);
 * an external is what clingo makes of it by default: false (``#external e.``, or
-  ``[false]``/``[release]``), a fact (``[true]``) or a free choice ``{e}.`` (``[free]``);
+  ``[false]``/``[release]``), a fact (``[true]``) or a free choice ``{e}.`` (``[free]``),
+  unless an :class:`Assignment` gives it another of these values;
 * ``#minimize``, weak constraints, ``#heuristic`` and ``#project`` change which answer sets
   clingo reports or how it searches, not the answer sets: they are noted and ignored
   (all answer sets are listed, as ``clingo --opt-mode=ignore`` and clingo without
@@ -50,6 +51,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from enum import StrEnum
 
 import clingo
 from clingo import Function, Number, Symbol, TruthValue, ast
@@ -68,7 +70,34 @@ from reduction_lab.limits import DEFAULT_MAX_GROUND_RULES
 from reduction_lab.syntax import Program
 from reduction_lab.unsupported import Construct, refusal
 
-__all__ = ["Part", "translate"]
+__all__ = ["Assignment", "ExternalValue", "Part", "translate"]
+
+
+class ExternalValue(StrEnum):
+    """The value an external atom is given (``--assign ATOM=VALUE``)."""
+
+    TRUE = "true"
+    FALSE = "false"
+    FREE = "free"
+
+
+@dataclass(frozen=True)
+class Assignment:
+    """``--assign ATOM=VALUE``: an external atom's value, overriding its declaration."""
+
+    atom: Symbol
+    value: ExternalValue
+
+    def __str__(self) -> str:
+        return f"{self.atom}={self.value}"
+
+
+_DECLARED = {
+    TruthValue.True_: ExternalValue.TRUE,
+    TruthValue.Free: ExternalValue.FREE,
+    TruthValue.False_: ExternalValue.FALSE,
+    TruthValue.Release: ExternalValue.FALSE,
+}
 
 
 @dataclass(frozen=True)
@@ -263,13 +292,16 @@ def translate(
     program: Program,
     parts: Sequence[Part] = BASE,
     max_rules: int = DEFAULT_MAX_GROUND_RULES,
+    assignments: Sequence[Assignment] = (),
 ) -> GroundProgram:
     """clingo's grounding of ``program`` (the ``parts`` given), translated into normal and
     choice rules with auxiliary atoms ``__rl_aux(...)`` (see the module's description).
 
     Raises :class:`GroundingLimitError` past ``max_rules`` ground statements, and an
     :class:`~reduction_lab.errors.UnsupportedConstructError` for a disjunctive program that
-    is not head-cycle-free or for ``#edge``/theory atoms.
+    is not head-cycle-free. ``assignments`` give external atoms a value other than their
+    declaration's (an atom that is not an external of the ground program is a
+    :class:`ReductionLabError` naming the parameter ``assign``).
     """
     control = clingo.Control(["--warn=none"])
     reader = _Reader(max_rules)
@@ -301,11 +333,20 @@ def translate(
             translation.add(rule.choice, rule.head, rule.body)
         else:
             translation.add_weight_rule(rule)
-    for atom, value in reader.externals:
-        if value == TruthValue.True_:
-            translation.rules.append(GroundRule.normal(translation.atom(atom)))
-        elif value == TruthValue.Free:
-            translation.rules.append(GroundRule.choice_rule([translation.atom(atom)]))
+    values = {translation.atom(atom): _DECLARED[value] for atom, value in reader.externals}
+    for assignment in assignments:
+        if assignment.atom not in values:
+            raise ReductionLabError(
+                "not an external atom of the ground program (declare it with #external)",
+                parameter="assign",
+                value=str(assignment),
+            )
+        values[assignment.atom] = assignment.value
+    for atom, chosen in values.items():
+        if chosen is ExternalValue.TRUE:
+            translation.rules.append(GroundRule.normal(atom))
+        elif chosen is ExternalValue.FREE:
+            translation.rules.append(GroundRule.choice_rule([atom]))
     shown = []
     for symbol, condition in reader.output:
         positive, negative = translation.split(condition)
