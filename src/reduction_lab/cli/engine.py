@@ -24,16 +24,19 @@ from reduction_lab.cli.options import (
     symbols,
     universe_option,
 )
+from reduction_lab.cli.program_options import assign_option, part_option
 from reduction_lab.dependency_graph import (
     DependencyGraph,
     dependency_graph,
     is_nontrivial,
     strongly_connected_components,
 )
+from reduction_lab.errors import ReductionLabError
 from reduction_lab.formulas import loop_formula_sympy
-from reduction_lab.ground_program import GroundingMode
+from reduction_lab.ground_program import GroundingMode, GroundProgram
+from reduction_lab.grounding import Assignment, Part
 from reduction_lab.loops import count_loops, enumerate_loops, external_supports
-from reduction_lab.semantics import ORACLES, sorted_answer_sets
+from reduction_lab.semantics import ORACLES, optimal_answer_sets, printed_answer_sets
 from reduction_lab.universe import UniverseKind
 
 LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
@@ -52,6 +55,8 @@ LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 @mode_option
 @universe_option
 @max_rules_option
+@part_option
+@assign_option
 @format_option("text", "json")
 def ground_command(
     files: tuple[str, ...],
@@ -59,25 +64,45 @@ def ground_command(
     mode: GroundingMode,
     universe_kind: UniverseKind,
     max_rules: int,
+    parts: tuple[Part, ...],
+    assignments: tuple[Assignment, ...],
     output_format: str,
 ) -> None:
     """Print Π|_D, the ground program of PROG.lp over D."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind
+        files, domain_text, mode, max_rules, universe_kind, parts, assignments
     )
     if output_format == "json":
-        emit_json(
-            {
-                "domain": symbols(ground_program.domain),
-                "mode": mode,
-                "atoms": symbols(ground_program.atoms),
-                "rules": [str(rule) for rule in ground_program.sorted_rules()],
-            }
-        )
+        record: dict[str, Any] = {
+            "domain": symbols(ground_program.domain),
+            "mode": mode,
+            "atoms": symbols(ground_program.atoms),
+            "rules": [str(rule) for rule in ground_program.sorted_rules()],
+        }
+        if ground_program.translated:
+            record["translated"] = True
+            record["notes"] = list(ground_program.notes)
+        emit_json(record)
         return
-    click.echo(f"% Π|_D over D = {{{', '.join(symbols(ground_program.domain))}}} ({mode} mode)")
+    if ground_program.translated:
+        click.echo(TRANSLATED_HEADER)
+    else:
+        domain = ", ".join(symbols(ground_program.domain))
+        click.echo(f"% Π|_D over D = {{{domain}}} ({mode} mode)")
     click.echo(f"% {len(ground_program)} rules, {len(ground_program.atoms)} atoms")
+    _echo_notes(ground_program)
     click.echo(ground_program.text(), nl=False)
+
+
+TRANSLATED_HEADER = (
+    "% clingo's grounding of Π, translated into normal and choice rules (auxiliary atoms "
+    "__rl_aux(...); docs/definitions.md)"
+)
+
+
+def _echo_notes(program: GroundProgram) -> None:
+    for note in program.notes:
+        click.echo(f"% {note}")
 
 
 @main_group.command(
@@ -89,6 +114,8 @@ def ground_command(
 @mode_option
 @universe_option
 @max_rules_option
+@part_option
+@assign_option
 @format_option("text", "json", "dot")
 def graph_command(
     files: tuple[str, ...],
@@ -96,11 +123,13 @@ def graph_command(
     mode: GroundingMode,
     universe_kind: UniverseKind,
     max_rules: int,
+    parts: tuple[Part, ...],
+    assignments: tuple[Assignment, ...],
     output_format: str,
 ) -> None:
     """Print the positive dependency graph G_Π of Π|_D: atoms, arcs and SCCs."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind
+        files, domain_text, mode, max_rules, universe_kind, parts, assignments
     )
     graph = dependency_graph(ground_program)
     components = strongly_connected_components(graph)
@@ -154,6 +183,8 @@ def _dot(graph: DependencyGraph, components: list[frozenset[Symbol]]) -> str:
 @mode_option
 @universe_option
 @max_rules_option
+@part_option
+@assign_option
 @limit_option("loops, in the order they are enumerated")
 @click.option("--formulas", is_flag=True, help="Print each loop's external supports and LF(L, Π).")
 @format_option("text", "json")
@@ -163,13 +194,15 @@ def loops_command(
     mode: GroundingMode,
     universe_kind: UniverseKind,
     max_rules: int,
+    parts: tuple[Part, ...],
+    assignments: tuple[Assignment, ...],
     limit: int | None,
     formulas: bool,
     output_format: str,
 ) -> None:
     """Enumerate the loops of Π|_D (singletons included), SCC by SCC."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind
+        files, domain_text, mode, max_rules, universe_kind, parts, assignments
     )
     graph = dependency_graph(ground_program)
     loops = list(enumerate_loops(graph, limit=None if limit is None else limit + 1))
@@ -215,6 +248,8 @@ when there is one, as for every command that did its job)."""
 @mode_option
 @universe_option
 @max_rules_option
+@part_option
+@assign_option
 @click.option(
     "--oracle",
     type=click.Choice(list(ORACLES)),
@@ -230,6 +265,21 @@ when there is one, as for every command that did its job)."""
     show_default=True,
     help="At most N answer sets (0: all).",
 )
+@click.option(
+    "--show",
+    "show",
+    type=click.Choice(["shown", "all"]),
+    default="shown",
+    show_default=True,
+    help="shown: each answer set as clingo prints it (#show), for an extended program; "
+    "all: every atom. Auxiliary atoms (__rl_aux) are never printed.",
+)
+@click.option(
+    "--optimal",
+    is_flag=True,
+    help="Only the answer sets of least cost (#minimize, weak constraints), picked out of "
+    "all of them (not with -n).",
+)
 @format_option("text", "json")
 def models_command(
     files: tuple[str, ...],
@@ -237,18 +287,52 @@ def models_command(
     mode: GroundingMode,
     universe_kind: UniverseKind,
     max_rules: int,
+    parts: tuple[Part, ...],
+    assignments: tuple[Assignment, ...],
     oracle: str,
     number: int,
+    show: str,
+    optimal: bool,
     output_format: str,
 ) -> None:
     """Compute the answer sets of Π|_D with one of the three oracles (exit 20: none)."""
     _program, ground_program = ground_from_options(
-        files, domain_text, mode, max_rules, universe_kind
+        files, domain_text, mode, max_rules, universe_kind, parts, assignments
     )
-    answers = sorted_answer_sets(ground_program, oracle, number or None)  # type: ignore[arg-type]
-    if output_format == "json":
-        emit_json({"oracle": oracle, "answer_sets": [[str(a) for a in s] for s in answers]})
+    if optimal and number:
+        raise ReductionLabError(
+            "--optimal picks the least cost out of all answer sets; leave out -n",
+            parameter="-n",
+            value=str(number),
+        )
+    notes = [n for n in ground_program.notes if not (optimal and n.startswith("#minimize"))]
+    best: tuple[int, ...] | None = None
+    if optimal:
+        best, full = optimal_answer_sets(ground_program, oracle)  # type: ignore[arg-type]
+        answers = sorted(sorted(ground_program.project(a, show == "all")) for a in full)
     else:
+        answers = printed_answer_sets(
+            ground_program,
+            oracle,  # type: ignore[arg-type]
+            number or None,
+            show_all=show == "all",
+        )
+    if output_format == "json":
+        found: dict[str, Any] = {
+            "oracle": oracle,
+            "answer_sets": [[str(a) for a in s] for s in answers],
+        }
+        if notes:
+            found["notes"] = notes
+        if optimal:
+            found["optimal_cost"] = None if best is None else list(best)
+        emit_json(found)
+    else:
+        for note in notes:
+            click.echo(f"% {note}")
+        if optimal:
+            cost = "none" if best is None else " ".join(map(str, best)) or "0 (no cost terms)"
+            click.echo(f"% optimal answer sets only, of cost {cost} (highest priority first)")
         for index, answer in enumerate(answers, start=1):
             click.echo(f"Answer {index}: {{{', '.join(str(a) for a in answer)}}}")
         click.echo(f"% {len(answers)} answer set{'s' if len(answers) != 1 else ''} ({oracle})")

@@ -19,6 +19,8 @@ PARAMETER_FLAGS: dict[str, str] = {
     "seed": "--seed",
     "relations": "--relation",
     "mode": "--mode",
+    "part": "--part",
+    "assign": "--assign",
     "max_rules": "--max-ground-rules",
     "oracle": "--oracle",
     "variant": "--variant",
