@@ -51,8 +51,8 @@ GBIE_EXACT = (
 
 
 EXACT_EXTENDED = (
-    r"mode exact: exact mode reads the paper's r\|_D literally, which is defined for normal "
-    r"and choice rules only; the program uses .+: use --mode clingo, .+"
+    r"mode exact: .+ is not supported in exact mode, which reads the paper's r\|_D "
+    r"literally, defined for normal and choice rules only: use --mode clingo, .+"
 )
 """Exact mode's refusal of an extended program."""
 

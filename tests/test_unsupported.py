@@ -74,9 +74,11 @@ def test_translated_construct_is_accepted_in_clingo_mode_only(construct: Constru
     program = parse_program(EXTENDED[construct], "prog.lp")
     assert construct in dict(program.extensions)
     assert ground(program, mode="clingo").translated
-    with pytest.raises(UnsupportedConstructError, match=r"^mode exact: exact mode reads"):
+    in_exact_mode = r"^mode exact: .* is not supported in exact mode"
+    with pytest.raises(UnsupportedConstructError, match=in_exact_mode):
         ground(program, mode="exact")
-    with pytest.raises(UnsupportedConstructError, match=r"^domain: a domain D restricts"):
+    with_domain = r"^domain: .* is not supported with a domain D"
+    with pytest.raises(UnsupportedConstructError, match=with_domain):
         ground(program, [], mode="clingo")
     with pytest.raises(UnsupportedConstructError) as caught:
         prepare_instance(program, [], mode="clingo")
@@ -90,8 +92,8 @@ def test_translated_construct_is_accepted_in_clingo_mode_only(construct: Constru
     ("args", "where"),
     [
         (["models", "PROG", "--mode", "clingo"], "PROG:1:1: disjunctive head with a head cycle"),
-        (["models", "PROG"], "--mode exact: exact mode reads the paper's r|_D literally"),
-        (["models", "PROG", "--mode", "clingo", "--domain", "a"], "--domain: a domain D"),
+        (["models", "PROG"], "--mode exact: disjunctive head (PROG:1:1) is not supported in"),
+        (["models", "PROG", "--mode", "clingo", "--domain", "a"], "--domain: disjunctive head"),
         (["check", "PROG", "--domain", "a"], "PROG:1:1: disjunctive head is not supported by"),
         (["models", "PROG", "--mode", "clingo", "--part", "step(1)"], "--part step(1): the"),
     ],

@@ -106,14 +106,14 @@ __all__ = [
 ]
 
 EXTENDED_EXACT = (
-    "exact mode reads the paper's r|_D literally, which is defined for normal and choice "
-    "rules only; the program uses {constructs}: use --mode clingo, which grounds it with "
+    "{constructs} is not supported in exact mode, which reads the paper's r|_D literally, "
+    "defined for normal and choice rules only: use --mode clingo, which grounds it with "
     "clingo and translates it into normal and choice rules (docs/definitions.md)"
 )
 EXTENDED_DOMAIN = (
-    "a domain D restricts the paper's Π|_D, defined for normal and choice rules only; the "
-    "program uses {constructs}: it is grounded over the universe clingo reaches (leave out "
-    "--domain)"
+    "{constructs} is not supported with a domain D, which restricts the paper's Π|_D, "
+    "defined for normal and choice rules only: the program is grounded over the universe "
+    "clingo reaches (leave out --domain)"
 )
 SHOW_IGNORED = (
     "#show: not applied, the program is inside the fragment and grounded as Π|_D: every "
