@@ -83,14 +83,28 @@ def cosine(a: Vector, b: Vector) -> float:
     elif not isinstance(a, Mapping) and not isinstance(b, Mapping):
         if len(a) != len(b):
             raise ReductionLabError(f"embeddings of different sizes ({len(a)} and {len(b)})")
-        dot = math.fsum(x * y for x, y in zip(a, b, strict=True))
-        norm_a = math.sqrt(math.fsum(x * x for x in a))
-        norm_b = math.sqrt(math.fsum(y * y for y in b))
+        dot, norm_a, norm_b = _dense_products(a, b)
     else:
         raise ReductionLabError("cannot compare a sparse with a dense embedding")
     if norm_a == 0 or norm_b == 0:
         return 0.0
     return dot / (norm_a * norm_b)
+
+
+def _dense_products(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float]:
+    """a·b, |a| and |b|: with numpy where it is installed (SGR compares a term with every
+    class of a scene, 384 dimensions each), else exactly with ``math.fsum``."""
+    try:
+        import numpy
+    except ImportError:
+        dot = math.fsum(x * y for x, y in zip(a, b, strict=True))
+        return dot, math.sqrt(math.fsum(x * x for x in a)), math.sqrt(math.fsum(y * y for y in b))
+    left, right = numpy.asarray(a, dtype=float), numpy.asarray(b, dtype=float)
+    return (
+        float(left @ right),
+        float(numpy.sqrt(left @ left)),
+        float(numpy.sqrt(right @ right)),
+    )
 
 
 class EmbeddingBackend(Protocol):
