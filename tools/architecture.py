@@ -38,6 +38,12 @@ CORE = frozenset(
         "formulas",
         "errors",
         "semantics",
+        "universe",
+        "source_text",
+        "limits",
+        "unsupported",
+        "statistics",
+        "extras",
     }
 )
 
