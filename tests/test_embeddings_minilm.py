@@ -28,7 +28,7 @@ from hypothesis import strategies as st
 
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.skeletons import embeddings as em
-from reduction_lab.skeletons import minilm
+from reduction_lab.skeletons import minilm, similarity
 
 ROOT = Path(__file__).resolve().parent.parent
 FIXTURE = ROOT / "tests" / "fixtures" / "minilm_reference.npz"
@@ -278,4 +278,4 @@ def test_dense_cosine_agrees_with_the_exact_sum(pairs: list[tuple[float, float]]
         if norm_a == 0 or norm_b == 0
         else math.fsum(x * y for x, y in pairs) / (norm_a * norm_b)
     )
-    assert math.isclose(em.cosine(a, b), exact, rel_tol=1e-9, abs_tol=1e-9)
+    assert math.isclose(similarity.cosine(a, b), exact, rel_tol=1e-9, abs_tol=1e-9)

@@ -13,7 +13,7 @@ from conftest import virtualhome_data_or_skip
 
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.skeletons import embeddings as em
-from reduction_lab.skeletons import sgr
+from reduction_lab.skeletons import sgr, similarity
 from reduction_lab.skeletons import sources as ss
 from reduction_lab.virtualhome import instances
 from reduction_lab.virtualhome.scripts import ACTION_ARITY, parse_script
@@ -149,13 +149,14 @@ def test_bad_plans_are_one_line_errors(lexical) -> None:
 
 def test_lexical_vectors_and_cosine() -> None:
     a, b = em.lexical_vector("kitchen counter"), em.lexical_vector("kitchencounter")
-    assert em.cosine(a, b) > 0.6
-    assert em.cosine(em.lexical_vector("cups"), em.lexical_vector("cup")) == pytest.approx(1.0)
-    assert em.cosine((1.0, 0.0), (0.0, 2.0)) == 0.0
-    assert em.cosine((1.0, 2.0), (2.0, 4.0)) == pytest.approx(1.0)
-    assert em.cosine({}, {"a": 1.0}) == 0.0
+    assert similarity.cosine(a, b) > 0.6
+    cups, cup = em.lexical_vector("cups"), em.lexical_vector("cup")
+    assert similarity.cosine(cups, cup) == pytest.approx(1.0)
+    assert similarity.cosine((1.0, 0.0), (0.0, 2.0)) == 0.0
+    assert similarity.cosine((1.0, 2.0), (2.0, 4.0)) == pytest.approx(1.0)
+    assert similarity.cosine({}, {"a": 1.0}) == 0.0
     with pytest.raises(ReductionLabError):
-        em.cosine((1.0,), (1.0, 2.0))
+        similarity.cosine((1.0,), (1.0, 2.0))
 
 
 def test_synthetic_name_errors_are_fixed_on_the_built_in_home(lexical) -> None:

@@ -33,7 +33,6 @@ import hashlib
 import importlib.util
 import json
 import math
-import operator
 import os
 import re
 from collections.abc import Iterable, Mapping, Sequence
@@ -43,11 +42,10 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.skeletons.similarity import Vector, dot, unit
 
 if TYPE_CHECKING:
     from reduction_lab.skeletons.llm import EndpointSettings
-
-Vector = Mapping[str, float] | Sequence[float]
 
 
 class Backend(StrEnum):
@@ -69,42 +67,6 @@ CHOICES = (AUTO, *(b.value for b in Backend))
 def term_text(term: str) -> str:
     """A term as readable text: lower case, ``_``/``-`` as spaces, one space between words."""
     return " ".join(re.sub(r"[_\-]+", " ", term.strip().lower()).split())
-
-
-def cosine(a: Vector, b: Vector) -> float:
-    """cos θ = a·b / (|a| |b|) for two sparse (mapping) or two dense (sequence) vectors;
-    0 when either is the zero vector."""
-    if isinstance(a, Mapping) and isinstance(b, Mapping):
-        if len(a) > len(b):
-            a, b = b, a
-        dot = sum(value * b.get(key, 0.0) for key, value in a.items())
-        norm_a = math.sqrt(sum(v * v for v in a.values()))
-        norm_b = math.sqrt(sum(v * v for v in b.values()))
-    elif not isinstance(a, Mapping) and not isinstance(b, Mapping):
-        if len(a) != len(b):
-            raise ReductionLabError(f"embeddings of different sizes ({len(a)} and {len(b)})")
-        dot, norm_a, norm_b = _dense_products(a, b)
-    else:
-        raise ReductionLabError("cannot compare a sparse with a dense embedding")
-    if norm_a == 0 or norm_b == 0:
-        return 0.0
-    return dot / (norm_a * norm_b)
-
-
-def _dense_products(a: Sequence[float], b: Sequence[float]) -> tuple[float, float, float]:
-    """a·b, |a| and |b|: with numpy where it is installed (SGR compares a term with every
-    class of a scene, 384 dimensions each), else exactly with ``math.fsum``."""
-    try:
-        import numpy
-    except ImportError:
-        dot = math.fsum(x * y for x, y in zip(a, b, strict=True))
-        return dot, math.sqrt(math.fsum(x * x for x in a)), math.sqrt(math.fsum(y * y for y in b))
-    left, right = numpy.asarray(a, dtype=float), numpy.asarray(b, dtype=float)
-    return (
-        float(left @ right),
-        float(numpy.sqrt(left @ left)),
-        float(numpy.sqrt(right @ right)),
-    )
 
 
 class EmbeddingBackend(Protocol):
@@ -413,27 +375,6 @@ class Match:
     similarity: float
 
 
-def unit(vector: Vector) -> Vector:
-    """``vector`` scaled to length 1 (the zero vector stays zero)."""
-    if isinstance(vector, Mapping):
-        norm = math.sqrt(sum(v * v for v in vector.values()))
-        return {k: v / norm for k, v in vector.items()} if norm else dict(vector)
-    norm = math.sqrt(math.fsum(x * x for x in vector))
-    return tuple(x / norm for x in vector) if norm else tuple(vector)
-
-
-def _dot(a: Vector, b: Vector) -> float:
-    if isinstance(a, Mapping) and isinstance(b, Mapping):
-        if len(a) > len(b):
-            a, b = b, a
-        return sum(value * b.get(key, 0.0) for key, value in a.items())
-    if isinstance(a, Mapping) or isinstance(b, Mapping):
-        raise ReductionLabError("cannot compare a sparse with a dense embedding")
-    if len(a) != len(b):
-        raise ReductionLabError(f"embeddings of different sizes ({len(a)} and {len(b)})")
-    return sum(map(operator.mul, a, b))
-
-
 def closest(
     backend: EmbeddingBackend,
     query: str,
@@ -452,7 +393,7 @@ def closest(
     query_vector, *vectors = _units(backend, [term_text(query), *texts])
     best, best_score = names[0], -math.inf
     for name, vector in zip(names, vectors, strict=True):
-        score = _dot(query_vector, vector)
+        score = dot(query_vector, vector)
         if score > best_score + 1e-12:
             best, best_score = name, score
     return Match(query, best, best_score)

@@ -30,7 +30,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from enum import StrEnum
 
-from reduction_lab.skeletons.embeddings import EmbeddingBackend, cosine, term_text
+from reduction_lab.skeletons.embeddings import EmbeddingBackend, term_text
+from reduction_lab.skeletons.similarity import cosine
 from reduction_lab.skeletons.sources.rough import RoughObject, RoughStep
 from reduction_lab.virtualhome.affordances import SceneAffordances
 

@@ -9,7 +9,8 @@ from typing import Any
 
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.skeletons import llm
-from reduction_lab.skeletons.embeddings import cosine, lexical_vector
+from reduction_lab.skeletons.embeddings import lexical_vector
+from reduction_lab.skeletons.similarity import cosine
 from reduction_lab.skeletons.sources.rough import (
     InitialPlan,
     category_form,
