@@ -134,12 +134,7 @@ def solve(
 
         announce("solve", t, f"length {t}")
         began = time.perf_counter()
-        with ctl.solve(async_=True, on_model=on_model) as handle:
-            finished = handle.wait(max(0.0, deadline - time.perf_counter()))
-            if not finished:
-                handle.cancel()
-                handle.wait()
-            result = handle.get()
+        finished, result = _solve_until(ctl, on_model, deadline)
         t_solve += time.perf_counter() - began
         rules = _rules(ctl)
         if found:
@@ -234,12 +229,7 @@ def solve_optimal(
 
         announce("solve", t, f"length {t} (most items kept)")
         began = time.perf_counter()
-        with ctl.solve(async_=True, on_model=on_model) as handle:
-            finished = handle.wait(max(0.0, deadline - time.perf_counter()))
-            if not finished:
-                handle.cancel()
-                handle.wait()
-            result = handle.get()
+        finished, result = _solve_until(ctl, on_model, deadline)
         t_solve += time.perf_counter() - began
         rules = _rules(ctl)
         if found:
@@ -268,3 +258,16 @@ def solve_optimal(
         kept,
         optimal,
     )
+
+
+def _solve_until(
+    ctl: clingo.Control, on_model: Callable[[clingo.Model], bool], deadline: float
+) -> tuple[bool, clingo.SolveResult]:
+    """Solve, cancelled at ``deadline`` (a ``time.perf_counter()`` value): whether the
+    search finished, and clingo's result."""
+    with ctl.solve(async_=True, on_model=on_model) as handle:
+        finished = handle.wait(max(0.0, deadline - time.perf_counter()))
+        if not finished:
+            handle.cancel()
+            handle.wait()
+        return finished, handle.get()
