@@ -42,7 +42,17 @@ PROGRAMS = (
 VARIANTS = (FULL, NO_SKELETON)
 # A budget far above what the three need, so that the load of the machine cannot turn a
 # solved row into a timeout between the reference run and the interrupted ones.
-SETTINGS = ("--skeletons", "synthetic:low", "--seed", "3", "--timeout", "60")
+SETTINGS = (
+    "--skeletons",
+    "synthetic:low",
+    "--seed",
+    "3",
+    "--timeout",
+    "60",
+    "--embeddings",
+    "lexical",
+)
+# (the reference run's EvalConfig uses the lexical backend, the CLI's default may not)
 
 
 @pytest.fixture(scope="module")

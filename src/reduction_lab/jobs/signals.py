@@ -13,22 +13,29 @@ from typing import Any
 
 @contextlib.contextmanager
 def interrupts_deferred() -> Iterator[None]:
-    """Hold Ctrl-C back for the block (writing a result whole, stopping workers); the
-    interrupt is raised right after it."""
+    """Hold Ctrl-C and SIGTERM back for the block (writing a result whole, stopping
+    workers); the signal is acted on right after it, as its handler would have."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
     received: list[int] = []
-    previous = signal.signal(signal.SIGINT, lambda number, _frame: received.append(number))
+    held = (signal.SIGINT, signal.SIGTERM)
+    previous = {number: signal.signal(number, lambda n, _f: received.append(n)) for number in held}
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous)
-        if received and previous is not signal.SIG_IGN:
-            if callable(previous):
-                previous(signal.SIGINT, None)
-            else:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+        for number in dict.fromkeys(received):
+            handler = previous[signal.Signals(number)]
+            if handler is signal.SIG_IGN:
+                continue
+            if callable(handler):
+                handler(number, None)
+            elif number == signal.SIGINT:
                 raise KeyboardInterrupt
+            else:
+                signal.raise_signal(number)  # the default action, now that it is restored
 
 
 @contextlib.contextmanager
