@@ -20,12 +20,12 @@ def interrupts_deferred() -> Iterator[None]:
         return
     received: list[int] = []
     held = (signal.SIGINT, signal.SIGTERM)
-    previous = {number: signal.signal(number, lambda n, _f: received.append(n)) for number in held}
+    previous = {kind: signal.signal(kind, lambda n, _f: received.append(n)) for kind in held}
     try:
         yield
     finally:
-        for number, handler in previous.items():
-            signal.signal(number, handler)
+        for kind, handler in previous.items():
+            signal.signal(kind, handler)
         for number in dict.fromkeys(received):
             handler = previous[signal.Signals(number)]
             if handler is signal.SIG_IGN:
