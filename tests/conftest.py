@@ -12,6 +12,7 @@ from hypothesis import HealthCheck, settings
 
 from reduction_lab.cli import main
 from reduction_lab.virtualhome import data, simulator
+from reduction_lab.virtualhome.instances import Instance
 
 # Property tests are derandomised (a fixed seed) so CI is reproducible.
 settings.register_profile(
@@ -113,4 +114,21 @@ def session_processes(leader: int) -> list[int]:
             continue
         if int(fields[3]) == leader and fields[0] != "Z":
             found.append(int(entry.name))
+    return found
+
+
+def built_in_homes(count: int) -> list[Instance]:
+    """``count`` copies of the built-in home instance under ids that ``eval`` evaluates
+    (none of them reserved for prompting), for runs that need no VirtualHome data."""
+    from dataclasses import replace
+
+    from reduction_lab.planning import examples
+    from reduction_lab.skeletons import llm
+
+    base, found, k = examples.home_instance(), [], 0
+    while len(found) < count:
+        candidate = replace(base, id=f"builtin/home{k}@scene0")
+        if not llm.reserved_for_prompting(candidate.id):
+            found.append(candidate)
+        k += 1
     return found

@@ -13,20 +13,17 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 import pytest
-from conftest import virtualhome_data_or_skip
+from conftest import built_in_homes, virtualhome_data_or_skip
 
 from reduction_lab.evaluation import store
 from reduction_lab.evaluation.config import EvalConfig
 from reduction_lab.evaluation.evaluate import evaluate
-from reduction_lab.planning import examples as home
 from reduction_lab.planning.status import Status
 from reduction_lab.planning.variants import NO_REDUCTION
-from reduction_lab.skeletons import llm
 from reduction_lab.virtualhome import data, environment, instances
 from reduction_lab.virtualhome.instances import Instance, write_jsonl
 
@@ -65,14 +62,7 @@ def _cli(*argv: str, timeout: float = 120) -> subprocess.CompletedProcess[str]:
 
 
 def _homes(count: int) -> list[Instance]:
-    base = home.home_instance()
-    found, k = [], 0
-    while len(found) < count:
-        candidate = replace(base, id=f"builtin/home{k}@scene0")
-        if not llm.reserved_for_prompting(candidate.id):
-            found.append(candidate)
-        k += 1
-    return found
+    return built_in_homes(count)
 
 
 def _data_flags() -> list[str]:

@@ -10,13 +10,13 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
+from conftest import built_in_homes
 
 pytest.importorskip("openai")
 
 from reduction_lab.evaluation import run as evaluation
 from reduction_lab.evaluation import store
 from reduction_lab.evaluation.config import EvalConfig, embedding_backend
-from reduction_lab.planning import examples as home
 from reduction_lab.planning.variants import NO_ASP
 from reduction_lab.skeletons import embeddings as em
 from reduction_lab.skeletons import llm
@@ -42,14 +42,8 @@ def server() -> Iterator[ChatServer]:
 
 @pytest.fixture
 def homes(tmp_path: Path) -> Path:
-    base, found, k = home.home_instance(), [], 0
-    while len(found) < 2:
-        candidate = replace(base, id=f"builtin/home{k}@scene0")
-        if not llm.reserved_for_prompting(candidate.id):
-            found.append(candidate)
-        k += 1
     path = tmp_path / "homes.jsonl"
-    write_jsonl(found, path)
+    write_jsonl(built_in_homes(2), path)
     return path
 
 

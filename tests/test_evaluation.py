@@ -8,6 +8,7 @@ from dataclasses import replace
 from pathlib import Path
 
 import pytest
+from conftest import built_in_homes
 
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.evaluation import run as evaluation
@@ -15,7 +16,6 @@ from reduction_lab.evaluation import store
 from reduction_lab.evaluation.config import EvalConfig
 from reduction_lab.evaluation.rows import EvalRow
 from reduction_lab.evaluation.tables import summarize, tables_markdown
-from reduction_lab.planning import examples as home
 from reduction_lab.planning.status import Status
 from reduction_lab.planning.variants import (
     FULL,
@@ -25,22 +25,14 @@ from reduction_lab.planning.variants import (
     NO_SGR_NO_ASP,
     VARIANTS,
 )
-from reduction_lab.skeletons import llm
 from reduction_lab.virtualhome import environment
-from reduction_lab.virtualhome.instances import write_jsonl
+from reduction_lab.virtualhome.instances import Instance, write_jsonl
 
 ROW_FIELDS = {"instance", "variant", "status", "plan", "t_asp", "executable", "gcr", "length"}
 
 
-def _homes(count: int) -> list:
-    base = home.home_instance()
-    found, k = [], 0
-    while len(found) < count:
-        candidate = replace(base, id=f"builtin/home{k}@scene0")
-        if not llm.reserved_for_prompting(candidate.id):
-            found.append(candidate)
-        k += 1
-    return found
+def _homes(count: int) -> list[Instance]:
+    return built_in_homes(count)
 
 
 @pytest.fixture

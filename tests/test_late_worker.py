@@ -5,18 +5,16 @@ from __future__ import annotations
 
 import itertools
 import json
-from dataclasses import replace
 from pathlib import Path
 
 import pytest
+from conftest import built_in_homes
 
 from reduction_lab.evaluation import run as evaluation
 from reduction_lab.evaluation import store
 from reduction_lab.evaluation.config import EvalConfig
 from reduction_lab.jobs import worker_check
-from reduction_lab.planning import examples as home
 from reduction_lab.planning.variants import NO_ASP, NO_SGR_NO_ASP
-from reduction_lab.skeletons import llm
 from reduction_lab.virtualhome import environment
 from reduction_lab.virtualhome.instances import write_jsonl
 
@@ -25,14 +23,8 @@ CONFIG = EvalConfig(skeletons="synthetic:none", environment=environment.offline(
 
 @pytest.fixture
 def homes(tmp_path: Path) -> Path:
-    base, found, k = home.home_instance(), [], 0
-    while len(found) < 3:
-        candidate = replace(base, id=f"builtin/home{k}@scene0")
-        if not llm.reserved_for_prompting(candidate.id):
-            found.append(candidate)
-        k += 1
     path = tmp_path / "homes.jsonl"
-    write_jsonl(found, path)
+    write_jsonl(built_in_homes(3), path)
     return path
 
 
