@@ -143,12 +143,12 @@ def eval_command(
     from reduction_lab.virtualhome import environment
 
     _require_extras(skeletons, embeddings, executor)
-    if not instances_path.is_file():
-        raise ReductionLabError(f"--instances: {instances_path} does not exist")
     # auto is resolved here, so that run.json, the tables and every row name what ran.
     backend = em.resolve_backend(embeddings)
     if backend is em.Backend.MINILM:
-        em.minilm_model_dir()  # a missing package is one line now, not an error per row
+        em.minilm_model_dir()  # its packages and model files: one line, before any work
+    if not instances_path.is_file():
+        raise ReductionLabError(f"--instances: {instances_path} does not exist")
     config = EvalConfig(
         skeletons=skeletons,
         embeddings=backend,
@@ -254,7 +254,8 @@ def _errored(errors: Counter[str], total: int, out: Path) -> NoReturn:
 
 def _require_extras(skeletons: str, embeddings: str, executor: str | None) -> None:
     """The optional modules this run needs, checked before any work: the plots
-    (matplotlib), an LLM (openai), the embedding model, a Dask cluster."""
+    (matplotlib), an LLM (openai), a Dask cluster (the MiniLM backend's packages and model
+    files are :func:`~reduction_lab.skeletons.embeddings.minilm_model_dir`'s to check)."""
     from reduction_lab.extras import Extra, require
 
     require(Extra.EVAL, "eval (its plots)", ("matplotlib",))
@@ -262,8 +263,6 @@ def _require_extras(skeletons: str, embeddings: str, executor: str | None) -> No
         require(Extra.LLM, "--skeletons llm")
     if embeddings == "openai":
         require(Extra.LLM, "--embeddings openai")
-    elif embeddings == "minilm":
-        require(Extra.EMBEDDINGS, "--embeddings minilm")
     if executor is not None:
         require(Extra.DASK, "--executor")
 
