@@ -30,7 +30,6 @@ environment's components are embedded once per run.
 from __future__ import annotations
 
 import hashlib
-import importlib.util
 import json
 import math
 import os
@@ -42,6 +41,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Protocol
 
 from reduction_lab.errors import ReductionLabError
+from reduction_lab.extras import importable
 from reduction_lab.skeletons.similarity import Vector, dot, unit
 
 if TYPE_CHECKING:
@@ -161,7 +161,7 @@ MINILM_RUNTIME = ("numpy", "safetensors", "tokenizers")
 
 
 def _missing(modules: Iterable[str]) -> list[str]:
-    return [m for m in modules if importlib.util.find_spec(m) is None]
+    return [m for m in modules if not importable(m)]
 
 
 def minilm_available() -> bool:
