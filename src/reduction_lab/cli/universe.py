@@ -1,5 +1,6 @@
 """``--universe``: which universe the variables range over, and the note when HU(Π)
-and the universe clingo reaches differ (:mod:`reduction_lab.universe`)."""
+and the universe clingo reaches differ (:mod:`reduction_lab.universe`) or when clingo
+would reject a rule as unsafe (:mod:`reduction_lab.safety`)."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ from typing import Any, TypeVar
 import click
 
 from reduction_lab.limits import DEFAULT_MAX_GROUND_RULES
+from reduction_lab.safety import unsafe_note
 from reduction_lab.syntax import Program
 from reduction_lab.universe import Universe, UniverseKind, program_universe
 
@@ -34,9 +36,10 @@ def universe_option(function: F) -> F:
 def resolve_universe(
     program: Program, kind: UniverseKind, max_rules: int = DEFAULT_MAX_GROUND_RULES
 ) -> Universe:
-    """The universe of Π; when the two universes differ, one note line on stderr."""
+    """The universe of Π; when the two universes differ, one note line on stderr, and one
+    warning line when clingo would reject a rule as unsafe (:mod:`reduction_lab.safety`)."""
     universe = program_universe(program, kind, max_rules)
-    note = universe.note()
-    if note is not None:
-        click.echo(f"reduction-lab: {note}", err=True)
+    for note in (universe.note(), unsafe_note(program)):
+        if note is not None:
+            click.echo(f"reduction-lab: {note}", err=True)
     return universe
