@@ -22,8 +22,10 @@ the timeout it ran with, and a resume refuses to mix records of another commit o
 timeout, so the file stays one run of one planner (a run of -R and -S-R on 200+
 instances takes about 7 CPU-hours: 2 x 216 x 60 s, so it may span several sittings).
 
-``--records FILE`` also writes the records the table is made of (those of ``--out``) to
-a reproducible gzip file, the one ``docs/`` cites; ``--from-records FILE`` prints the
+``--records FILE`` also writes the records the table is made of (those of ``--out``,
+after a first record with the command, date, commit and load average of the run that
+writes it; each pair's record has the load average when it ended) to a reproducible
+gzip file, the one ``docs/`` cites; ``--from-records FILE`` prints the
 table of such a file without running anything.
 """
 
@@ -32,6 +34,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import os
 import random
 import statistics
 import subprocess
@@ -42,7 +45,7 @@ from pathlib import Path
 from typing import Any
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import Record, markdown_table, read_jsonl_gz, write_jsonl_gz
+from common import Record, markdown_table, measurements, read_jsonl_gz, run_record, write_jsonl_gz
 
 from reduction_lab import jobs
 from reduction_lab.errors import ReductionLabError
@@ -148,7 +151,9 @@ def run(
     )
     with out.open("a", encoding="utf-8") as handle:
         for record in records:
-            record = {**record, **stamp}
+            # the load when the pair ended: a pair's time is comparable only at like loads
+            load = [round(x, 2) for x in os.getloadavg()]
+            record = {**record, **stamp, "load_average": load}
             row = EvalRow.from_json(record)
             results.append(row)
             with jobs.interrupts_deferred():  # a record is written whole
@@ -258,8 +263,9 @@ def summarize(results: Sequence[EvalRow], timeout: float) -> str:
 
 
 def table(records: Sequence[Record]) -> str:
-    """The tables of ``docs/benchmarks.md`` from the records of one run (one timeout)."""
-    results = [EvalRow.from_json(record) for record in records]
+    """The tables of ``docs/benchmarks.md`` from the records of one run (one timeout):
+    the pairs' records, after the run's own record if the file has one."""
+    results = [EvalRow.from_json(record) for record in measurements(records)]
     budgets = {r.budget for r in results}
     if len(budgets) != 1:
         raise SystemExit(f"records of {len(budgets)} timeouts ({sorted(budgets)}): not one run")
@@ -379,7 +385,8 @@ def main() -> None:
     print(summarize(results, args.timeout))
     if args.records is not None:  # the records of --out as written, stamps and all
         lines = args.out.read_text(encoding="utf-8").splitlines()
-        write_jsonl_gz(args.records, [json.loads(line) for line in lines if line.strip()])
+        pairs = [json.loads(line) for line in lines if line.strip()]
+        write_jsonl_gz(args.records, [run_record("planner_ablation.py"), *pairs])
     if args.plot is not None:
         plot(results, args.timeout, args.plot)
 
