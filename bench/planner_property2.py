@@ -1,6 +1,7 @@
 """Property 2 on the planner's D*: loop-admissible and admissible? (reduction-lab reduce)
 
     python bench/planner_property2.py [--problems N] [--seed S] [--out FILE.jsonl]
+        [--records FILE.jsonl.gz] [--from-records FILE.jsonl.gz]
 
 The CLMASP paper's Property 2 says the expanded set D* is a loop-admissible
 reduction of Π* (Section "Application to Answer Set Planning"). The planner builds
@@ -17,8 +18,10 @@ reduction checker's own command line:
         --property admissible,loop-admissible --mode exact --format json
 
 once with the skeleton encoded as in the paper's Listing (T1 <= T2, Tm <= t) and
-once as the planner encodes it (T1 < T2, Tm = t). Prints a markdown table for
-docs/theory-findings.md and writes every verdict (with witnesses) to ``--out``.
+once as the planner encodes it (T1 < T2, Tm = t). Prints a markdown table (docs/
+benchmarks.md, "CLMASP planner") and writes every verdict (with witnesses) to ``--out``;
+``--records`` writes them, after the run's command, date, commit and load average, to a
+reproducible gzip file, and ``--from-records`` prints the table of such a file.
 """
 
 from __future__ import annotations
@@ -28,11 +31,21 @@ import json
 import subprocess
 import sys
 import tempfile
+import time
 from collections import Counter
+from collections.abc import Sequence
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
-from common import markdown_table
+from common import (
+    Record,
+    add_record_options,
+    markdown_table,
+    measurements,
+    read_jsonl_gz,
+    run_record,
+    write_jsonl_gz,
+)
 
 from reduction_lab.generators.planning import random_problem
 from reduction_lab.herbrand import herbrand_universe
@@ -78,66 +91,85 @@ def check(problem, strict: bool, directory: Path) -> dict:  # type: ignore[no-un
     }
 
 
+ENCODINGS = {"listing": "Listing (T1<=T2, Tm<=t)", "strict": "planner (T1<T2, Tm=t)"}
+"""The two skeleton encodings, by the name their records carry, as the table names them."""
+
+
+def table(records: Sequence[Record]) -> str:
+    """The table of ``docs/benchmarks.md`` from a run's records: one row per skeleton
+    encoding, the verdicts counted over its problems."""
+    tally: dict[str, Counter[str]] = {name: Counter() for name in ENCODINGS}
+    for record in measurements(records):
+        counts = tally[record["encoding"]]
+        counts["problems"] += 1
+        if "error" in record:
+            counts["errors"] += 1
+            continue
+        for prop, verdict in record["verdicts"].items():
+            counts[f"{prop}:{verdict}"] += 1
+        counts["vacuous"] += record["vacuous"]
+        reduced = record["domain_size"] < record["universe_size"]
+        counts["reduced"] += reduced
+        counts["informative"] += reduced and not record["vacuous"]
+    rows = [
+        [
+            ENCODINGS[name],
+            counts["problems"],
+            counts["reduced"],
+            " / ".join(str(counts[f"loop-admissible:{v}"]) for v in ("holds", "fails", "unknown")),
+            " / ".join(str(counts[f"admissible:{v}"]) for v in ("holds", "fails", "unknown")),
+            counts["vacuous"],
+            counts["informative"],
+            counts["errors"],
+        ]
+        for name, counts in tally.items()
+    ]
+    header = [
+        "skeleton encoding",
+        "problems",
+        "D* ≠ HU(Π*)",
+        "loop-admissible holds / fails / unknown",
+        "admissible holds / fails / unknown",
+        "vacuous (Π*\\|_D* has no answer set)",
+        "informative (D* ≠ HU(Π*), not vacuous)",
+        "errors",
+    ]
+    return markdown_table(header, rows)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--problems", type=int, default=30)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--out", type=Path, default=Path("planner_property2.jsonl"))
+    add_record_options(parser)
     args = parser.parse_args()
-    tally: dict[str, Counter[str]] = {"listing": Counter(), "strict": Counter()}
+    if args.from_records:
+        print(table(read_jsonl_gz(args.from_records)))
+        return
+    records: list[Record] = [run_record("planner_property2.py")]
     with tempfile.TemporaryDirectory() as temporary, args.out.open("w") as handle:
         for seed in range(args.seed, args.seed + args.problems):
             problem = random_problem(seed)
             for strict in (False, True):
                 name = "strict" if strict else "listing"
+                began = time.perf_counter()
                 record = check(problem, strict, Path(temporary))
-                record.update({"seed": seed, "encoding": name, "problem": repr(problem)})
+                record.update(
+                    {
+                        "seed": seed,
+                        "encoding": name,
+                        "problem": repr(problem),
+                        "seconds": round(time.perf_counter() - began, 3),
+                    }
+                )
                 handle.write(json.dumps(record) + "\n")
-                counts = tally[name]
-                counts["problems"] += 1
+                records.append(record)
                 if "error" in record:
-                    counts["errors"] += 1
                     print(f"seed {seed} {name}: {record['error']}", file=sys.stderr)
-                    continue
-                for prop, verdict in record["verdicts"].items():
-                    counts[f"{prop}:{verdict}"] += 1
-                counts["vacuous"] += record["vacuous"]
-                reduced = record["domain_size"] < record["universe_size"]
-                counts["reduced"] += reduced
-                if reduced and not record["vacuous"]:
-                    counts["informative"] += 1
-                    counts["informative holds"] += all(
-                        v == "holds" for v in record["verdicts"].values()
-                    )
-    rows = []
-    for name, counts in tally.items():
-        rows.append(
-            [
-                "Listing (T1<=T2, Tm<=t)" if name == "listing" else "planner (T1<T2, Tm=t)",
-                counts["problems"],
-                counts["reduced"],
-                f"{counts['loop-admissible:holds']} / {counts['loop-admissible:fails']} / "
-                f"{counts['loop-admissible:unknown']}",
-                f"{counts['admissible:holds']} / {counts['admissible:fails']} / "
-                f"{counts['admissible:unknown']}",
-                counts["vacuous"],
-                counts["errors"],
-            ]
-        )
-    print(
-        markdown_table(
-            [
-                "skeleton encoding",
-                "problems",
-                "D* ≠ HU(Π*)",
-                "loop-admissible holds / fails / unknown",
-                "admissible holds / fails / unknown",
-                "vacuous (Π*|_D* has no answer set)",
-                "errors",
-            ],
-            rows,
-        )
-    )
+    if args.records:
+        write_jsonl_gz(args.records, records)
+    print(table(records))
 
 
 if __name__ == "__main__":

@@ -188,6 +188,30 @@ def perturbation_table(records: Sequence[Record]) -> str:
     return markdown_table(list(confusion), [list(confusion.values())])
 
 
+def kinds_table(records: Sequence[Record]) -> str:
+    """The perturbed scripts of each kind of perturbation by (model, simulator) verdict."""
+    (found,) = measurements(records, "agreement")
+    per_kind = found["report"]["perturbation_per_kind"]
+    cells = ("both_accept", "both_reject", "model_only", "simulator_only")
+    rows = [(kind, *(counts.get(cell, 0) for cell in cells)) for kind, counts in per_kind.items()]
+    return markdown_table(["kind", *cells], rows)
+
+
+def actions_table(records: Sequence[Record]) -> str:
+    """Per action: the instances whose script contains it, and those whose replay agrees."""
+    (found,) = measurements(records, "agreement")
+    rows = [
+        (
+            action,
+            c["instances"],
+            c.get("agree", 0),
+            f"{100 * c.get('agree', 0) / c['instances']:.1f}%",
+        )
+        for action, c in found["report"]["replay_per_action"].items()
+    ]
+    return markdown_table(["action", "instances containing it", "replay agrees", "rate"], rows)
+
+
 def tables(records: Sequence[Record]) -> str:
     """Everything the script prints from a run's records."""
     out = []
@@ -199,7 +223,7 @@ def tables(records: Sequence[Record]) -> str:
             f"\npreparation: {seconds:.0f} s with {workers} processes",
         ]
     (found,) = measurements(records, "agreement")
-    out += [replay_table(records), "", perturbation_table(records)]
+    out += [replay_table(records), "", perturbation_table(records), "", kinds_table(records)]
     out.append(
         f"\nagreement: {found['seconds']:.0f} s with {found['workers']} processes "
         f"({found['perturb']} perturbations per instance)"

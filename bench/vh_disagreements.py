@@ -1,6 +1,10 @@
 """Group the replay disagreements and false accepts of a ``vh_agreement`` report.
 
-    python bench/vh_disagreements.py vh_agreement_report.json [--trace INSTANCES.jsonl.gz]
+    python bench/vh_disagreements.py REPORT [--trace INSTANCES.jsonl.gz] [--records FILE]
+    python bench/vh_disagreements.py --from-records FILE
+
+REPORT is the ``--out`` of ``bench/vh_agreement.py`` (``.json``) or its ``--records``
+(``.jsonl.gz``).
 
 A full-data run has dozens of disagreements, most of them one program on several
 scenes; this prints one markdown row per (program, kind of disagreement) with the scenes
@@ -13,6 +17,8 @@ model marked uncertain, and which [Grab] with several origins made it so?) again
 simulator's state after the lines before it (does the executor's precondition hold?);
 for a final-state difference, whether each differing edge is one the model marks
 uncertain. A disagreement whose cause is not the grab origin is printed as such.
+``--records`` writes each traced cause, after the run's command, date, commit and load
+average, to a reproducible gzip file; ``--from-records`` prints the traced table of one.
 """
 
 from __future__ import annotations
@@ -20,11 +26,23 @@ from __future__ import annotations
 import argparse
 import json
 import re
+import sys
 from collections import defaultdict
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 import clingo
+
+sys.path.insert(0, str(Path(__file__).parent))
+from common import (
+    Record,
+    markdown_table,
+    measurements,
+    read_jsonl_gz,
+    run_record,
+    write_jsonl_gz,
+)
 
 from reduction_lab.virtualhome import agreement, data, instances, simulator, world_model
 from reduction_lab.virtualhome.scene import SceneGraph
@@ -126,54 +144,108 @@ def trace(instance: instances.Instance) -> str:
     return f"NOT the grab origin: rejected for {sorted(reasons)}"
 
 
-def traced(report: dict[str, Any], path: Path) -> None:
-    """Print every disagreement of the report with its traced cause."""
+def traced(report: dict[str, Any], path: Path) -> list[Record]:
+    """Every disagreement of the report with its traced cause, as records."""
     wanted = {entry["id"]: entry["why"] for entry in report["replay"]["disagreements"]}
     causes: dict[str, str] = {}
     for instance in instances.iter_jsonl(path):
         if instance.id in wanted:
             causes[instance.id] = trace(instance)
-    print("\n| instance | in the report | traced cause (the model now) |\n|---|---|---|")
-    for instance_id, why in wanted.items():
-        print(
-            f"| `{instance_id}` | {why} | {causes.get(instance_id, 'instance not in the file')} |"
-        )
+    return [
+        {
+            "kind": "trace",
+            "id": instance_id,
+            "why": why,
+            "cause": causes.get(instance_id, "instance not in the file"),
+        }
+        for instance_id, why in wanted.items()
+    ]
+
+
+def traces_table(records: Sequence[Record]) -> str:
+    """The traced disagreements of a run's records and the count of each kind of cause."""
+    found = measurements(records, "trace")
+    rows = [(f"`{r['id']}`", r["why"], r["cause"]) for r in found]
+    table = markdown_table(["instance", "in the report", "traced cause (the model now)"], rows)
     tally: dict[str, int] = defaultdict(int)
-    for cause in causes.values():
-        tally[cause.split(":")[0]] += 1
-    print(
-        f"\ntraced {len(causes)} of {len(wanted)}: "
-        + ", ".join(f"{kind} {count}" for kind, count in sorted(tally.items()))
+    for r in found:
+        if r["cause"] != "instance not in the file":
+            tally[r["cause"].split(":")[0]] += 1
+    return f"{table}\n\ntraced {sum(tally.values())} of {len(found)}: " + ", ".join(
+        f"{kind} {count}" for kind, count in sorted(tally.items())
     )
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("report", type=Path)
-    parser.add_argument("--trace", type=Path, default=None, metavar="INSTANCES")
-    parser.add_argument("--data-dir", default=None)
-    args = parser.parse_args()
-    report = json.loads(args.report.read_text())
+def _report(records: Sequence[Record]) -> dict[str, Any]:
+    (found,) = measurements(records, "agreement")
+    report: dict[str, Any] = found["report"]
+    return report
+
+
+def groups_table(records: Sequence[Record]) -> str:
+    """One row per (program, kind of disagreement) of the records of a ``vh_agreement``
+    run, with the scenes it happens on; the most frequent first."""
+    report = _report(records)
     groups: dict[tuple[str, str], list[str]] = defaultdict(list)
     for entry in report["replay"]["disagreements"]:
         program, _, scene = entry["id"].rpartition("@")
         groups[(program, kind(entry["why"]))].append(scene.removeprefix("scene"))
-    print(f"{len(report['replay']['disagreements'])} disagreements, {len(groups)} groups\n")
-    print("| program | scenes | reason (ids taken out) |")
-    print("|---|---|---|")
-    for (program, why), scenes in sorted(groups.items(), key=lambda g: (-len(g[1]), g[0])):
-        print(f"| `{program}` | {','.join(sorted(scenes))} | {why} |")
+    rows = [
+        (f"`{program}`", ",".join(sorted(scenes)), why)
+        for (program, why), scenes in sorted(groups.items(), key=lambda g: (-len(g[1]), g[0]))
+    ]
+    return markdown_table(["program", "scenes", "reason (ids taken out)"], rows)
+
+
+def summary(records: Sequence[Record]) -> str:
+    """The number of disagreements and groups, the disagreements by reason, and every
+    false accept (model accepts, simulator rejects)."""
+    report = _report(records)
+    disagreements = report["replay"]["disagreements"]
+    groups = {(e["id"].rpartition("@")[0], kind(e["why"])) for e in disagreements}
     by_reason: dict[str, int] = defaultdict(int)
-    for entry in report["replay"]["disagreements"]:
+    for entry in disagreements:
         by_reason[kind(entry["why"]).rsplit(": ", 1)[-1]] += 1
-    print("\nby reason: " + ", ".join(f"{k} {v}" for k, v in sorted(by_reason.items())))
     false_accepts = report.get("model_only", [])
-    print(f"\nfalse accepts (model accepts, simulator rejects): {len(false_accepts)}")
-    for entry in false_accepts:
-        print(f"- {json.dumps(entry)[:300]}")
+    lines = [
+        f"{len(disagreements)} disagreements, {len(groups)} groups",
+        "by reason: " + ", ".join(f"{k} {v}" for k, v in sorted(by_reason.items())),
+        f"false accepts (model accepts, simulator rejects): {len(false_accepts)}",
+        *(f"- {json.dumps(entry)[:300]}" for entry in false_accepts),
+    ]
+    return "\n".join(lines)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("report", type=Path, nargs="?")
+    parser.add_argument("--trace", type=Path, default=None, metavar="INSTANCES")
+    parser.add_argument("--data-dir", default=None)
+    parser.add_argument("--records", type=Path, help="write the traced causes here (.jsonl.gz)")
+    parser.add_argument(
+        "--from-records", type=Path, help="print the traced table of these records; run nothing"
+    )
+    args = parser.parse_args()
+    if args.from_records:
+        print(traces_table(read_jsonl_gz(args.from_records)))
+        return
+    if args.report is None:
+        parser.error("give the REPORT of bench/vh_agreement.py (or --from-records)")
+    if args.records is not None and args.trace is None:
+        parser.error("--records writes the traced causes: give --trace too")
+    if args.report.name.endswith(".jsonl.gz"):
+        agreement_records = read_jsonl_gz(args.report)
+    else:
+        agreement_records = [{"kind": "agreement", "report": json.loads(args.report.read_text())}]
+    print(summary(agreement_records) + "\n")
+    print(groups_table(agreement_records))
     if args.trace is not None:
+        records = [run_record("vh_disagreements.py")]
         agreement.configure_simulator(data.resolve_data_dir(args.data_dir))
-        traced(report, args.trace)
+        records += traced(_report(agreement_records), args.trace)
+        if args.records is not None:
+            write_jsonl_gz(args.records, records)
+        print("\n" + traces_table(records))
 
 
 if __name__ == "__main__":
