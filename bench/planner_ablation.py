@@ -210,7 +210,7 @@ def summarize(results: Sequence[EvalRow], timeout: float) -> str:
                 variant.name,
                 len(records),
                 f"{100 * len(solved) / len(records):.1f}%",
-                f"{100 * len(certified) / max(1, len(solved)):.1f}%",
+                f"{100 * len(certified) / len(solved):.1f}%" if solved else "-",
                 sum(cut),
                 bounded_statistic(times, cut, statistics.fmean).format(),
                 bounded_statistic(times, cut, statistics.median).format(),

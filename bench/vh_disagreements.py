@@ -209,7 +209,7 @@ def summary(records: Sequence[Record]) -> str:
     false_accepts = report.get("model_only", [])
     lines = [
         f"{len(disagreements)} disagreements, {len(groups)} groups",
-        "by reason: " + ", ".join(f"{k} {v}" for k, v in sorted(by_reason.items())),
+        "by reason: " + (", ".join(f"{k} {v}" for k, v in sorted(by_reason.items())) or "none"),
         f"false accepts (model accepts, simulator rejects): {len(false_accepts)}",
         *(f"- {json.dumps(entry)[:300]}" for entry in false_accepts),
     ]

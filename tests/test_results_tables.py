@@ -178,8 +178,8 @@ def test_bench_records_are_reproducible_and_reprinted(tmp_path: Path) -> None:
 
 def test_planner_ablation_records_keep_the_stamps_its_table_needs(tmp_path: Path) -> None:
     """``--records`` of a (tiny) ablation run keeps the records of ``--out`` as written,
-    with their commit and timeout, so ``--from-records`` prints what ``--summarize-only``
-    prints from ``--out``."""
+    with their commit and timeout, after a first record of the run (its command, date and
+    load), so ``--from-records`` prints what ``--summarize-only`` prints from ``--out``."""
     fixture = ROOT / "tests/fixtures/planner_ablation.jsonl.gz"
     out = tmp_path / "out.jsonl"
     out.write_bytes(gzip.decompress(fixture.read_bytes()))
@@ -192,8 +192,12 @@ def test_planner_ablation_records_keep_the_stamps_its_table_needs(tmp_path: Path
     again = tmp_path / "again.jsonl.gz"
     summarized = printed("--summarize-only", "--records", str(again))
     assert summarized.startswith("| variant | instances | R_sol |")
-    assert again.read_bytes() == fixture.read_bytes()
+    run, *pairs = tables.read_records(again)
+    assert pairs == tables.read_records(fixture)
+    assert run["kind"] == "run" and "--summarize-only" in run["command"]
+    assert {"date", "commit", "load_average"} <= run.keys()
     assert printed("--from-records", str(fixture)) == summarized
+    assert printed("--from-records", str(again)) == summarized
     records = tables.read_records(fixture)
     assert {(r["timeout"], bool(r["commit"])) for r in records} == {(10.0, True)}
 
@@ -207,6 +211,60 @@ def test_vh_agreement_tables_from_its_records() -> None:
     assert replay[-1] == "| all | 6 | 6 | 100.0% |"
     assert module.preparation_table(records).splitlines()[2] == "| 1 | 2 | 1 | 0 | 1 |"
     assert module.perturbation_table(records).splitlines()[2] == "| 2 | 4 | 0 | 0 |"
+
+
+def test_vh_disagreements_groups_a_program_on_several_scenes() -> None:
+    why = "model rejects line {} [FIND] <sink> ({}): uncertain"
+    report = {
+        "replay": {
+            "disagreements": [
+                {"id": "d/file1_2@scene1", "why": why.format(3, 41)},
+                {"id": "d/file1_2@scene4", "why": why.format(3, 57)},
+                {
+                    "id": "d/file9_1@scene2",
+                    "why": "model rejects line 2 [EAT] <plate> (7): not_close",
+                },
+            ]
+        },
+        "model_only": [],
+    }
+    records = [{"kind": "run"}, {"kind": "agreement", "report": report}]
+    module = tables._bench_module("vh_disagreements")
+    rows = module.groups_table(records).splitlines()[2:]
+    assert rows == [
+        "| `d/file1_2` | 1,4 | model rejects line L [FIND] <sink> (N): uncertain |",
+        "| `d/file9_1` | 2 | model rejects line L [EAT] <plate> (N): not_close |",
+    ]
+    assert module.summary(records).splitlines()[:2] == [
+        "3 disagreements, 2 groups",
+        "by reason: not_close 1, uncertain 2",
+    ]
+    traced = [
+        {"kind": "run"},
+        {"kind": "trace", "id": "a@scene1", "why": "w", "cause": "grab origin: x"},
+        {"kind": "trace", "id": "b@scene2", "why": "w", "cause": "instance not in the file"},
+    ]
+    assert module.traces_table(traced).endswith("traced 1 of 2: grab origin 1")
+
+
+def test_planner_property2_counts_verdicts_per_encoding() -> None:
+    def record(encoding: str, loop: str, vacuous: bool, reduced: bool) -> dict[str, object]:
+        verdicts = {"admissible": "holds", "loop-admissible": loop}
+        sizes = {"domain_size": 5 if reduced else 9, "universe_size": 9}
+        return {"encoding": encoding, "verdicts": verdicts, "vacuous": vacuous, **sizes}
+
+    records = [
+        {"kind": "run"},
+        record("listing", "holds", False, True),
+        record("listing", "unknown", True, True),
+        record("strict", "fails", False, False),
+        {"encoding": "strict", "error": "bad"},
+    ]
+    rows = tables._bench_module("planner_property2").table(records).splitlines()[2:]
+    assert rows == [
+        "| Listing (T1<=T2, Tm<=t) | 2 | 2 | 1 / 0 / 1 | 2 / 0 / 0 | 1 | 1 | 0 |",
+        "| planner (T1<T2, Tm=t) | 2 | 0 | 0 / 1 / 0 | 1 / 0 / 0 | 0 | 0 | 1 |",
+    ]
 
 
 def test_eval_dir_prints_a_table_of_any_eval_output(

@@ -164,6 +164,27 @@ def _bench(name: str, stem: str, function: str = "table", record: str | None = N
     return Entry(name, (path,), lambda r: getattr(_bench_module(stem), function)(r[0]))
 
 
+def _planner_entries() -> list[Entry]:
+    """The tables of docs/benchmarks.md, "CLMASP planner"."""
+    return [
+        _bench("planner-ablation", "planner_ablation"),
+        _bench("planner-file1007", "planner_ablation", record="planner_file1007"),
+        _bench("planner-ground-size", "planner_ground_size"),
+        _bench("planner-property2", "planner_property2"),
+    ]
+
+
+def _virtualhome_entries() -> list[Entry]:
+    """The tables of docs/benchmarks.md, "VirtualHome world model": one run of
+    ``bench/vh_agreement.py`` and the traced causes of its disagreements."""
+    parts = ("preparation", "replay", "perturbation", "kinds", "actions")
+    return [
+        *(_bench(f"vh-agreement-{part}", "vh_agreement", f"{part}_table") for part in parts),
+        _bench("vh-disagreements", "vh_disagreements", "groups_table", "vh_agreement"),
+        _bench("vh-disagreements-traced", "vh_disagreements", "traces_table"),
+    ]
+
+
 def _registry() -> dict[str, Entry]:
     entries = [
         _bench("engine-grounding", "engine_grounding"),
@@ -184,15 +205,8 @@ def _registry() -> dict[str, Entry]:
         ),
         _bench("theory-hit-rates", "theory_hit_rates", "rates_table"),
         _bench("theory-hit-seeds", "theory_hit_rates", "seeds_table"),
-        _bench("planner-ablation", "planner_ablation"),
-        _bench("planner-ground-size", "planner_ground_size"),
-        _bench("vh-agreement-preparation", "vh_agreement", "preparation_table"),
-        _bench("vh-agreement-replay", "vh_agreement", "replay_table"),
-        _bench("vh-agreement-perturbation", "vh_agreement", "perturbation_table"),
-        *(
-            _bench(f"vh-agreement-300-{part}", "vh_agreement", f"{part}_table", "vh_agreement_300")
-            for part in ("preparation", "replay", "perturbation")
-        ),
+        *_planner_entries(),
+        *_virtualhome_entries(),
     ]
     for level in ("low", "high", "paper"):
         entries += eval_entries(RESULTS / level, f"results-{level}")
