@@ -70,6 +70,7 @@ def main() -> None:
         print(tables(read_jsonl_gz(args.from_records)))
         return
 
+    run = run_record("vh_agreement.py")  # the commit and load the run starts with
     located = data.resolve_data_dir(args.data_dir)
     simulator.configure(located.resources_dir)
     prepare_seconds = None
@@ -111,7 +112,7 @@ def main() -> None:
     result = report.to_json()
     args.out.write_text(json.dumps(result, indent=2) + "\n")
 
-    records: list[Record] = [run_record("vh_agreement.py")]
+    records: list[Record] = [run]
     if summary is not None and prepare_seconds is not None:
         records.append(
             {

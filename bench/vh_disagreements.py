@@ -165,6 +165,8 @@ def traced(report: dict[str, Any], path: Path) -> list[Record]:
 def traces_table(records: Sequence[Record]) -> str:
     """The traced disagreements of a run's records and the count of each kind of cause."""
     found = measurements(records, "trace")
+    if not found:
+        return "No disagreement to trace: the run's replay agrees on every instance."
     rows = [(f"`{r['id']}`", r["why"], r["cause"]) for r in found]
     table = markdown_table(["instance", "in the report", "traced cause (the model now)"], rows)
     tally: dict[str, int] = defaultdict(int)
@@ -186,6 +188,8 @@ def groups_table(records: Sequence[Record]) -> str:
     """One row per (program, kind of disagreement) of the records of a ``vh_agreement``
     run, with the scenes it happens on; the most frequent first."""
     report = _report(records)
+    if not report["replay"]["disagreements"]:
+        return "No replay disagreement: the model agrees with the executor on every instance."
     groups: dict[tuple[str, str], list[str]] = defaultdict(list)
     for entry in report["replay"]["disagreements"]:
         program, _, scene = entry["id"].rpartition("@")

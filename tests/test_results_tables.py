@@ -245,6 +245,9 @@ def test_vh_disagreements_groups_a_program_on_several_scenes() -> None:
         {"kind": "trace", "id": "b@scene2", "why": "w", "cause": "instance not in the file"},
     ]
     assert module.traces_table(traced).endswith("traced 1 of 2: grab origin 1")
+    nothing = [{"kind": "agreement", "report": {"replay": {"disagreements": []}}}]
+    assert module.groups_table(nothing).startswith("No replay disagreement")
+    assert module.traces_table([{"kind": "run"}]).startswith("No disagreement to trace")
 
 
 def test_planner_property2_counts_verdicts_per_encoding() -> None:
