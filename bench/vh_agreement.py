@@ -225,6 +225,7 @@ def tables(records: Sequence[Record]) -> str:
         ]
     (found,) = measurements(records, "agreement")
     out += [replay_table(records), "", perturbation_table(records), "", kinds_table(records)]
+    out += ["", actions_table(records)]
     out.append(
         f"\nagreement: {found['seconds']:.0f} s with {found['workers']} processes "
         f"({found['perturb']} perturbations per instance)"
