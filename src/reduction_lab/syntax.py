@@ -374,6 +374,7 @@ _CONSTRUCTS = {
     "Disjunction": Construct.DISJUNCTION,
     "HeadAggregate": Construct.HEAD_AGGREGATE,
     "BodyAggregate": Construct.BODY_AGGREGATE,
+    "Aggregate": Construct.BODY_AGGREGATE,
     "ConditionalLiteral": Construct.CONDITIONAL_LITERAL,
     "TheoryAtom": Construct.THEORY_ATOM,
 }

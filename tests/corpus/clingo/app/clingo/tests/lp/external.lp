@@ -1,0 +1,3 @@
+p(true;false;free;release;undefined).
+
+#external a(X) : p(X). [X]

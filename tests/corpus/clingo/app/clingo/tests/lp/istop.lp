@@ -1,0 +1,7 @@
+#include <incmode>.
+
+#const istop="UNSAT".
+
+#program base.
+
+:- .

@@ -1,0 +1,3 @@
+#const y = 42.
+#program base.
+a.

@@ -1,0 +1,2 @@
+#program preference.
+:- not better(P), optimize(P).

@@ -1,0 +1,2 @@
+bird(tweety).  chicken(tweety).
+bird(tux).     penguin(tux).

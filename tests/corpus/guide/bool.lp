@@ -1,0 +1,7 @@
+#true.
+not #false.
+not not #true.
+:- #false.
+:- not #true.
+:- not not #false.
+

@@ -1,0 +1,3 @@
+#const x = 42.
+#const y = f(x,z).
+p(x,y).

@@ -1,0 +1,2 @@
+    fly(X) :- bird(X), not not fly(X).
+not fly(X) :- penguin(X).

@@ -1,0 +1,2 @@
+% Optimize
+#minimize { C,X,Y : cycle(X,Y), cost(X,Y,C) }.

@@ -1,0 +1,2 @@
+#heuristic a. [-1,sign]
+{a}.

@@ -1,0 +1,2 @@
+#optimize(p8).
+

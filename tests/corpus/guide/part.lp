@@ -1,0 +1,5 @@
+a.
+#program a(s,t).
+b(s,t).
+#program base.
+c.

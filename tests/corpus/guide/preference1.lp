@@ -1,0 +1,2 @@
+#preference(p1,subset){ a(X) : dom(X) }.
+#optimize(p1).

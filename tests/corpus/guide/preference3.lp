@@ -1,0 +1,2 @@
+#preference(p3,less(cardinality)){ b(X) : dom(X) }.
+#optimize(p3).

@@ -1,0 +1,3 @@
+    fly(tweety) :- not neg_fly(tweety).
+neg_fly(tweety) :- not     fly(tweety).
+neg_fly(tux).
