@@ -185,3 +185,16 @@ def test_engine_commands_do_not_import_the_heavy_libraries(tmp_path, command: li
     )
     assert completed.returncode in (0, 1), completed.stderr
     assert completed.stderr.strip() == ""
+
+
+def test_mode_auto_picks_clingo_for_an_extended_program(run_cli, write_program) -> None:
+    extended = write_program("{ p(1..3) }. a :- #count { X : p(X) } >= 2.", "extended.lp")
+    auto = run_cli("ground", extended, "--format", "json")
+    assert auto.exit_code == 0, auto.stderr
+    assert json.loads(auto.stdout)["mode"] == "clingo"
+    assert run_cli("models", extended).stdout.count("Answer") == 8
+    plain = run_cli("ground", write_program(PI_PRIME), "--format", "json")
+    assert json.loads(plain.stdout)["mode"] == "exact"
+    exact = run_cli("models", extended, "--mode", "exact")
+    assert exact.exit_code == 2 and exact.stderr.count("\n") == 1
+    assert exact.stderr.startswith("reduction-lab: error: --mode exact: body aggregate (")

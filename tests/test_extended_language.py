@@ -11,6 +11,7 @@ against ``Model.symbols(atoms=True)``.
 
 from __future__ import annotations
 
+import json
 from collections import Counter
 
 import clingo
@@ -23,6 +24,7 @@ from reduction_lab.dependency_graph import dependency_graph, strongly_connected_
 from reduction_lab.errors import GroundingLimitError, ReductionLabError
 from reduction_lab.ground_program import GroundProgram, is_auxiliary
 from reduction_lab.grounding import Part, ground
+from reduction_lab.grounding.translate import projected_answer_sets
 from reduction_lab.semantics import optimal_answer_sets, printed_answer_sets
 from reduction_lab.semantics.reduct import DEFAULT_MAX_CANDIDATE_ATOMS
 from reduction_lab.syntax import parse_program
@@ -222,3 +224,61 @@ def test_assign_overrides_an_externals_declaration(run_cli, write_program) -> No
     wrong = run_cli("models", path, "--mode", "clingo", "--assign", "wet=true")
     assert wrong.exit_code == 2
     assert wrong.stderr.startswith("reduction-lab: error: --assign wet=true: not an external")
+
+
+def clingo_projected(text: str) -> list[frozenset[Symbol]]:
+    """The models ``clingo --project`` enumerates (one per projection), every atom."""
+    control = clingo.Control(["0", "--warn=none", "--project"])
+    control.add("base", [], text)
+    control.ground([("base", [])])
+    found: list[frozenset[Symbol]] = []
+    control.solve(on_model=lambda model: found.append(frozenset(model.symbols(atoms=True))))
+    return found
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "#project p(X). 1 { p(1..2) } 1. 1 { q(1..2) } 1.",
+        "#project p/1. { p(1..3) }. { q(1..2) }. :- p(1), q(1). :- not q(2), p(2).",
+        "#project p/1. #project q(1). 1 { p(1..2) } 1. { q(1..2) }. r :- p(1), q(2).",
+    ],
+)
+def test_project_lists_the_distinct_projections_as_clingo(text: str) -> None:
+    program = ground(parse_program(text), mode="clingo")
+    every = printed_answer_sets(program, show_all=True)
+    projections = projected_answer_sets(program, every)
+    assert len(projections) == len(set(map(tuple, projections))) < len(every)
+    assert program.projection is not None
+    clingos = clingo_projected(text)
+    assert {frozenset(p) for p in projections} == {
+        frozenset(a for a in c if a in program.projection) for c in clingos
+    }
+    assert len(projections) == len(clingos)
+
+
+def test_without_project_every_answer_set_is_listed(run_cli, write_program) -> None:
+    path = write_program("#project p(X). #show p/1. 1 { p(1..2) } 1. 1 { q(1..2) } 1.")
+    every = run_cli("models", path)
+    assert every.exit_code == 0, every
+    assert every.stdout.count("Answer") == 4 and "% #project: every answer set" in every.stdout
+    projected = run_cli("models", path, "--project", "--format", "json")
+    assert json.loads(projected.stdout) == {
+        "oracle": "clingo",
+        "answer_sets": [["p(1)"], ["p(2)"]],
+    }
+    first = run_cli("models", path, "--project", "-n", "1", "--oracle", "sat")
+    assert first.stdout.count("Answer") == 1
+
+
+def test_project_needs_a_project_statement(run_cli, write_program) -> None:
+    result = run_cli("models", write_program("{ a }."), "--project")
+    assert result.exit_code == 2
+    assert result.stderr.strip() == (
+        "reduction-lab: error: --project: the program has no #project statement to project onto"
+    )
+
+
+def test_a_body_set_aggregate_is_translated() -> None:
+    text = "{ a(1..3) }. :- 2 { a(X) }. b :- 1 { a(1); a(2) }."
+    assert_faithful(text)

@@ -178,6 +178,7 @@ class GroundProgram:
     shown: tuple[ShownSymbol, ...] | None = None
     notes: tuple[str, ...] = ()
     costs: tuple[CostTerm, ...] = ()
+    projection: frozenset[Symbol] | None = None  # the #project atoms, if any
 
     @staticmethod
     def from_rules(

@@ -19,12 +19,16 @@ from reduction_lab.cli.options import (
     ground_from_options,
     limit_option,
     max_rules_option,
-    mode_option,
     program_arguments,
     symbols,
     universe_option,
 )
-from reduction_lab.cli.program_options import assign_option, part_option
+from reduction_lab.cli.program_options import (
+    ModeChoice,
+    assign_option,
+    engine_mode_option,
+    part_option,
+)
 from reduction_lab.dependency_graph import (
     DependencyGraph,
     dependency_graph,
@@ -33,8 +37,9 @@ from reduction_lab.dependency_graph import (
 )
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.formulas import loop_formula_sympy
-from reduction_lab.ground_program import GroundingMode, GroundProgram
+from reduction_lab.ground_program import GroundProgram
 from reduction_lab.grounding import Assignment, Part
+from reduction_lab.grounding.translate import PROJECT_NOTE, projected_answer_sets
 from reduction_lab.loops import count_loops, enumerate_loops, external_supports
 from reduction_lab.semantics import ORACLES, optimal_answer_sets, printed_answer_sets
 from reduction_lab.universe import UniverseKind
@@ -52,7 +57,7 @@ LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 )
 @program_arguments
 @domain_option
-@mode_option
+@engine_mode_option
 @universe_option
 @max_rules_option
 @part_option
@@ -61,7 +66,7 @@ LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 def ground_command(
     files: tuple[str, ...],
     domain_text: str | None,
-    mode: GroundingMode,
+    mode: ModeChoice,
     universe_kind: UniverseKind,
     max_rules: int,
     parts: tuple[Part, ...],
@@ -75,7 +80,7 @@ def ground_command(
     if output_format == "json":
         record: dict[str, Any] = {
             "domain": symbols(ground_program.domain),
-            "mode": mode,
+            "mode": ground_program.mode,
             "atoms": symbols(ground_program.atoms),
             "rules": [str(rule) for rule in ground_program.sorted_rules()],
         }
@@ -88,7 +93,7 @@ def ground_command(
         click.echo(TRANSLATED_HEADER)
     else:
         domain = ", ".join(symbols(ground_program.domain))
-        click.echo(f"% Π|_D over D = {{{domain}}} ({mode} mode)")
+        click.echo(f"% Π|_D over D = {{{domain}}} ({ground_program.mode} mode)")
     click.echo(f"% {len(ground_program)} rules, {len(ground_program.atoms)} atoms")
     _echo_notes(ground_program)
     click.echo(ground_program.text(), nl=False)
@@ -111,7 +116,7 @@ def _echo_notes(program: GroundProgram) -> None:
 )
 @program_arguments
 @domain_option
-@mode_option
+@engine_mode_option
 @universe_option
 @max_rules_option
 @part_option
@@ -120,7 +125,7 @@ def _echo_notes(program: GroundProgram) -> None:
 def graph_command(
     files: tuple[str, ...],
     domain_text: str | None,
-    mode: GroundingMode,
+    mode: ModeChoice,
     universe_kind: UniverseKind,
     max_rules: int,
     parts: tuple[Part, ...],
@@ -180,7 +185,7 @@ def _dot(graph: DependencyGraph, components: list[frozenset[Symbol]]) -> str:
 )
 @program_arguments
 @domain_option
-@mode_option
+@engine_mode_option
 @universe_option
 @max_rules_option
 @part_option
@@ -191,7 +196,7 @@ def _dot(graph: DependencyGraph, components: list[frozenset[Symbol]]) -> str:
 def loops_command(
     files: tuple[str, ...],
     domain_text: str | None,
-    mode: GroundingMode,
+    mode: ModeChoice,
     universe_kind: UniverseKind,
     max_rules: int,
     parts: tuple[Part, ...],
@@ -245,7 +250,7 @@ when there is one, as for every command that did its job)."""
 )
 @program_arguments
 @domain_option
-@mode_option
+@engine_mode_option
 @universe_option
 @max_rules_option
 @part_option
@@ -275,6 +280,13 @@ when there is one, as for every command that did its job)."""
     "all: every atom. Auxiliary atoms (__rl_aux) are never printed.",
 )
 @click.option(
+    "--project",
+    "project",
+    is_flag=True,
+    help="The distinct projections of the answer sets onto the #project atoms, as clingo "
+    "--project enumerates them (without it: every answer set).",
+)
+@click.option(
     "--optimal",
     is_flag=True,
     help="Only the answer sets of least cost (#minimize, weak constraints), picked out of "
@@ -284,7 +296,7 @@ when there is one, as for every command that did its job)."""
 def models_command(
     files: tuple[str, ...],
     domain_text: str | None,
-    mode: GroundingMode,
+    mode: ModeChoice,
     universe_kind: UniverseKind,
     max_rules: int,
     parts: tuple[Part, ...],
@@ -292,6 +304,7 @@ def models_command(
     oracle: str,
     number: int,
     show: str,
+    project: bool,
     optimal: bool,
     output_format: str,
 ) -> None:
@@ -305,11 +318,22 @@ def models_command(
             parameter="-n",
             value=str(number),
         )
-    notes = [n for n in ground_program.notes if not (optimal and n.startswith("#minimize"))]
+    if project and ground_program.projection is None:
+        projected_answer_sets(ground_program, ())  # refuses the flag, with the reason
+    notes = [
+        n
+        for n in ground_program.notes
+        if not (optimal and n.startswith("#minimize")) and not (project and n == PROJECT_NOTE)
+    ]
     best: tuple[int, ...] | None = None
     if optimal:
         best, full = optimal_answer_sets(ground_program, oracle)  # type: ignore[arg-type]
         answers = sorted(sorted(ground_program.project(a, show == "all")) for a in full)
+        if project:
+            answers = projected_answer_sets(ground_program, full)
+    elif project:
+        every = printed_answer_sets(ground_program, oracle, show_all=True)  # type: ignore[arg-type]
+        answers = projected_answer_sets(ground_program, every)[: number or None]
     else:
         answers = printed_answer_sets(
             ground_program,

@@ -21,6 +21,7 @@ PARAMETER_FLAGS: dict[str, str] = {
     "mode": "--mode",
     "part": "--part",
     "assign": "--assign",
+    "project": "--project",
     "max_rules": "--max-ground-rules",
     "oracle": "--oracle",
     "variant": "--variant",

@@ -11,7 +11,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any, Literal, TypeVar
 
 import click
 import clingo
@@ -36,6 +36,9 @@ from reduction_lab.universe import UniverseKind
 from reduction_lab.unsupported import Construct
 
 F = TypeVar("F", bound=Callable[..., Any])
+
+ModeChoice = Literal["auto", "exact", "clingo"]
+"""A ``--mode`` of the theory engine's commands: a grounding mode, or ``auto``."""
 
 STDIN = "-"
 """The program file name that means standard input, as for clingo."""
@@ -73,6 +76,33 @@ def mode_option(function: F) -> F:
         show_default=True,
         help="exact: the paper's Π|_D read literally; clingo: clingo's grounding guarded by D.",
     )(function)
+
+
+AUTO: ModeChoice = "auto"
+"""``--mode auto``: the grounding mode the program needs (:func:`resolve_mode`)."""
+
+
+def engine_mode_option(function: F) -> F:
+    """``--mode`` of the theory engine's commands, which also take extended programs."""
+    return click.option(
+        "--mode",
+        type=click.Choice([AUTO, "exact", "clingo"]),
+        default=AUTO,
+        show_default=True,
+        help="exact: the paper's Π|_D read literally; clingo: clingo's grounding guarded by "
+        "D; auto: clingo for an extended program (aggregates, ...: grounded by clingo and "
+        "translated) or one grounded with --part, exact otherwise.",
+    )(function)
+
+
+def resolve_mode(program: Program, mode: ModeChoice, parts: tuple[Part, ...]) -> GroundingMode:
+    """The grounding mode ``--mode`` asks for: ``auto`` is ``clingo`` for an extended
+    program or other parts than ``base`` (the only mode that grounds them) and ``exact``
+    otherwise; an explicit mode is kept (``exact`` on an extended program is then refused
+    with its reason by :func:`~reduction_lab.grounding.ground`)."""
+    if mode != AUTO:
+        return mode
+    return "clingo" if program.extended or (parts and parts != BASE) else "exact"
 
 
 def max_rules_option(function: F) -> F:
@@ -205,7 +235,7 @@ def resolve_domain(
 def ground_from_options(
     files: Iterable[str],
     domain_text: str | None,
-    mode: GroundingMode,
+    mode: ModeChoice,
     max_rules: int,
     universe_kind: UniverseKind = UniverseKind.REACHED,
     parts: tuple[Part, ...] = (),
@@ -215,19 +245,25 @@ def ground_from_options(
 
     An extended program (or one grounded with ``--part``) is grounded by clingo and
     translated (:mod:`reduction_lab.grounding.translate`): over the universe clingo
-    reaches, so ``--domain`` is refused for it, as is ``--mode exact``.
+    reaches, so ``--domain`` is refused for it, as is ``--mode exact``. ``mode`` is
+    resolved by :func:`resolve_mode` (``auto``: the mode the program needs).
     """
     program = read_program(files)
     chosen = parts or BASE
+    grounding_mode = resolve_mode(program, mode, parts)
     if program.extended or chosen != BASE:
         domain_given: frozenset[Symbol] | None = None if domain_text is None else frozenset()
-        return program, ground(program, domain_given, mode, max_rules, chosen, assignments)
+        return program, ground(
+            program, domain_given, grounding_mode, max_rules, chosen, assignments
+        )
     if assignments:
-        ground(program, None, mode, max_rules, chosen, assignments)  # refuses them
+        ground(program, None, grounding_mode, max_rules, chosen, assignments)  # refuses them
     check_intervals(program, max_rules)
     universe = resolve_universe(program, universe_kind, max_rules).terms
     domain = resolve_domain(program, domain_text, universe=universe)
-    return program, ground(program, universe if domain is None else domain, mode, max_rules)
+    return program, ground(
+        program, universe if domain is None else domain, grounding_mode, max_rules
+    )
 
 
 def symbols(atoms: Iterable[Symbol]) -> list[str]:
@@ -237,11 +273,14 @@ def symbols(atoms: Iterable[Symbol]) -> list[str]:
 
 __all__ = [
     "ASSIGNMENT",
+    "AUTO",
     "PART",
     "STDIN",
     "STDIN_NAME",
+    "ModeChoice",
     "assign_option",
     "domain_option",
+    "engine_mode_option",
     "ground_from_options",
     "max_rules_option",
     "mode_option",
@@ -249,5 +288,6 @@ __all__ = [
     "program_arguments",
     "read_program",
     "resolve_domain",
+    "resolve_mode",
     "symbols",
 ]

@@ -27,11 +27,17 @@ formulas and the three oracles apply to it unchanged:
 * an external is what clingo makes of it by default: false (``#external e.``, or
   ``[false]``/``[release]``), a fact (``[true]``) or a free choice ``{e}.`` (``[free]``),
   unless an :class:`Assignment` gives it another of these values;
-* ``#minimize``, weak constraints, ``#heuristic`` and ``#project`` change which answer sets
-  clingo reports or how it searches, not the answer sets: they are noted and ignored
-  (all answer sets are listed, as ``clingo --opt-mode=ignore`` and clingo without
-  ``--project`` list them); the cost terms are kept (:attr:`GroundProgram.costs`), so
-  that the optimal answer sets can be picked out on request;
+* ``#minimize``, weak constraints and ``#heuristic`` change which answer sets clingo
+  reports or how it searches, not the answer sets: they are noted and ignored (all answer
+  sets are listed, as ``clingo --opt-mode=ignore`` lists them); the cost terms are kept
+  (:attr:`GroundProgram.costs`), so that the optimal answer sets can be picked out on
+  request;
+* ``#project`` does not change the answer sets either: its atoms are kept
+  (:attr:`GroundProgram.projection`) and "all answer sets" still means every answer set,
+  as clingo without ``--project`` lists them; on request (:func:`projected_answer_sets`,
+  ``models --project``) the distinct projections A ∩ P onto the ``#project`` atoms P are
+  listed instead, one per class of answer sets that agree on P, as ``clingo --project``
+  enumerates them;
 * the output table (``#show``) is kept as :attr:`GroundProgram.shown`.
 
 >>> from reduction_lab.syntax import parse_program
@@ -70,7 +76,20 @@ from reduction_lab.limits import DEFAULT_MAX_GROUND_RULES
 from reduction_lab.syntax import Program
 from reduction_lab.unsupported import Construct, refusal
 
-__all__ = ["Assignment", "ExternalValue", "Part", "translate"]
+__all__ = [
+    "PROJECT_NOTE",
+    "Assignment",
+    "ExternalValue",
+    "Part",
+    "projected_answer_sets",
+    "translate",
+]
+
+PROJECT_NOTE = (
+    "#project: every answer set is listed; --project lists their distinct projections "
+    "onto the #project atoms instead"
+)
+"""The note of a program with ``#project`` statements."""
 
 
 class ExternalValue(StrEnum):
@@ -141,6 +160,7 @@ class _Reader(clingo.Observer):
         self.externals: list[tuple[int, TruthValue]] = []
         self.directives: set[str] = set()
         self.costs: list[tuple[int, int, int]] = []
+        self.projected: list[int] = []
 
     def _count(self) -> None:
         if len(self.rules) > self.limit:
@@ -173,7 +193,7 @@ class _Reader(clingo.Observer):
         self.directives.add("#heuristic")
 
     def project(self, atoms: Sequence[int]) -> None:
-        self.directives.add("#project")
+        self.projected.extend(atoms)
 
 
 class _LimitPassed(Exception):
@@ -360,6 +380,8 @@ def translate(
         f"{directive}: ignored (it does not change the answer sets; all are listed)"
         for directive in sorted(reader.directives)
     )
+    if reader.projected:
+        notes += (PROJECT_NOTE,)
     result = GroundProgram(
         tuple(dict.fromkeys(translation.rules)),
         frozenset(),
@@ -371,6 +393,9 @@ def translate(
             CostTerm(priority, translation.atom(abs(literal)), literal > 0, weight)
             for priority, literal, weight in reader.costs
         ),
+        projection=frozenset(translation.atom(atom) for atom in reader.projected)
+        if reader.projected
+        else None,
     )
     try:
         _check_head_cycle_free(result, translation.disjunctive)
@@ -382,3 +407,19 @@ def translate(
             f"disjunctive head with a head cycle ({first} and {second} of one head share a loop)",
         ) from None
     return result
+
+
+def projected_answer_sets(
+    program: GroundProgram, answers: Iterable[Iterable[Symbol]]
+) -> list[list[Symbol]]:
+    """The distinct projections A ∩ P of the answer sets onto the ``#project`` atoms P, in
+    a canonical order: what ``clingo --project`` enumerates, one per class of answer sets
+    that agree on P (clingo prints the ``#show`` atoms of one member of each class; both
+    print alike when the shown atoms are among P). A program without ``#project`` is a
+    :class:`ReductionLabError` naming the flag ``--project``."""
+    if program.projection is None:
+        raise ReductionLabError(
+            "the program has no #project statement to project onto", parameter="project"
+        )
+    chosen = program.projection
+    return sorted({tuple(sorted(atom for atom in answer if atom in chosen)) for answer in answers})
