@@ -100,7 +100,7 @@ def resolve_mode(program: Program, mode: ModeChoice, parts: tuple[Part, ...]) ->
     program or other parts than ``base`` (the only mode that grounds them) and ``exact``
     otherwise; an explicit mode is kept (``exact`` on an extended program is then refused
     with its reason by :func:`~reduction_lab.grounding.ground`)."""
-    if mode != AUTO:
+    if mode == "exact" or mode == "clingo":
         return mode
     return "clingo" if program.extended or (parts and parts != BASE) else "exact"
 

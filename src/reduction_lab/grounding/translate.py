@@ -422,4 +422,5 @@ def projected_answer_sets(
             "the program has no #project statement to project onto", parameter="project"
         )
     chosen = program.projection
-    return sorted({tuple(sorted(atom for atom in answer if atom in chosen)) for answer in answers})
+    distinct = {tuple(sorted(atom for atom in answer if atom in chosen)) for answer in answers}
+    return [list(projection) for projection in sorted(distinct)]
