@@ -92,7 +92,10 @@ def test_translated_construct_is_accepted_in_clingo_mode_only(construct: Constru
     ("args", "where"),
     [
         (["models", "PROG", "--mode", "clingo"], "PROG:1:1: disjunctive head with a head cycle"),
-        (["models", "PROG"], "--mode exact: disjunctive head (PROG:1:1) is not supported in"),
+        (
+            ["models", "PROG", "--mode", "exact"],
+            "--mode exact: disjunctive head (PROG:1:1) is not supported in",
+        ),
         (["models", "PROG", "--mode", "clingo", "--domain", "a"], "--domain: disjunctive head"),
         (["check", "PROG", "--domain", "a"], "PROG:1:1: disjunctive head is not supported by"),
         (["models", "PROG", "--mode", "clingo", "--part", "step(1)"], "--part step(1): the"),
