@@ -49,7 +49,7 @@ def test_bash_completes_a_subcommand_and_a_flag() -> None:
 
 def test_bash_completes_a_flag_value() -> None:
     answer = complete("bash_complete", "reduction-lab ground --mode ", "3").split()
-    assert answer == ["plain,exact", "plain,clingo"]
+    assert answer == ["plain,auto", "plain,exact", "plain,clingo"]
 
 
 def test_zsh_completes_a_flag() -> None:
