@@ -59,6 +59,7 @@ EXACT_EXTENDED = (
 
 EXACT: dict[Key, str] = {("exact", None): EXACT_EXTENDED}
 REDUCT_BOTH: dict[Key, str] = {(mode, "reduct"): REDUCT_REFUSAL for mode in MODES}
+REDUCT_CLINGO: dict[Key, str] = {("clingo", "reduct"): REDUCT_REFUSAL}
 
 
 def reason(text: str) -> str:
@@ -466,6 +467,33 @@ ENTRIES = (
         ("clingo-dl/encoding-dl.lp", "clingo-dl/tai4_4_1.lp"),
         both("theory atom is not supported: theory atoms need a theory solver outside the engine"),
     ),
+    Entry(
+        "course:planning",
+        ("course/encodings/planning-encoding.lp", "course/encodings/planning-instance.lp"),
+        EXACT,
+    ),
+    Entry(
+        "course:tsp-compact",
+        ("course/encodings/tsp-compact.lp", "course/encodings/cities.lp"),
+        {**EXACT, **REDUCT_CLINGO},
+    ),
+    Entry(
+        "course:tsp-core",
+        ("course/encodings/tsp-core.lp", "course/encodings/cities.lp"),
+        {**EXACT, **REDUCT_CLINGO},
+    ),
+    Entry(
+        "course:tsp-minimize",
+        ("course/encodings/tsp-minimize.lp", "course/encodings/cities.lp"),
+        {**EXACT, **REDUCT_CLINGO},
+    ),
+    Entry(
+        "course:tsp-weak",
+        ("course/encodings/tsp-weak-constraint.lp", "course/encodings/cities.lp"),
+        {**EXACT, **REDUCT_CLINGO},
+    ),
+    Entry("course:queens", ("course/encodings/queens.lp",), EXACT),
+    Entry("course:queens-opt", ("course/encodings/queens-opt.lp",), EXACT),
 )
 
 
