@@ -89,7 +89,8 @@ class Entry:
     """The mode in which the text universe is shown to miss clingo's answer sets."""
     slow: tuple[Key, ...] = ()
     """Oracles left out here for time only (the reduct oracle's 2^n candidates near n = 20):
-    they agree with clingo when run."""
+    most agree with clingo when run, in 3 to 9 s; three did not finish in 20 s (see
+    docs/definitions.md)."""
 
     def paths(self) -> list[str]:
         return [str(CORPUS / name) for name in self.files]
