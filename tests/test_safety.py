@@ -74,3 +74,13 @@ def test_a_safe_program_gets_no_warning(run_cli, write_program) -> None:
 
 def test_unsafe_variable_prints_as_a_place() -> None:
     assert str(UnsafeVariable("f.lp", 2, 3, "X")) == "f.lp:2:3: 'X' is unsafe"
+
+
+def test_an_unsafe_extended_program_is_clingo_s_error_in_one_line(run_cli, write_program) -> None:
+    path = write_program("r(a).\np(X) :- not q(X).\na :- #count{ Y : r(Y) } > 0.\n")
+    result = run_cli("models", path)
+    assert result.exit_code == 2
+    assert result.stderr.strip().splitlines() == [
+        f"reduction-lab: error: {path}:2:1: unsafe variables in: p(X):-not q(X). "
+        f"({path}:2:3: 'X' is unsafe)"
+    ]

@@ -6,6 +6,7 @@ prints ``str(error)`` and exits with code 2. Anything else is a bug.
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 
 
@@ -92,3 +93,26 @@ class DomainError(ReductionLabError):
 
 class GroundingLimitError(ReductionLabError):
     """A ground program larger than the configured limit."""
+
+
+def clingo_error_line(messages: list[str], fallback: str) -> str:
+    """clingo's first error message, in one line: ``file:2:1: unsafe variables in:
+    p(X):-not q(X). (file:2:3: 'X' is unsafe)``; ``fallback`` when clingo logged no
+    error (its messages span several lines, each place as ``file:line:col-col``).
+
+    >>> clingo_error_line(["<b>:2:1-18: error: unsafe variables in:\\n  p(X):-[#inc_base];"
+    ...     "not q(X).\\n<b>:2:3-4: note: 'X' is unsafe\\n"], "stopped")
+    "<b>:2:1: unsafe variables in: p(X):-not q(X). (<b>:2:3: 'X' is unsafe)"
+    """
+    for message in messages:
+        lines = [line.strip() for line in message.strip().splitlines() if line.strip()]
+        if not lines or ": error: " not in lines[0]:
+            continue
+        places = [_PLACE.sub(r"\1", line).replace("[#inc_base];", "") for line in lines]
+        notes = [line.replace(": note: ", ": ") for line in places[1:] if ": note: " in line]
+        text = " ".join(line for line in places if ": note: " not in line)
+        return text.replace(": error: ", ": ", 1) + "".join(f" ({note})" for note in notes)
+    return fallback
+
+
+_PLACE = re.compile(r"^(.*?:\d+:\d+)-[\d:]+(?=: )")

@@ -43,7 +43,7 @@ from enum import StrEnum
 import clingo
 from clingo import Symbol, SymbolType, ast
 
-from reduction_lab.errors import GroundingLimitError, ReductionLabError
+from reduction_lab.errors import GroundingLimitError, ReductionLabError, clingo_error_line
 from reduction_lab.herbrand import constants_of, herbrand_universe
 from reduction_lab.limits import (
     DEFAULT_MAX_GROUND_RULES,
@@ -227,7 +227,8 @@ def reached_terms(program: Program, max_rules: int = DEFAULT_MAX_GROUND_RULES) -
     lines = [str(definition) for definition in program.definitions]
     for rule in program.rules:
         lines += _relaxed_rules(rule)
-    control = clingo.Control(["--warn=none"])
+    messages: list[str] = []
+    control = clingo.Control(["--warn=none"], logger=lambda _code, text: messages.append(text))
     control.register_observer(StatementLimit(STATEMENTS_PER_RULE * max_rules))
     try:
         control.add("base", [], "\n".join(lines))
@@ -240,9 +241,8 @@ def reached_terms(program: Program, max_rules: int = DEFAULT_MAX_GROUND_RULES) -
             "or arithmetic that does not end, or a larger program; raise --max-ground-rules"
         ) from None
     except RuntimeError as error:
-        raise ReductionLabError(
-            f"clingo could not ground the positive relaxation of the program: {error}"
-        ) from None
+        fallback = f"clingo could not ground the positive relaxation of the program: {error}"
+        raise ReductionLabError(clingo_error_line(messages, fallback)) from None
     terms: set[Symbol] = set()
     for atom in control.symbolic_atoms.by_signature(_VALUE, 1):
         value = atom.symbol.arguments[0]

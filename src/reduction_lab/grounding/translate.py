@@ -63,7 +63,12 @@ import clingo
 from clingo import Function, Number, Symbol, TruthValue, ast
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
-from reduction_lab.errors import GroundingLimitError, ReductionLabError, SourceLocation
+from reduction_lab.errors import (
+    GroundingLimitError,
+    ReductionLabError,
+    SourceLocation,
+    clingo_error_line,
+)
 from reduction_lab.ground_program import (
     AUXILIARY,
     CostTerm,
@@ -323,7 +328,8 @@ def translate(
     declaration's (an atom that is not an external of the ground program is a
     :class:`ReductionLabError` naming the parameter ``assign``).
     """
-    control = clingo.Control(["--warn=none"])
+    messages: list[str] = []
+    control = clingo.Control(["--warn=none"], logger=lambda _code, text: messages.append(text))
     reader = _Reader(max_rules)
     control.register_observer(reader)
     try:
@@ -337,7 +343,8 @@ def translate(
             "stopped; raise --max-ground-rules"
         ) from None
     except RuntimeError as error:
-        raise ReductionLabError(f"clingo could not ground the program: {error}") from None
+        line = clingo_error_line(messages, f"clingo could not ground the program: {error}")
+        raise ReductionLabError(line) from None
     names: dict[int, Symbol] = {}
     for symbolic in control.symbolic_atoms:
         if is_auxiliary(symbolic.symbol):
