@@ -314,6 +314,39 @@ def test_shortest_plan_first() -> None:
     assert incremental.solve(ctl2, t_max=2).status == "unsolvable"
 
 
+def _walk_to_three() -> clingo.Control:
+    ctl = clingo.Control(["--warn=none"])
+    ctl.add("base", [], "at(0,0).")
+    ctl.add(
+        "step",
+        ["t"],
+        "1 { occurs(go,t); occurs(stay,t) } 1.\n"
+        "at(X+1,t) :- at(X,t-1), occurs(go,t).\nat(X,t) :- at(X,t-1), occurs(stay,t).\n"
+        "#show occurs/2.",
+    )
+    ctl.add("check", ["t"], "#external query(t).\n:- query(t), not at(3,t).")
+    return ctl
+
+
+@pytest.mark.parametrize("t_min", [0, 1, 2, 3])
+def test_the_horizons_below_t_min_are_grounded_at_once_and_never_solved(t_min: int) -> None:
+    phases: list[incremental.Phase] = []
+    outcome = incremental.solve(_walk_to_three(), t_min=t_min, t_max=10, on_phase=phases.append)
+    assert outcome.status == "solved" and outcome.horizon == 3
+    assert [str(a) for a in outcome.actions] == ["go", "go", "go"]
+    grounded = [p.part for p in phases if p.kind == "ground"]
+    first = "base" if t_min == 0 else f"base and step(1..{t_min})"
+    assert grounded == [first, *(f"step({t})" for t in range(t_min + 1, 4))]
+    assert [p.horizon for p in phases if p.kind == "solve"] == list(range(t_min, 4))
+
+
+def test_a_t_min_beyond_t_max_is_unsolvable_without_grounding() -> None:
+    phases: list[incremental.Phase] = []
+    outcome = incremental.solve(_walk_to_three(), t_min=5, t_max=4, on_phase=phases.append)
+    assert outcome.status == "unsolvable" and outcome.reason == "no plan of length 5..4"
+    assert phases == []
+
+
 def test_a_script_of_movements_only_keeps_its_last_step() -> None:
     instance = home.home_instance()
     walking = Instance(

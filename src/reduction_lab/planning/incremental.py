@@ -6,7 +6,10 @@ The program has the parts of ``#include <incmode>``: ``base``, ``step(t)`` and
 first model is a shortest plan (a model at t means no plan of a length t' < t was
 found before). Parts of t below t_min are grounded without solving: t_min is a
 lower bound on the plan length (e.g. the number of actions of a skeleton), so the
-skipped solver calls could only have failed.
+skipped solver calls could only have failed. They are grounded in one call, with
+``base`` and the parts of t_min: the same ground program, but clingo's grounder has a
+cost per call that grows with the program grounded before it, so one call is faster
+than t_min + 1 (``bench/planner_tasp.py``, docs/benchmarks.md).
 
 Grounding and solving are timed apart. Solving runs asynchronously and is
 cancelled when the time is up, which gives ``timeout``, never ``unsolvable``;
@@ -19,7 +22,7 @@ forked child (:mod:`reduction_lab.planning.bounded`) and learns where it was fro
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Any
 
@@ -91,20 +94,26 @@ def solve(
         if on_phase is not None:
             on_phase(Phase(kind, horizon, part, t_ground, t_solve, rules))
 
-    def ground(parts: list[tuple[str, list[clingo.Symbol]]]) -> None:
-        nonlocal t_ground, rules
-        name, arguments = parts[0]
-        if arguments:
-            announce("ground", arguments[0].number, f"{name}({arguments[0].number})")
-        else:
-            announce("ground", 0, name)
+    def ground(parts: list[tuple[str, list[clingo.Symbol]]], horizon: int, part: str) -> None:
+        nonlocal t_ground
+        announce("ground", horizon, part)
         began = time.perf_counter()
         ctl.ground(parts)
         t_ground += time.perf_counter() - began
 
-    ground([("base", [])])
+    if t_min > t_max:
+        return Outcome(
+            Status.UNSOLVABLE, (), t_max, 0.0, 0.0, 0, f"no plan of length {t_min}..{t_max}"
+        )
+
+    first = max(0, t_min)
+    ground(
+        [("base", []), *_horizon_parts(range(0, first + 1))],
+        first,
+        f"base and step(1..{first})" if first else "base",
+    )
     previous: clingo.Symbol | None = None
-    for t in range(0, t_max + 1):
+    for t in range(first, t_max + 1):
         if time.perf_counter() >= deadline:
             return Outcome(
                 Status.TIMEOUT,
@@ -115,12 +124,8 @@ def solve(
                 rules,
                 f"no plan of length < {t} within {timeout:g} s",
             )
-        parts: list[tuple[str, list[clingo.Symbol]]] = [("check", [clingo.Number(t)])]
-        if t > 0:
-            parts.insert(0, ("step", [clingo.Number(t)]))
-        ground(parts)
-        if t < t_min:
-            continue
+        if t > first:
+            ground(_horizon_parts([t]), t, f"step({t})")
         query = clingo.Function("query", [clingo.Number(t)])
         if previous is not None:
             ctl.release_external(previous)
@@ -158,6 +163,16 @@ def solve(
         rules,
         f"no plan of length {t_min}..{t_max}",
     )
+
+
+def _horizon_parts(horizons: Iterable[int]) -> list[tuple[str, list[clingo.Symbol]]]:
+    """The parts ``step(t)`` (t > 0) and ``check(t)`` of each horizon t, in order."""
+    parts: list[tuple[str, list[clingo.Symbol]]] = []
+    for t in horizons:
+        if t > 0:
+            parts.append(("step", [clingo.Number(t)]))
+        parts.append(("check", [clingo.Number(t)]))
+    return parts
 
 
 def occurs_by_step(model: clingo.Model) -> tuple[clingo.Symbol, ...]:
