@@ -1,13 +1,15 @@
 """T_ASP of the Full variant: Algorithm 1 as the planner runs it against a baseline that
 grounds each horizon below t_min in a call of its own.
 
-    python bench/planner_tasp.py --instances FILE.jsonl.gz [--limit K] [--every N]
-        [--timeout S] [--records FILE]
+    python bench/planner_tasp.py --instances FILE.jsonl.gz [--skeletons RESULTS]
+        [--limit K] [--every N] [--timeout S] [--records FILE]
     python bench/planner_tasp.py --from-records FILE
 
 For each instance evaluated by ``reduction-lab eval`` (those not reserved for LLM
-prompting; every N-th with ``--every``) the planner's program Π* for the ground-truth
-skeleton over the first level of D* (what ``full`` searches first) is solved twice,
+prompting; every N-th with ``--every``) the planner's program Π* for a skeleton over
+the first level of D* (what ``full`` searches first) is solved twice: the skeleton
+``full`` planned for in an eval run's records (``--skeletons``, e.g.
+``docs/results/high/results.jsonl.gz``), else the ground-truth one. It is solved
 in alternating order: by :func:`reduction_lab.planning.incremental.solve` (``base`` and
 the horizons 1..t_min in one grounding call) and by the baseline (one call per
 horizon, the loop of the CLMASP paper's Algorithm 1 as written). T_ASP is grounding
@@ -20,6 +22,7 @@ the measurements, ``--from-records`` prints the table of a run's records.
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import sys
 import time
@@ -45,7 +48,9 @@ from reduction_lab.planning.program import build_control
 from reduction_lab.planning.status import Status
 from reduction_lab.skeletons.encoding import encode
 from reduction_lab.skeletons.llm import reserved_for_prompting
+from reduction_lab.skeletons.resolution import as_skeleton, resolve_for_instance
 from reduction_lab.virtualhome import instances, world_model
+from reduction_lab.virtualhome.scripts import parse_script
 
 TMAX = 40  # the planner's DEFAULT_TMAX
 
@@ -95,9 +100,37 @@ def per_horizon(
     return Status.UNSOLVABLE, (), t_ground, t_solve
 
 
-def measure(instance: instances.Instance, timeout: float, baseline_first: bool) -> Record:
-    """Both runs on one instance (the baseline first when ``baseline_first``)."""
-    skeleton = ground_truth_skeleton(instance)
+def eval_skeletons(path: Path) -> dict[str, tuple[str, ...]]:
+    """The script lines of the skeleton ``full`` planned for, by instance, in the
+    records of an eval run (``results.jsonl`` or its packed ``.jsonl.gz``)."""
+    rows = read_jsonl_gz(path) if path.suffix == ".gz" else _read_jsonl(path)
+    return {
+        str(r["instance"]): tuple(r["skeleton"])
+        for r in rows
+        if r.get("variant") == "full" and r.get("skeleton")
+    }
+
+
+def _read_jsonl(path: Path) -> list[Record]:
+    with path.open(encoding="utf-8") as lines:
+        return [json.loads(line) for line in lines if line.strip()]
+
+
+def measure(
+    instance: instances.Instance,
+    lines: tuple[str, ...] | None,
+    timeout: float,
+    baseline_first: bool,
+) -> Record:
+    """Both runs on one instance (the baseline first when ``baseline_first``) for the
+    skeleton of script ``lines`` (the ground-truth one for ``None``)."""
+    skeleton = (
+        ground_truth_skeleton(instance)
+        if lines is None
+        else resolve_for_instance(
+            as_skeleton(parse_script("\n".join(lines))), instance, lambda _: []
+        )
+    )
     encoding = encode(skeleton)
     domain = reducer.reduce_domain(instance.initial, skeleton.objects(), 0)
     facts = world_model.graph_facts(instance.initial, domain.domain)
@@ -117,6 +150,7 @@ def measure(instance: instances.Instance, timeout: float, baseline_first: bool) 
         runs[name] = (baseline if name == "baseline" else planner)()
     record: Record = {
         "instance": instance.id,
+        "skeleton": "ground truth" if lines is None else "eval",
         "domain": domain.size,
         "t_min": encoding.actions,
         "same_plan": runs["baseline"][1] == runs["planner"][1],
@@ -166,6 +200,7 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--instances", type=Path)
     parser.add_argument("--limit", type=int, default=None)
+    parser.add_argument("--skeletons", type=Path, help="an eval run's results.jsonl(.gz)")
     parser.add_argument("--every", type=int, default=1, help="take every N-th instance")
     parser.add_argument("--timeout", type=float, default=10.0, help="seconds per run")
     add_record_options(parser)
@@ -177,9 +212,13 @@ def main() -> None:
         parser.error("--instances is required (or --from-records)")
     chosen = [i for i in instances.read_jsonl(args.instances) if not reserved_for_prompting(i.id)]
     chosen = chosen[:: args.every][: args.limit]
+    skeletons = eval_skeletons(args.skeletons) if args.skeletons else {}
+    if args.skeletons:
+        chosen = [i for i in chosen if i.id in skeletons]
     records = [run_record("planner_tasp.py")]
     for index, instance in enumerate(chosen):
-        records.append(measure(instance, args.timeout, baseline_first=index % 2 == 0))
+        lines = skeletons.get(instance.id) if args.skeletons else None
+        records.append(measure(instance, lines, args.timeout, baseline_first=index % 2 == 0))
         print(records[-1], file=sys.stderr, flush=True)
     if args.records:
         write_jsonl_gz(args.records, records)

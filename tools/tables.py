@@ -171,6 +171,7 @@ def _planner_entries() -> list[Entry]:
         _bench("planner-file1007", "planner_ablation", record="planner_file1007"),
         _bench("planner-ground-size", "planner_ground_size"),
         _bench("planner-property2", "planner_property2"),
+        _bench("planner-tasp", "planner_tasp"),
     ]
 
 
