@@ -221,3 +221,33 @@ def test_eval_dir_prints_a_table_of_any_eval_output(
     assert capsys.readouterr().out == sections["Table 3: SGR and ASP solving"] + "\n"
     assert tables.main(["--eval-dir", str(tmp_path), "table9"]) == 2
     assert "name one of table1, table2, table3, every" in capsys.readouterr().err
+
+
+def test_sgr_accuracy_records_give_the_table_it_printed(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    """``--records`` of the SGR accuracy measure (a module, not a bench script) holds
+    the rows the registry's ``sgr-accuracy`` renders: the table the run printed."""
+    from conftest import virtualhome_data_or_skip
+
+    from reduction_lab.skeletons import sgr_accuracy
+    from reduction_lab.virtualhome import instances
+
+    located = virtualhome_data_or_skip()
+    path = tmp_path / "i.jsonl"
+    instances.write_jsonl(sgr_accuracy.scene_program_instances(located, [1], 3), path)
+    records = tmp_path / "sgr.jsonl.gz"
+    arguments = ["--instances", str(path), "--level", "none", "--level", "high"]
+    data = ["--data-dir", str(located.root)]
+    assert sgr_accuracy.main([*arguments, *data, "--records", str(records)]) == 0
+    printed = capsys.readouterr().out
+    written = tables.read_records(records)
+    assert written[0]["kind"] == "run" and written[0]["command"].startswith(
+        f"python -m reduction_lab.skeletons.sgr_accuracy --instances {path}"
+    )
+    assert [(r["level"], r["instances"]) for r in written[1:]] == [("none", 3), ("high", 3)]
+    assert sgr_accuracy.table(written) + "\n" == printed
+    assert "| lexical | none | 3 | – |" in printed
+    missing = tmp_path / "no/such/sgr.jsonl.gz"
+    assert sgr_accuracy.main([*arguments, *data, "--records", str(missing)]) == 2
+    assert capsys.readouterr().err == f"error: --records {missing}: no such directory\n"

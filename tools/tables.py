@@ -197,7 +197,24 @@ def _registry() -> dict[str, Entry]:
     for level in ("low", "high", "paper"):
         entries += eval_entries(RESULTS / level, f"results-{level}")
     entries.append(summary_entry())
+    entries += theory_sgr_entries()
     return {entry.name: entry for entry in entries}
+
+
+def theory_sgr_entries() -> list[Entry]:
+    """Tables whose records another command than a bench script writes:
+    ``sgr-accuracy`` (``python -m reduction_lab.skeletons.sgr_accuracy --records``)
+    and ``startup`` (``bench/startup.py --records``, a run of the current tree)."""
+
+    def sgr(records: Records) -> str:
+        from reduction_lab.skeletons.sgr_accuracy import table
+
+        return table(records[0])
+
+    return [
+        Entry("sgr-accuracy", (RESULTS / "benchmarks/sgr_accuracy.jsonl.gz",), sgr),
+        _bench("startup", "startup"),
+    ]
 
 
 LEVELS = ("low", "high", "paper")

@@ -8,12 +8,22 @@ over node ids (which also tests the resolution rule). Hallucinated steps are cou
 only: SGR grounds them in some object, as it must.
 
 ``python -m reduction_lab.skeletons.sgr_accuracy --instances FILE [--backend B ...]
-[--level L ...] [--limit N]`` prints the Markdown table of ``docs/sgr.md``.
+[--level L ...] [--limit N] [--records FILE]`` prints the Markdown table of ``docs/sgr.md``;
+``--records FILE`` also writes its rows, one JSON object a line after a first one saying
+when, where and under what load the run was made, to a gzip file whose bytes depend on
+them alone (as the scripts of ``bench/`` write theirs; ``tools/tables.py`` regenerates
+the table of ``docs/benchmarks.md`` from the committed file with :func:`table`).
 """
 
 from __future__ import annotations
 
 import argparse
+import datetime
+import gzip
+import json
+import os
+import platform
+import subprocess
 import sys
 import time
 from collections.abc import Iterable, Sequence
@@ -84,7 +94,7 @@ def scene_program_instances(
 
 
 def _rate(correct: int, n: int) -> dict[str, Any]:
-    return {"n": n, "correct": correct, "accuracy": correct / n if n else float("nan")}
+    return {"n": n, "correct": correct, "accuracy": correct / n if n else None}
 
 
 def accuracy(
@@ -129,8 +139,8 @@ def accuracy(
         "terms": {k: _rate(*v) for k, v in terms.items()} | {"all": _rate(*total)},
         "lines": {
             "n": lines["n"],
-            "classes": lines["classes"] / lines["n"] if lines["n"] else float("nan"),
-            "nodes": lines["nodes"] / lines["n"] if lines["n"] else float("nan"),
+            "classes": lines["classes"] / lines["n"] if lines["n"] else None,
+            "nodes": lines["nodes"] / lines["n"] if lines["n"] else None,
         },
         "hallucinated": hallucinated,
         "seconds": time.perf_counter() - started,
@@ -143,6 +153,66 @@ def _cell(rate: dict[str, Any]) -> str:
     return f"{100 * rate['accuracy']:.1f}% ({rate['correct']}/{rate['n']})"
 
 
+def _share(value: float | None) -> str:
+    return "–" if value is None else f"{100 * value:.1f}%"
+
+
+HEADER = (
+    "| backend | level | instances | compound | plural | synonym | action synonym | "
+    "all terms | lines (classes) | lines (node ids) |"
+)
+
+
+def table(records: Sequence[dict[str, Any]]) -> str:
+    """The Markdown table of the rows :func:`accuracy` gave (records of another kind,
+    such as a records file's first, are skipped)."""
+    rows = [HEADER, "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |"]
+    for r in records:
+        if r.get("kind", ACCURACY) != ACCURACY:
+            continue
+        t = r["terms"]
+        rows.append(
+            f"| {r['backend']} | {r['level']} | {r['instances']} | "
+            f"{_cell(t['misname:compound'])} | {_cell(t['misname:plural'])} | "
+            f"{_cell(t['misname:synonym'])} | {_cell(t['action_synonym'])} | "
+            f"{_cell(t['all'])} | {_share(r['lines']['classes'])} | "
+            f"{_share(r['lines']['nodes'])} |"
+        )
+    return "\n".join(rows)
+
+
+ACCURACY = "accuracy"
+"""The ``kind`` of a row's record."""
+
+MODULE = "reduction_lab.skeletons.sgr_accuracy"
+"""This module's name as ``python -m`` runs it (where ``__name__`` is ``__main__``)."""
+
+
+def measure(
+    path: Path,
+    backends: Sequence[str],
+    levels: Sequence[str],
+    limit: int | None,
+    seed: int = 0,
+    located: DataDir | None = None,
+) -> list[dict[str, Any]]:
+    """One row per backend and level, for the instances of ``path``; the noise vocabulary
+    is the one of ``located``'s resource files, else the built-in one."""
+    sample = list(instances.iter_jsonl(path))[:limit]
+    vocabulary = (
+        ss.NoiseVocabulary.from_resources(located.resources_dir)
+        if located is not None
+        else ss.NoiseVocabulary.builtin()
+    )
+    found = []
+    for name in backends:
+        backend = em.make_backend(name)
+        for level in levels:
+            source = ss.SyntheticSource(level, seed=seed, vocabulary=vocabulary)
+            found.append({"kind": ACCURACY, **accuracy(backend, sample, source)})
+    return found
+
+
 def report_markdown(
     path: Path,
     backends: Sequence[str],
@@ -151,32 +221,46 @@ def report_markdown(
     seed: int = 0,
     located: DataDir | None = None,
 ) -> str:
-    """The accuracy table for the instances of ``path``; the noise vocabulary is the one of
-    ``located``'s resource files, else the built-in one."""
-    sample = list(instances.iter_jsonl(path))[:limit]
-    vocabulary = (
-        ss.NoiseVocabulary.from_resources(located.resources_dir)
-        if located is not None
-        else ss.NoiseVocabulary.builtin()
-    )
-    rows = [
-        "| backend | level | instances | compound | plural | synonym | action synonym | "
-        "all terms | lines (classes) | lines (node ids) |",
-        "| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |",
-    ]
-    for name in backends:
-        backend = em.make_backend(name)
-        for level in levels:
-            source = ss.SyntheticSource(level, seed=seed, vocabulary=vocabulary)
-            r = accuracy(backend, sample, source)
-            t = r["terms"]
-            rows.append(
-                f"| {name} | {level} | {r['instances']} | {_cell(t['misname:compound'])} | "
-                f"{_cell(t['misname:plural'])} | {_cell(t['misname:synonym'])} | "
-                f"{_cell(t['action_synonym'])} | {_cell(t['all'])} | "
-                f"{100 * r['lines']['classes']:.1f}% | {100 * r['lines']['nodes']:.1f}% |"
-            )
-    return "\n".join(rows) + "\n"
+    """The accuracy table for the instances of ``path`` (see :func:`measure`)."""
+    return table(measure(path, backends, levels, limit, seed, located)) + "\n"
+
+
+def _commit() -> str | None:
+    try:
+        found = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            capture_output=True,
+            text=True,
+            check=True,
+            cwd=Path(__file__).parent,
+        )
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    return found.stdout.strip() or None
+
+
+def run_record(argv: Sequence[str]) -> dict[str, Any]:
+    """The first record of a records file: the command, date (UTC), commit, machine and
+    the load average when the run started (the machines are shared)."""
+    return {
+        "kind": "run",
+        "command": " ".join(["python", "-m", MODULE, *argv]),
+        "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d"),
+        "commit": _commit(),
+        "python": platform.python_version(),
+        "machine": platform.processor() or platform.machine(),
+        "cpus": os.cpu_count(),
+        "load_average": [round(x, 2) for x in os.getloadavg()],
+    }
+
+
+def write_records(path: Path, records: Iterable[dict[str, Any]]) -> None:
+    """JSON lines, gzipped without a file name or time in the header (the same records
+    give the same bytes)."""
+    text = "".join(json.dumps(r, ensure_ascii=False, separators=(",", ":")) + "\n" for r in records)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with path.open("wb") as raw, gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0) as out:
+        out.write(text.encode("utf-8"))
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -187,9 +271,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--limit", type=int)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--data-dir", default=None)
+    parser.add_argument("--records", type=Path, help="also write the rows here (.jsonl.gz)")
     args = parser.parse_args(argv)
+    started = run_record(sys.argv[1:] if argv is None else argv)
+    if args.records is not None and not args.records.parent.is_dir():
+        print(f"error: --records {args.records}: no such directory", file=sys.stderr)
+        return 2
     try:
-        text = report_markdown(
+        rows = measure(
             args.instances,
             args.backend or ["lexical"],
             args.level or ["low", "high"],
@@ -200,7 +289,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     except ReductionLabError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
-    sys.stdout.write(text)
+    if args.records is not None:
+        try:
+            write_records(args.records, [started, *rows])
+        except OSError as error:
+            print(f"error: --records {args.records}: {error.strerror}", file=sys.stderr)
+            return 2
+    print(table(rows))
     return 0
 
 
