@@ -67,6 +67,17 @@ def table(records: Sequence[Record]) -> str:
     return markdown_table(header, [cells(r) for r in measurements(records)], align="lrrrr")
 
 
+def merged(*runs: Sequence[Record]) -> list[Record]:
+    """The rows of several runs' records as one table's: a claim measured again by a
+    later run takes the later row, in the place of the first (so a run of every claim
+    with few planning samples and one of the planning claims with more give one table)."""
+    rows: dict[str, Record] = {}
+    for run in runs:
+        for row in measurements(run):
+            rows[row["claim"]] = row
+    return list(rows.values())
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--samples", type=int, default=400)

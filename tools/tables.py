@@ -180,7 +180,9 @@ def _registry() -> dict[str, Entry]:
                 RESULTS / "benchmarks/theory_battery.jsonl.gz",
                 RESULTS / "benchmarks/theory_battery_planning.jsonl.gz",
             ),
-            lambda r: _bench_module("theory_battery").table(r[0] + r[1][1:]),
+            lambda r: _bench_module("theory_battery").table(
+                _bench_module("theory_battery").merged(r[0], r[1])
+            ),
         ),
         _bench("theory-hit-rates", "theory_hit_rates", "rates_table"),
         _bench("theory-hit-seeds", "theory_hit_rates", "seeds_table"),
