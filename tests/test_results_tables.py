@@ -251,3 +251,28 @@ def test_sgr_accuracy_records_give_the_table_it_printed(
     missing = tmp_path / "no/such/sgr.jsonl.gz"
     assert sgr_accuracy.main([*arguments, *data, "--records", str(missing)]) == 2
     assert capsys.readouterr().err == f"error: --records {missing}: no such directory\n"
+
+
+def test_the_theory_battery_table_takes_a_claim_remeasured_from_the_later_run() -> None:
+    battery = tables._bench_module("theory_battery")
+    run = {"kind": "run"}
+    first = [run, {"claim": "a", "n": 1}, {"claim": "p", "n": 8}, {"claim": "b", "n": 1}]
+    later = [run, {"claim": "p", "n": 30}, {"claim": "p + q (together)", "n": 30}]
+    assert [(r["claim"], r["n"]) for r in battery.merged(first, later)] == [
+        ("a", 1),
+        ("p", 30),
+        ("b", 1),
+        ("p + q (together)", 30),
+    ]
+
+
+def test_startup_from_records_prints_the_registry_table() -> None:
+    path = ROOT / "docs/results/benchmarks/startup.jsonl.gz"
+    printed = subprocess.run(
+        [sys.executable, "bench/startup.py", "--from-records", str(path)],
+        capture_output=True,
+        text=True,
+        check=True,
+        cwd=ROOT,
+    ).stdout
+    assert printed == tables.regenerate(tables.REGISTRY["startup"]) + "\n"

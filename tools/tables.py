@@ -172,8 +172,6 @@ def _registry() -> dict[str, Entry]:
         _bench("reductions-large", "reductions_large"),
         _bench("theory-enumeration-scopes", "theory_enumeration", "scopes_table"),
         _bench("theory-enumeration-claims", "theory_enumeration", "claims_table"),
-        # scripts that write records, whose runs are too long to redo here: their tables
-        # in docs/ are not marked until a run's records are committed
         Entry(
             "theory-battery",
             (
@@ -186,6 +184,8 @@ def _registry() -> dict[str, Entry]:
         ),
         _bench("theory-hit-rates", "theory_hit_rates", "rates_table"),
         _bench("theory-hit-seeds", "theory_hit_rates", "seeds_table"),
+        # scripts that write records, whose runs are too long to redo here: their tables
+        # in docs/ are not marked until a run's records are committed
         _bench("planner-ablation", "planner_ablation"),
         _bench("planner-ground-size", "planner_ground_size"),
         _bench("vh-agreement-preparation", "vh_agreement", "preparation_table"),
