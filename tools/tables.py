@@ -194,15 +194,15 @@ def _registry() -> dict[str, Entry]:
         _bench("reductions-large", "reductions_large"),
         _bench("theory-enumeration-scopes", "theory_enumeration", "scopes_table"),
         _bench("theory-enumeration-claims", "theory_enumeration", "claims_table"),
-        # scripts that write records, whose runs are too long to redo here: their tables
-        # in docs/ are not marked until a run's records are committed
         Entry(
             "theory-battery",
             (
                 RESULTS / "benchmarks/theory_battery.jsonl.gz",
                 RESULTS / "benchmarks/theory_battery_planning.jsonl.gz",
             ),
-            lambda r: _bench_module("theory_battery").table(r[0] + r[1][1:]),
+            lambda r: _bench_module("theory_battery").table(
+                _bench_module("theory_battery").merged(r[0], r[1])
+            ),
         ),
         _bench("theory-hit-rates", "theory_hit_rates", "rates_table"),
         _bench("theory-hit-seeds", "theory_hit_rates", "seeds_table"),
@@ -212,7 +212,24 @@ def _registry() -> dict[str, Entry]:
     for level in ("low", "high", "paper"):
         entries += eval_entries(RESULTS / level, f"results-{level}")
     entries.append(summary_entry())
+    entries += theory_sgr_entries()
     return {entry.name: entry for entry in entries}
+
+
+def theory_sgr_entries() -> list[Entry]:
+    """Tables whose records another command than a bench script writes:
+    ``sgr-accuracy`` (``python -m reduction_lab.skeletons.sgr_accuracy --records``)
+    and ``startup`` (``bench/startup.py --records``, a run of the current tree)."""
+
+    def sgr(records: Records) -> str:
+        from reduction_lab.skeletons.sgr_accuracy import table
+
+        return table(records[0])
+
+    return [
+        Entry("sgr-accuracy", (RESULTS / "benchmarks/sgr_accuracy.jsonl.gz",), sgr),
+        _bench("startup", "startup"),
+    ]
 
 
 LEVELS = ("low", "high", "paper")
