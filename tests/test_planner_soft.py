@@ -3,19 +3,24 @@ order, the goal condition stays required, and --strict-skeleton is the paper's p
 
 from __future__ import annotations
 
+import itertools
 import json
+from collections.abc import Iterable
 
 import clingo
+from hypothesis import example, given, settings
+from hypothesis import strategies as st
 
 from reduction_lab.evaluation.rows import EvalRow
 from reduction_lab.planning import certify, goal, incremental
 from reduction_lab.planning import examples as home
 from reduction_lab.planning import planner as pipeline
+from reduction_lab.planning.program import build_control, plan_lines
 from reduction_lab.planning.result import PlanResult
 from reduction_lab.planning.status import Ended, Status
 from reduction_lab.planning.variants import FULL
-from reduction_lab.skeletons.encoding import encode
-from reduction_lab.skeletons.language import Skeleton, Spec
+from reduction_lab.skeletons.encoding import encode, encode_soft
+from reduction_lab.skeletons.language import Formula, Part, Skeleton, Spec
 from reduction_lab.skeletons.parsing import parse_skeleton
 from reduction_lab.virtualhome import world_model
 from reduction_lab.virtualhome.environment import offline
@@ -146,3 +151,84 @@ def test_plan_shows_the_dropped_items_and_strict_is_the_old_result(
     assert record["status"] == "solved" and record["dropped"] == [
         "skeleton item 1 grab(999): node id 999 is not in the scene"
     ]
+
+
+# Items of the built-in home for the soft search's ladder: some cannot be kept at all
+# (nothing opens the lamp), some exclude each other within a short T_max (two hands, the
+# lamp switched off must be switched on again for the goal).
+HOME_ITEMS = (
+    "grab(9)",
+    "grab(10)",
+    "switchoff(7)",
+    "{state(7,open)}",
+    "close(5)",
+    "grab(4)",
+    "putin(10,5)",
+)
+
+
+def _soft_outcome(parts: tuple[Part, ...], tmax: int) -> incremental.Outcome:
+    facts = world_model.graph_facts(home.home_instance().initial)
+    encoding = encode_soft(parts, _home_goal())
+    ctl = build_control(facts.text, encoding, Skeleton(parts))
+    return incremental.solve_optimal(ctl, items=len(parts), t_max=tmax, timeout=120)
+
+
+def _home_goal() -> Formula:
+    return goal.goal_condition(home.home_instance()).formula()
+
+
+def _kept(parts: tuple[Part, ...], kept: Iterable[int]) -> Skeleton:
+    return Skeleton((*(parts[i - 1] for i in sorted(kept)), Spec(_home_goal())))
+
+
+def _shortest(parts: tuple[Part, ...], kept: Iterable[int], tmax: int) -> int | None:
+    """The length of the shortest plan satisfying the kept items, then the goal (the
+    strict search, with the same action candidates as the soft one)."""
+    facts = world_model.graph_facts(home.home_instance().initial)
+    encoding = encode(_kept(parts, kept))
+    ctl = build_control(facts.text, encoding, Skeleton(parts))
+    outcome = incremental.solve(ctl, t_min=encoding.actions, t_max=tmax, timeout=120)
+    assert outcome.status != Status.TIMEOUT
+    return outcome.horizon if outcome.status == Status.SOLVED else None
+
+
+@settings(max_examples=3)
+@example(items=["switchon(7)", "{state(7,open)}", "grab(10)"], tmax=9)
+@example(items=["{state(7,open)}"], tmax=9)  # nothing can be kept: the -S plan
+@example(items=["grab(9)", "grab(10)", "switchoff(7)"], tmax=8)
+@given(
+    items=st.lists(st.sampled_from(HOME_ITEMS), min_size=1, max_size=3, unique=True),
+    tmax=st.integers(min_value=7, max_value=8),
+)
+def test_the_soft_search_keeps_what_the_best_subsequence_keeps(items: list[str], tmax: int) -> None:
+    # the ladder: the soft search returns as many items as the best subsequence the
+    # strict search solves (whole skeleton, fewer items, down to the goal alone, -S),
+    # and the shortest plan among those keeping that many
+    parts = tuple(parse_skeleton("; ".join(items)).flat())
+    lengths = {
+        kept: _shortest(parts, kept, tmax)
+        for size in range(len(parts) + 1)
+        for kept in itertools.combinations(range(1, len(parts) + 1), size)
+    }
+    solvable = {kept: n for kept, n in lengths.items() if n is not None}
+    outcome = _soft_outcome(parts, tmax)
+    if not solvable:
+        assert outcome.status == Status.UNSOLVABLE
+        return
+    most = max(len(kept) for kept in solvable)
+    assert outcome.status == Status.SOLVED and outcome.optimal
+    assert outcome.kept is not None and len(outcome.kept) == most
+    assert outcome.horizon == min(n for kept, n in solvable.items() if len(kept) == most)
+    # the plan satisfies the kept items in their order and then the goal
+    facts = world_model.graph_facts(home.home_instance().initial)
+    lines = plan_lines(outcome.actions, home.home_instance().initial)
+    assert certify.full_program(facts, lines, encode(_kept(parts, outcome.kept))).passed
+
+
+def test_with_nothing_kept_the_soft_search_finds_the_goal_only_plan() -> None:
+    # no item can be kept: the answer is -S's shortest plan for the goal alone
+    parts = tuple(parse_skeleton("{state(7,open)}; {state(5,on)}").flat())
+    outcome = _soft_outcome(parts, 9)
+    assert outcome.status == Status.SOLVED and outcome.kept == frozenset()
+    assert outcome.optimal and outcome.horizon == _shortest(parts, (), 9)

@@ -19,9 +19,8 @@ forked child (:mod:`reduction_lab.planning.bounded`) and learns where it was fro
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import clingo
 
@@ -174,17 +173,31 @@ def solve_optimal(
     ctl: clingo.Control,
     *,
     items: int,
+    t_min: int = 0,
     t_max: int = 30,
     timeout: float = 60.0,
+    improve: bool = True,
     on_phase: Callable[[Phase], None] | None = None,
 ) -> Outcome:
-    """The soft-skeleton search: for t = 0, ..., T_max, the plan of length t keeping the
-    most skeleton items (``keep/1`` under ``#maximize``); the answer keeps the most items
-    over all horizons, the shortest such plan on ties.
+    """The soft-skeleton search, anytime: the plan keeping the most skeleton items
+    (``keep/1`` under ``#maximize``) over the horizons t = 0, ..., T_max, the shortest such
+    plan on ties, or the best found before the deadline.
 
-    Every horizon is solved to optimality until one keeps all ``items`` (nothing can
-    beat it) or T_max. Cut short by the deadline, the best plan found so far is returned
-    with ``optimal=False``: its number of kept items is then only a lower bound.
+    Keeping an item only adds constraints, so no plan of length t keeps any item when
+    none reaches the goal with every item dropped. Until a first plan is found, each
+    horizon is therefore solved with ``keep(i)`` assumed false for every item: the
+    goal-only (-S) problem, which costs what -S costs; its first model is a plan to fall
+    back on. From then on a horizon asks only for plans keeping more items than the best
+    so far (clingo's optimisation bound, ``--opt-mode=opt,-(k+1)``): a horizon that
+    cannot beat it is one unsatisfiable call, never a second optimisation. The search
+    ends when a plan keeps all ``items``, after T_max, or at the deadline; cut short,
+    the best plan found is returned with ``optimal=False``, its number of kept items a
+    lower bound.
+
+    Horizons below ``t_min`` are grounded without solving: the caller knows that no plan
+    of those lengths reaches the goal (an earlier run's ``horizon``: the first plan's
+    length, or the horizon a timeout left undecided). Without ``improve`` the search
+    stops at the first plan, the goal-only one.
     """
     start = time.perf_counter()
     deadline = start + timeout
@@ -192,10 +205,33 @@ def solve_optimal(
     rules = 0
     best: tuple[int, tuple[clingo.Symbol, ...], frozenset[int]] | None = None
     cut = ""
+    dropped = [(clingo.Function("keep", [clingo.Number(i)]), False) for i in range(1, items + 1)]
 
     def announce(kind: str, horizon: int, part: str) -> None:
         if on_phase is not None:
             on_phase(Phase(kind, horizon, part, t_ground, t_solve, rules))
+
+    def run(
+        t: int, part: str, assumptions: list[tuple[clingo.Symbol, bool]], first: bool
+    ) -> tuple[bool, list[tuple[tuple[clingo.Symbol, ...], frozenset[int]]]]:
+        """One solver call at horizon t: whether it finished, and its models (each
+        better than the one before)."""
+        nonlocal t_solve, rules
+        found: list[tuple[tuple[clingo.Symbol, ...], frozenset[int]]] = []
+
+        def on_model(model: clingo.Model) -> bool:
+            kept = frozenset(
+                s.arguments[0].number for s in model.symbols(shown=True) if s.name == "keep"
+            )
+            found.append((occurs_by_step(model), kept))
+            return not first
+
+        announce("solve", t, part)
+        began = time.perf_counter()
+        finished, result = _solve_assuming(ctl, on_model, deadline, assumptions)
+        t_solve += time.perf_counter() - began
+        rules = _rules(ctl)
+        return finished and not result.interrupted, found
 
     announce("ground", 0, "base")
     began = time.perf_counter()
@@ -218,33 +254,39 @@ def solve_optimal(
             ctl.release_external(previous)
         ctl.assign_external(query, True)
         previous = query
-        found: list[tuple[tuple[clingo.Symbol, ...], frozenset[int]]] = []
-
-        def on_model(model: clingo.Model, found: list[Any] = found) -> bool:
-            kept = frozenset(
-                s.arguments[0].number for s in model.symbols(shown=True) if s.name == "keep"
-            )
-            found.append((occurs_by_step(model), kept))
-            return True  # the models improve: the last one is the best
-
-        announce("solve", t, f"length {t} (most items kept)")
-        began = time.perf_counter()
-        finished, result = _solve_until(ctl, on_model, deadline)
-        t_solve += time.perf_counter() - began
-        rules = _rules(ctl)
+        if t < t_min:
+            continue
+        if best is None:
+            _opt_mode(ctl, "opt")
+            finished, found = run(t, f"length {t} (every item dropped)", dropped, first=True)
+            if not found:
+                if not finished:
+                    cut = f"length {t} undecided even with every skeleton item dropped"
+                    break
+                continue
+            best = (0, *found[0])
+        if best[0] == items:
+            break
+        if not improve:
+            cut = "only the plan with every item dropped was looked for"
+            break
+        _opt_mode(ctl, f"opt,{-(best[0] + 1)}")  # costs are negated counts
+        finished, found = run(t, f"length {t} (more than {best[0]} items kept)", [], first=False)
         if found:
             actions, kept = found[-1]
-            if best is None or len(kept) > best[0]:
-                best = (len(kept), actions, kept)
-        if not finished or result.interrupted:
+            best = (len(kept), actions, kept)
+        if not finished:
             cut = f"length {t} not solved to optimality, {t + 1}..{t_max} not tried"
             break
-        if best is not None and best[0] == items:
+        if best[0] == items:
             break
     if best is None:
-        status = Status.TIMEOUT if cut else Status.UNSOLVABLE
-        reason = cut or f"no plan of length 0..{t_max} even with every skeleton item dropped"
-        return Outcome(status, (), t_max, t_ground, t_solve, rules, reason, frozenset(), False)
+        if cut:  # the horizon reached: no goal-only plan is shorter
+            return Outcome(Status.TIMEOUT, (), t, t_ground, t_solve, rules, cut, frozenset(), False)
+        reason = f"no plan of length 0..{t_max} even with every skeleton item dropped"
+        return Outcome(
+            Status.UNSOLVABLE, (), t_max, t_ground, t_solve, rules, reason, frozenset(), False
+        )
     kept_count, actions, kept = best
     optimal = not cut or kept_count == items
     return Outcome(
@@ -266,6 +308,28 @@ def _solve_until(
     """Solve, cancelled at ``deadline`` (a ``time.perf_counter()`` value): whether the
     search finished, and clingo's result."""
     with ctl.solve(async_=True, on_model=on_model) as handle:
+        finished = handle.wait(max(0.0, deadline - time.perf_counter()))
+        if not finished:
+            handle.cancel()
+            handle.wait()
+        return finished, handle.get()
+
+
+def _opt_mode(ctl: clingo.Control, mode: str) -> None:
+    """clingo's ``--opt-mode`` for the next solver call (``opt,B``: models of cost <= B)."""
+    solve_options = ctl.configuration.solve
+    assert isinstance(solve_options, clingo.Configuration)
+    solve_options.opt_mode = mode
+
+
+def _solve_assuming(
+    ctl: clingo.Control,
+    on_model: Callable[[clingo.Model], bool],
+    deadline: float,
+    assumptions: Sequence[tuple[clingo.Symbol, bool]],
+) -> tuple[bool, clingo.SolveResult]:
+    """:func:`_solve_until` under ``assumptions`` (literals and their truth values)."""
+    with ctl.solve(async_=True, on_model=on_model, assumptions=assumptions) as handle:
         finished = handle.wait(max(0.0, deadline - time.perf_counter()))
         if not finished:
             handle.cancel()

@@ -13,9 +13,16 @@ impossible. Here the run relaxes it in three steps, all inside the one deadline:
    are kept (:func:`reduction_lab.skeletons.encoding.encode_soft`): a trajectory must
    satisfy the kept items in their order, followed by the goal condition φ_goal of
    :func:`reduction_lab.planning.goal.goal_condition` in its last state, and
-   ``#maximize`` prefers more kept items at each horizon
-   (:func:`reduction_lab.planning.incremental.solve_optimal`). With every item dropped
-   this is the -S variant's program, so the run solves whatever -S solves in the time.
+   ``#maximize`` prefers more kept items
+   (:func:`reduction_lab.planning.incremental.solve_optimal`).
+
+The soft search is anytime and climbs a ladder, so it never returns less than a rung
+below would: until a first plan is found each horizon is the goal-only problem of the
+-S variant (every ``keep`` assumed false), so it finds -S's shortest plan at -S's cost;
+from there a horizon only looks for plans keeping more items than the best so far, and
+the search stops at a plan keeping every item. Cut by the deadline, the best plan found
+is returned, its kept count printed as a lower bound ``≥``. A strict plan found in
+step 2 wins over all of it: it is the paper's answer.
 
 Every plan is certified against the full program with the strict encoding of the kept
 items followed by φ_goal; the result lists the items dropped and why.
@@ -31,7 +38,7 @@ from reduction_lab.planning import bounded, incremental, precheck
 from reduction_lab.planning.goal import goal_condition
 from reduction_lab.planning.program import build_control
 from reduction_lab.planning.result import PlanResult
-from reduction_lab.planning.search import Run
+from reduction_lab.planning.search import Attempt, Run, Solver
 from reduction_lab.planning.status import Ended, Status
 from reduction_lab.planning.variants import Variant
 from reduction_lab.skeletons.encoding import SkeletonEncoding, encode, encode_soft
@@ -40,7 +47,9 @@ from reduction_lab.virtualhome import world_model
 from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.instances import Instance
 
-STRICT_SHARE = 0.5  # of the time left: the paper's search on the whole skeleton first
+# of the time left: at most this share for the goal-only plan, then this share of what
+# is left for the paper's search on the whole skeleton; the rest for the optimisation
+FALLBACK_SHARE, STRICT_SHARE = 0.5, 0.5
 # kept back from the soft search for the certificates (the simulator's first run in a
 # process loads its resources, about a second): this share of the time left, at most 5 s
 CERTIFY_SHARE, CERTIFY_RESERVE = 0.3, 5.0
@@ -74,42 +83,112 @@ def search(
     }
     remaining = [(i, p) for i, p in enumerate(parts, start=1) if i not in ruled_out]
     kept_parts = tuple(p for _, p in remaining)
-    widenings = 0
-    if not ruled_out and not precheck.too_long(plan_skeleton, tmax):
-        now = time.perf_counter()
-        share = now + STRICT_SHARE * max(0.0, deadline - now)
-        result, attempt = run.strict(attempt, ladder, plan_skeleton, all_actions, share)
-        if result.status == Status.SOLVED or time.perf_counter() >= deadline:
-            return result
-        widenings = attempt.widenings
-        note = f"no plan with every skeleton item ({result.ended}): {result.reason}"
-        attempt = replace(attempt, reasons=(*attempt.reasons, note))
     condition = goal_condition(instance)
     goal = condition.formula()
     encoding = encode_soft(kept_parts, goal)
     soft_ladder = run.ladder(
         Skeleton(kept_parts).objects() | condition.objects(), variant.reduction
     )
-    attempt = replace(attempt, domain=soft_ladder[0], widenings=0, outcome=None)
+    lengths = f"0..{tmax}"
 
-    def solve(
-        facts: world_model.GraphFacts,
-        on_phase: Callable[[incremental.Phase], None],
-        timeout: float,
-    ) -> incremental.Outcome:
-        control = build_control(facts.text, encoding, Skeleton(kept_parts), all_actions)
-        return incremental.solve_optimal(
-            control, items=len(kept_parts), t_max=tmax, timeout=timeout, on_phase=on_phase
-        )
+    def solver(t_min: int, improve: bool) -> Solver:
+        # t_min holds at the level of D* it was learnt at, the first one searched
+        bounds = [t_min]
+
+        def solve(
+            facts: world_model.GraphFacts,
+            on_phase: Callable[[incremental.Phase], None],
+            timeout: float,
+        ) -> incremental.Outcome:
+            control = build_control(facts.text, encoding, Skeleton(kept_parts), all_actions)
+            return incremental.solve_optimal(
+                control,
+                items=len(kept_parts),
+                t_min=bounds.pop() if bounds else 0,
+                t_max=tmax,
+                timeout=timeout,
+                improve=improve,
+                on_phase=on_phase,
+            )
+
+        return solve
 
     def certificate(outcome: incremental.Outcome) -> SkeletonEncoding:
         return encode(_kept_skeleton(kept_parts, outcome.kept or frozenset(), goal))
 
-    now = time.perf_counter()
-    soft_deadline = deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * max(0.0, deadline - now))
-    result, attempt = run.descend(
-        attempt, soft_ladder, solve, certificate, f"0..{tmax}", soft_deadline
+    def soft_deadline() -> float:
+        now = time.perf_counter()
+        return deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * max(0.0, deadline - now))
+
+    soft = replace(attempt, domain=soft_ladder[0], widenings=0, outcome=None)
+    fallback: tuple[PlanResult, Attempt] | None = None
+    level, t_min, widenings = 0, 0, 0
+    if not ruled_out and not precheck.too_long(plan_skeleton, tmax):
+        # the bottom rung first: the goal-only plan, at -S's cost
+        now = time.perf_counter()
+        cheap = min(soft_deadline(), now + FALLBACK_SHARE * max(0.0, deadline - now))
+        fallback = run.descend(soft, soft_ladder, solver(0, False), certificate, lengths, cheap)
+        found = fallback[1].outcome
+        if found is not None and found.status in (Status.SOLVED, Status.TIMEOUT):
+            level, t_min = fallback[1].widenings, found.horizon
+        # the top rung: the paper's search on the whole skeleton
+        now = time.perf_counter()
+        share = now + STRICT_SHARE * max(0.0, deadline - now)
+        strict_from = replace(attempt, spent=fallback[1].spent)
+        result, strict_attempt = run.strict(strict_from, ladder, plan_skeleton, all_actions, share)
+        if result.status == Status.SOLVED:
+            return result
+        widenings = strict_attempt.widenings
+        note = f"no plan with every skeleton item ({result.ended}): {result.reason}"
+        soft = replace(
+            soft,
+            spent=strict_attempt.spent,
+            reasons=(*soft.reasons, note),
+        )
+        if time.perf_counter() >= deadline:
+            if fallback[0].status != Status.SOLVED:
+                return result
+            standing = _standing(fallback, strict_attempt, "no time left to keep more items")
+            return _finish(standing, remaining, ruled_out, len(parts), tmax, widenings)
+    # the middle rung: the kept-items optimisation, above the goal-only plan's length
+    soft = replace(soft, domain=soft_ladder[level], widenings=level)
+    chosen_run = run.descend(
+        soft, soft_ladder, solver(t_min, True), certificate, lengths, soft_deadline()
     )
+    if (
+        chosen_run[0].status != Status.SOLVED
+        and fallback is not None
+        and fallback[0].status == Status.SOLVED
+    ):
+        # the goal-only plan stands when the optimisation found nothing in its time
+        why = f"no plan keeping more items: {chosen_run[0].reason}"
+        standing = _standing(fallback, chosen_run[1], why)
+        return _finish(standing, remaining, ruled_out, len(parts), tmax, widenings)
+    return _finish(chosen_run, remaining, ruled_out, len(parts), tmax, widenings)
+
+
+def _standing(
+    fallback: tuple[PlanResult, Attempt], last: Attempt, why: str
+) -> tuple[PlanResult, Attempt]:
+    """The goal-only plan as the run's answer, with the time every rung took."""
+    result, attempt = fallback
+    spent = last.spent
+    kept = replace(
+        result, t_ground=spent.t_ground, t_solve=spent.t_solve, notes=(*result.notes, why)
+    )
+    return kept, attempt
+
+
+def _finish(
+    ran: tuple[PlanResult, Attempt],
+    remaining: list[tuple[int, Part]],
+    ruled_out: dict[int, str],
+    items: int,
+    tmax: int,
+    widenings: int,
+) -> PlanResult:
+    """The soft run's result: the dropped items and why, and how many were kept."""
+    result, attempt = ran
     outcome = attempt.outcome
     dropped = dict(ruled_out)
     notes = list(result.notes)
@@ -120,7 +199,7 @@ def search(
         kept = len(outcome.kept)
         bound = "" if outcome.optimal else "≥ "
         notes.append(
-            f"soft skeleton: kept {bound}{kept} of {len(parts)} items "
+            f"soft skeleton: kept {bound}{kept} of {items} items "
             f"(over D* of {result.domain_reduced} objects, plans up to length {tmax})"
         )
     return replace(
