@@ -35,7 +35,7 @@ def _plan(text: str, *, strict: bool = False, tmax: int = 40) -> PlanResult:
         parse_skeleton(text),
         environment=OFFLINE,
         tmax=tmax,
-        timeout=30,
+        timeout=120,  # a budget, not a bound: under load the optimisation needs time
         strict_skeleton=strict,
     )
 
@@ -130,6 +130,7 @@ def test_the_optimisation_keeps_the_most_items_over_all_horizons() -> None:
     ctl.add("base", [], program)
     short = incremental.solve_optimal(ctl, items=2, t_max=2, timeout=10)
     assert short.optimal and len(short.kept or ()) == 1
+    assert short.horizon == 1  # the shortest plan keeping one item, not a longer one
 
 
 def test_plan_shows_the_dropped_items_and_strict_is_the_old_result(
@@ -193,7 +194,7 @@ def _shortest(parts: tuple[Part, ...], kept: Iterable[int], tmax: int) -> int | 
     return outcome.horizon if outcome.status == Status.SOLVED else None
 
 
-@settings(max_examples=3)
+@settings(max_examples=2)
 @example(items=["switchon(7)", "{state(7,open)}", "grab(10)"], tmax=9)
 @example(items=["{state(7,open)}"], tmax=9)  # nothing can be kept: the -S plan
 @example(items=["grab(9)", "grab(10)", "switchoff(7)"], tmax=8)

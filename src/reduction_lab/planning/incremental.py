@@ -173,10 +173,8 @@ def solve_optimal(
     ctl: clingo.Control,
     *,
     items: int,
-    t_min: int = 0,
     t_max: int = 30,
     timeout: float = 60.0,
-    improve: bool = True,
     on_phase: Callable[[Phase], None] | None = None,
 ) -> Outcome:
     """The soft-skeleton search, anytime: the plan keeping the most skeleton items
@@ -186,18 +184,15 @@ def solve_optimal(
     Keeping an item only adds constraints, so no plan of length t keeps any item when
     none reaches the goal with every item dropped. Until a first plan is found, each
     horizon is therefore solved with ``keep(i)`` assumed false for every item: the
-    goal-only (-S) problem, which costs what -S costs; its first model is a plan to fall
-    back on. From then on a horizon asks only for plans keeping more items than the best
-    so far (clingo's optimisation bound, ``--opt-mode=opt,-(k+1)``): a horizon that
-    cannot beat it is one unsatisfiable call, never a second optimisation. The search
-    ends when a plan keeps all ``items``, after T_max, or at the deadline; cut short,
+    goal-only problem (over this program's domain, which may be larger than -S's); its
+    first model is a plan to fall back on. From then on a horizon asks only for plans
+    keeping more items than the best so far (clingo's optimisation bound,
+    ``--opt-mode=opt,-(k+1)``): a horizon that cannot beat it is one unsatisfiable
+    call, never a second optimisation. The search ends when a plan keeps all
+    ``items``, after T_max, or at the deadline (a grounding step is not started when
+    the last one would not fit before it: grounding cannot be cut); cut short,
     the best plan found is returned with ``optimal=False``, its number of kept items a
     lower bound.
-
-    Horizons below ``t_min`` are grounded without solving: the caller knows that no plan
-    of those lengths reaches the goal (an earlier run's ``horizon``: the first plan's
-    length, or the horizon a timeout left undecided). Without ``improve`` the search
-    stops at the first plan, the goal-only one.
     """
     start = time.perf_counter()
     deadline = start + timeout
@@ -238,8 +233,9 @@ def solve_optimal(
     ctl.ground([("base", [])])
     t_ground += time.perf_counter() - began
     previous: clingo.Symbol | None = None
+    last_step = 0.0  # grounding cannot be cut: a step is not started unless one fits
     for t in range(0, t_max + 1):
-        if time.perf_counter() >= deadline:
+        if time.perf_counter() + last_step >= deadline:
             cut = f"horizons {t}..{t_max} not tried within {timeout:g} s"
             break
         parts: list[tuple[str, list[clingo.Symbol]]] = [("check", [clingo.Number(t)])]
@@ -248,14 +244,13 @@ def solve_optimal(
         announce("ground", t, f"step({t})")
         began = time.perf_counter()
         ctl.ground(parts)
-        t_ground += time.perf_counter() - began
+        last_step = time.perf_counter() - began
+        t_ground += last_step
         query = clingo.Function("query", [clingo.Number(t)])
         if previous is not None:
             ctl.release_external(previous)
         ctl.assign_external(query, True)
         previous = query
-        if t < t_min:
-            continue
         if best is None:
             _opt_mode(ctl, "opt")
             finished, found = run(t, f"length {t} (every item dropped)", dropped, first=True)
@@ -266,9 +261,6 @@ def solve_optimal(
                 continue
             best = (0, *found[0])
         if best[0] == items:
-            break
-        if not improve:
-            cut = "only the plan with every item dropped was looked for"
             break
         _opt_mode(ctl, f"opt,{-(best[0] + 1)}")  # costs are negated counts
         finished, found = run(t, f"length {t} (more than {best[0]} items kept)", [], first=False)

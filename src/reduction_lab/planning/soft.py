@@ -38,7 +38,7 @@ from reduction_lab.planning import bounded, incremental, precheck
 from reduction_lab.planning.goal import goal_condition
 from reduction_lab.planning.program import build_control
 from reduction_lab.planning.result import PlanResult
-from reduction_lab.planning.search import Attempt, Run, Solver
+from reduction_lab.planning.search import Attempt, Run
 from reduction_lab.planning.status import Ended, Status
 from reduction_lab.planning.variants import Variant
 from reduction_lab.skeletons.encoding import SkeletonEncoding, encode, encode_soft
@@ -89,29 +89,16 @@ def search(
     soft_ladder = run.ladder(
         Skeleton(kept_parts).objects() | condition.objects(), variant.reduction
     )
-    lengths = f"0..{tmax}"
 
-    def solver(t_min: int, improve: bool) -> Solver:
-        # t_min holds at the level of D* it was learnt at, the first one searched
-        bounds = [t_min]
-
-        def solve(
-            facts: world_model.GraphFacts,
-            on_phase: Callable[[incremental.Phase], None],
-            timeout: float,
-        ) -> incremental.Outcome:
-            control = build_control(facts.text, encoding, Skeleton(kept_parts), all_actions)
-            return incremental.solve_optimal(
-                control,
-                items=len(kept_parts),
-                t_min=bounds.pop() if bounds else 0,
-                t_max=tmax,
-                timeout=timeout,
-                improve=improve,
-                on_phase=on_phase,
-            )
-
-        return solve
+    def solver(
+        facts: world_model.GraphFacts,
+        on_phase: Callable[[incremental.Phase], None],
+        timeout: float,
+    ) -> incremental.Outcome:
+        control = build_control(facts.text, encoding, Skeleton(kept_parts), all_actions)
+        return incremental.solve_optimal(
+            control, items=len(kept_parts), t_max=tmax, timeout=timeout, on_phase=on_phase
+        )
 
     def certificate(outcome: incremental.Outcome) -> SkeletonEncoding:
         return encode(_kept_skeleton(kept_parts, outcome.kept or frozenset(), goal))
@@ -120,62 +107,56 @@ def search(
         now = time.perf_counter()
         return deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * max(0.0, deadline - now))
 
-    soft = replace(attempt, domain=soft_ladder[0], widenings=0, outcome=None)
-    fallback: tuple[PlanResult, Attempt] | None = None
-    level, t_min, widenings = 0, 0, 0
+    # the bottom rung first: -S's search for the goal alone, over -S's D*, at -S's cost
+    # (the soft program over the items' objects can ground a far larger program)
+    goal_ladder = run.ladder(condition.objects(), variant.reduction)
+    goal_only = replace(attempt, domain=goal_ladder[0], widenings=0, outcome=None)
+    now = time.perf_counter()
+    cheap = min(soft_deadline(), now + FALLBACK_SHARE * max(0.0, deadline - now))
+    fallback = run.strict(goal_only, goal_ladder, condition.skeleton(), all_actions, cheap)
+    if not kept_parts:
+        return _finish(_standing(fallback, fallback[1], ""), remaining, ruled_out, tmax, len(parts))
+    spent, widenings = fallback[1].spent, 0
+    soft = replace(attempt, domain=soft_ladder[0], widenings=0, outcome=None, spent=spent)
     if not ruled_out and not precheck.too_long(plan_skeleton, tmax):
-        # the bottom rung first: the goal-only plan, at -S's cost
-        now = time.perf_counter()
-        cheap = min(soft_deadline(), now + FALLBACK_SHARE * max(0.0, deadline - now))
-        fallback = run.descend(soft, soft_ladder, solver(0, False), certificate, lengths, cheap)
-        found = fallback[1].outcome
-        if found is not None and found.status in (Status.SOLVED, Status.TIMEOUT):
-            level, t_min = fallback[1].widenings, found.horizon
-        # the top rung: the paper's search on the whole skeleton
+        # the top rung: the paper's search on the whole skeleton; its plan wins
         now = time.perf_counter()
         share = now + STRICT_SHARE * max(0.0, deadline - now)
-        strict_from = replace(attempt, spent=fallback[1].spent)
+        strict_from = replace(attempt, spent=spent)
         result, strict_attempt = run.strict(strict_from, ladder, plan_skeleton, all_actions, share)
         if result.status == Status.SOLVED:
             return result
         widenings = strict_attempt.widenings
         note = f"no plan with every skeleton item ({result.ended}): {result.reason}"
-        soft = replace(
-            soft,
-            spent=strict_attempt.spent,
-            reasons=(*soft.reasons, note),
-        )
+        soft = replace(soft, spent=strict_attempt.spent, reasons=(*soft.reasons, note))
         if time.perf_counter() >= deadline:
             if fallback[0].status != Status.SOLVED:
                 return result
             standing = _standing(fallback, strict_attempt, "no time left to keep more items")
-            return _finish(standing, remaining, ruled_out, len(parts), tmax, widenings)
-    # the middle rung: the kept-items optimisation, above the goal-only plan's length
-    soft = replace(soft, domain=soft_ladder[level], widenings=level)
-    chosen_run = run.descend(
-        soft, soft_ladder, solver(t_min, True), certificate, lengths, soft_deadline()
-    )
-    if (
-        chosen_run[0].status != Status.SOLVED
-        and fallback is not None
-        and fallback[0].status == Status.SOLVED
-    ):
+            return _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
+    # the middle rung: the kept-items optimisation
+    chosen_run = run.descend(soft, soft_ladder, solver, certificate, f"0..{tmax}", soft_deadline())
+    if chosen_run[0].status != Status.SOLVED and fallback[0].status == Status.SOLVED:
         # the goal-only plan stands when the optimisation found nothing in its time
         why = f"no plan keeping more items: {chosen_run[0].reason}"
         standing = _standing(fallback, chosen_run[1], why)
-        return _finish(standing, remaining, ruled_out, len(parts), tmax, widenings)
-    return _finish(chosen_run, remaining, ruled_out, len(parts), tmax, widenings)
+        return _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
+    return _finish(chosen_run, remaining, ruled_out, tmax, len(parts), widenings)
 
 
 def _standing(
     fallback: tuple[PlanResult, Attempt], last: Attempt, why: str
 ) -> tuple[PlanResult, Attempt]:
-    """The goal-only plan as the run's answer, with the time every rung took."""
+    """The goal-only plan as the run's answer (every item dropped), with the time every
+    rung took."""
     result, attempt = fallback
     spent = last.spent
-    kept = replace(
-        result, t_ground=spent.t_ground, t_solve=spent.t_solve, notes=(*result.notes, why)
-    )
+    notes = (*result.notes, why) if why else result.notes
+    kept = replace(result, t_ground=spent.t_ground, t_solve=spent.t_solve, notes=notes)
+    if attempt.outcome is not None:
+        reason = why or "the goal-only search"
+        outcome = replace(attempt.outcome, kept=frozenset(), optimal=False, reason=reason)
+        attempt = replace(attempt, outcome=outcome)
     return kept, attempt
 
 
@@ -183,9 +164,9 @@ def _finish(
     ran: tuple[PlanResult, Attempt],
     remaining: list[tuple[int, Part]],
     ruled_out: dict[int, str],
-    items: int,
     tmax: int,
-    widenings: int,
+    items: int,
+    widenings: int = 0,
 ) -> PlanResult:
     """The soft run's result: the dropped items and why, and how many were kept."""
     result, attempt = ran
