@@ -18,7 +18,7 @@ from reduction_lab.planning import planner as pipeline
 from reduction_lab.planning.program import build_control, plan_lines
 from reduction_lab.planning.result import PlanResult
 from reduction_lab.planning.status import Ended, Status
-from reduction_lab.planning.variants import FULL
+from reduction_lab.planning.variants import FULL, NO_SKELETON
 from reduction_lab.skeletons.encoding import encode, encode_soft
 from reduction_lab.skeletons.language import Formula, Part, Skeleton, Spec
 from reduction_lab.skeletons.parsing import parse_skeleton
@@ -233,3 +233,19 @@ def test_with_nothing_kept_the_soft_search_finds_the_goal_only_plan() -> None:
     outcome = _soft_outcome(parts, 9)
     assert outcome.status == Status.SOLVED and outcome.kept == frozenset()
     assert outcome.optimal and outcome.horizon == _shortest(parts, (), 9)
+
+
+def test_the_run_never_returns_less_than_the_goal_only_search() -> None:
+    # neither item can be kept (nothing opens the lamp; the fridge has no on state):
+    # the soft run returns -S's plan, every item dropped, the bound printed as such
+    result = _plan("{state(7,open)}; {state(5,on)}", tmax=9)
+    goal_only = pipeline.plan_instance(
+        home.home_instance(), None, variant=NO_SKELETON, environment=OFFLINE, tmax=9, timeout=120
+    )
+    assert goal_only.status == result.status == Status.SOLVED
+    assert result.length == goal_only.length and result.certified_full_program is True
+    assert [d.split(":")[0] for d in result.dropped] == [
+        "skeleton item 1 {state(7,open)}",
+        "skeleton item 2 {state(5,on)}",
+    ]
+    assert any("kept ≥ 0 of 2 items" in note or "kept 0 of 2" in note for note in result.notes)
