@@ -3,25 +3,26 @@ subsequence of its items that one satisfies, and the task's goal condition.
 
 The CLMASP paper's planner (Section "Improve Efficiency of Answer Set Planning with
 Rough Solutions") returns no plan when the skeleton P = P1; ...; Pm asks the
-impossible. Here the run relaxes it in four steps, all inside the one deadline, each a
-fallback for the next, so that it never returns less than a simpler search would:
+impossible. Here the run relaxes it in three steps, all inside the one deadline:
 
 1. the items the precheck rules out (:func:`reduction_lab.planning.precheck.impossible_items`:
    a node id not in the scene, an action never applicable) are dropped at once;
 2. if none was, the paper's search runs on the whole skeleton with half of the time
    left (:data:`STRICT_SHARE`); a plan it finds is returned as the strict run's;
-3. otherwise -S's own search for the goal condition φ_goal of
-   :func:`reduction_lab.planning.goal.goal_condition` alone, over -S's D*, with at most
-   half of the time left (:data:`FALLBACK_SHARE`): its plan (every item dropped) is
-   kept to fall back on;
-4. then the remaining items P_i1; ...; P_ik are searched with a choice over which are
-   kept (:func:`reduction_lab.skeletons.encoding.encode_soft`): a trajectory must
-   satisfy the kept items in their order, followed by φ_goal in its last state, and
+3. otherwise the remaining items P_i1; ...; P_ik are searched with a choice over which
+   are kept (:func:`reduction_lab.skeletons.encoding.encode_soft`): a trajectory must
+   satisfy the kept items in their order, followed by the goal condition φ_goal of
+   :func:`reduction_lab.planning.goal.goal_condition` in its last state, and
    ``#maximize`` prefers more kept items
-   (:func:`reduction_lab.planning.incremental.solve_optimal`, anytime: after its
-   first plan each horizon only looks for plans keeping more items than the best so
-   far). Cut by the deadline, the best plan found is returned, its kept count printed
-   as a lower bound ``≥``; with none, step 3's plan is.
+   (:func:`reduction_lab.planning.incremental.solve_optimal`).
+
+The soft search is anytime and climbs a ladder, so it never returns less than a rung
+below would: until a first plan is found each horizon is the goal-only problem of the
+-S variant (every ``keep`` assumed false), so it finds -S's shortest plan at -S's cost;
+from there a horizon only looks for plans keeping more items than the best so far, and
+the search stops at a plan keeping every item. Cut by the deadline, the best plan found
+is returned, its kept count printed as a lower bound ``≥``. A strict plan found in
+step 2 wins over all of it: it is the paper's answer.
 
 Every plan is certified against the full program with the strict encoding of the kept
 items followed by φ_goal; the result lists the items dropped and why.
@@ -46,8 +47,8 @@ from reduction_lab.virtualhome import world_model
 from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.instances import Instance
 
-# of the time left: this share for the paper's search on the whole skeleton, then at
-# most this share of what is left for the goal-only plan; the rest for the optimisation
+# of the time left: at most this share for the goal-only plan, then this share of what
+# is left for the paper's search on the whole skeleton; the rest for the optimisation
 FALLBACK_SHARE, STRICT_SHARE = 0.5, 0.5
 # kept back from the soft search for the certificates (the simulator's first run in a
 # process loads its resources, about a second): this share of the time left, at most 5 s
@@ -106,42 +107,33 @@ def search(
         now = time.perf_counter()
         return deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * max(0.0, deadline - now))
 
-    spent, widenings, reasons = attempt.spent, 0, attempt.reasons
-    strict: PlanResult | None = None
-    if not ruled_out and not precheck.too_long(plan_skeleton, tmax):
-        # the top rung: the paper's search on the whole skeleton; its plan wins
-        now = time.perf_counter()
-        share = now + STRICT_SHARE * max(0.0, deadline - now)
-        strict, strict_attempt = run.strict(attempt, ladder, plan_skeleton, all_actions, share)
-        if strict.status == Status.SOLVED:
-            return strict
-        spent, widenings = strict_attempt.spent, strict_attempt.widenings
-        reasons = (
-            *reasons,
-            f"no plan with every skeleton item ({strict.ended}): {strict.reason}",
-        )
-    # the bottom rung: -S's search for the goal alone, over -S's D*, at -S's cost (the
-    # soft program over the items' objects can be a far larger program)
+    # the bottom rung first: -S's search for the goal alone, over -S's D*, at -S's cost
+    # (the soft program over the items' objects can ground a far larger program)
     goal_ladder = run.ladder(condition.objects(), variant.reduction)
-    goal_only = replace(attempt, domain=goal_ladder[0], widenings=0, spent=spent)
+    goal_only = replace(attempt, domain=goal_ladder[0], widenings=0, outcome=None)
     now = time.perf_counter()
     cheap = min(soft_deadline(), now + FALLBACK_SHARE * max(0.0, deadline - now))
     fallback = run.strict(goal_only, goal_ladder, condition.skeleton(), all_actions, cheap)
     if not kept_parts:
         return _finish(_standing(fallback, fallback[1], ""), remaining, ruled_out, tmax, len(parts))
-    if time.perf_counter() >= soft_deadline():
-        if fallback[0].status != Status.SOLVED:
-            return strict or fallback[0]
-        standing = _standing(fallback, fallback[1], "no time left to keep more items")
-        return _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
-    soft = replace(
-        attempt,
-        domain=soft_ladder[0],
-        widenings=0,
-        outcome=None,
-        spent=fallback[1].spent,
-        reasons=reasons,
-    )
+    spent, widenings = fallback[1].spent, 0
+    soft = replace(attempt, domain=soft_ladder[0], widenings=0, outcome=None, spent=spent)
+    if not ruled_out and not precheck.too_long(plan_skeleton, tmax):
+        # the top rung: the paper's search on the whole skeleton; its plan wins
+        now = time.perf_counter()
+        share = now + STRICT_SHARE * max(0.0, deadline - now)
+        strict_from = replace(attempt, spent=spent)
+        result, strict_attempt = run.strict(strict_from, ladder, plan_skeleton, all_actions, share)
+        if result.status == Status.SOLVED:
+            return result
+        widenings = strict_attempt.widenings
+        note = f"no plan with every skeleton item ({result.ended}): {result.reason}"
+        soft = replace(soft, spent=strict_attempt.spent, reasons=(*soft.reasons, note))
+        if time.perf_counter() >= deadline:
+            if fallback[0].status != Status.SOLVED:
+                return result
+            standing = _standing(fallback, strict_attempt, "no time left to keep more items")
+            return _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
     # the middle rung: the kept-items optimisation
     chosen_run = run.descend(soft, soft_ladder, solver, certificate, f"0..{tmax}", soft_deadline())
     if chosen_run[0].status != Status.SOLVED and fallback[0].status == Status.SOLVED:
