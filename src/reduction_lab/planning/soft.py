@@ -3,26 +3,25 @@ subsequence of its items that one satisfies, and the task's goal condition.
 
 The CLMASP paper's planner (Section "Improve Efficiency of Answer Set Planning with
 Rough Solutions") returns no plan when the skeleton P = P1; ...; Pm asks the
-impossible. Here the run relaxes it in three steps, all inside the one deadline:
+impossible. Here the run relaxes it in four steps, all inside the one deadline, each a
+fallback for the next, so that it never returns less than a simpler search would:
 
 1. the items the precheck rules out (:func:`reduction_lab.planning.precheck.impossible_items`:
    a node id not in the scene, an action never applicable) are dropped at once;
-2. if none was, the paper's search runs on the whole skeleton with half of the time
-   left (:data:`STRICT_SHARE`); a plan it finds is returned as the strict run's;
-3. otherwise the remaining items P_i1; ...; P_ik are searched with a choice over which
+2. -S's own search for the goal condition φ_goal of
+   :func:`reduction_lab.planning.goal.goal_condition` alone, over -S's D*, with at most
+   half of the time left (:data:`FALLBACK_SHARE`): its plan (every item dropped) is
+   kept to fall back on, at -S's cost;
+3. if no item was dropped, the paper's search on the whole skeleton with half of the
+   time left (:data:`STRICT_SHARE`); a plan it finds is returned as the strict run's;
+4. otherwise the remaining items P_i1; ...; P_ik are searched with a choice over which
    are kept (:func:`reduction_lab.skeletons.encoding.encode_soft`): a trajectory must
-   satisfy the kept items in their order, followed by the goal condition φ_goal of
-   :func:`reduction_lab.planning.goal.goal_condition` in its last state, and
+   satisfy the kept items in their order, followed by φ_goal in its last state, and
    ``#maximize`` prefers more kept items
-   (:func:`reduction_lab.planning.incremental.solve_optimal`).
-
-The soft search is anytime and climbs a ladder, so it never returns less than a rung
-below would: until a first plan is found each horizon is the goal-only problem of the
--S variant (every ``keep`` assumed false), so it finds -S's shortest plan at -S's cost;
-from there a horizon only looks for plans keeping more items than the best so far, and
-the search stops at a plan keeping every item. Cut by the deadline, the best plan found
-is returned, its kept count printed as a lower bound ``≥``. A strict plan found in
-step 2 wins over all of it: it is the paper's answer.
+   (:func:`reduction_lab.planning.incremental.solve_optimal`, anytime: after its
+   first plan each horizon only looks for plans keeping more items than the best so
+   far). Cut by the deadline, the best plan found is returned, its kept count printed
+   as a lower bound ``≥``; with none, step 2's plan is.
 
 Every plan is certified against the full program with the strict encoding of the kept
 items followed by φ_goal; the result lists the items dropped and why.
