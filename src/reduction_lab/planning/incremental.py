@@ -22,9 +22,8 @@ forked child (:mod:`reduction_lab.planning.bounded`) and learns where it was fro
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import clingo
 
@@ -193,13 +192,22 @@ def solve_optimal(
     timeout: float = 60.0,
     on_phase: Callable[[Phase], None] | None = None,
 ) -> Outcome:
-    """The soft-skeleton search: for t = 0, ..., T_max, the plan of length t keeping the
-    most skeleton items (``keep/1`` under ``#maximize``); the answer keeps the most items
-    over all horizons, the shortest such plan on ties.
+    """The soft-skeleton search, anytime: the plan keeping the most skeleton items
+    (``keep/1`` under ``#maximize``) over the horizons t = 0, ..., T_max, the shortest such
+    plan on ties, or the best found before the deadline.
 
-    Every horizon is solved to optimality until one keeps all ``items`` (nothing can
-    beat it) or T_max. Cut short by the deadline, the best plan found so far is returned
-    with ``optimal=False``: its number of kept items is then only a lower bound.
+    Keeping an item only adds constraints, so no plan of length t keeps any item when
+    none reaches the goal with every item dropped. Until a first plan is found, each
+    horizon is therefore solved with ``keep(i)`` assumed false for every item: the
+    goal-only problem (over this program's domain, which may be larger than -S's); its
+    first model is a plan to fall back on. From then on a horizon asks only for plans
+    keeping more items than the best so far (clingo's optimisation bound,
+    ``--opt-mode=opt,-(k+1)``): a horizon that cannot beat it is one unsatisfiable
+    call, never a second optimisation. The search ends when a plan keeps all
+    ``items``, after T_max, or at the deadline (a grounding step is not started when
+    the last one would not fit before it: grounding cannot be cut); cut short,
+    the best plan found is returned with ``optimal=False``, its number of kept items a
+    lower bound.
     """
     start = time.perf_counter()
     deadline = start + timeout
@@ -207,18 +215,42 @@ def solve_optimal(
     rules = 0
     best: tuple[int, tuple[clingo.Symbol, ...], frozenset[int]] | None = None
     cut = ""
+    dropped = [(clingo.Function("keep", [clingo.Number(i)]), False) for i in range(1, items + 1)]
 
     def announce(kind: str, horizon: int, part: str) -> None:
         if on_phase is not None:
             on_phase(Phase(kind, horizon, part, t_ground, t_solve, rules))
+
+    def run(
+        t: int, part: str, assumptions: list[tuple[clingo.Symbol, bool]], first: bool
+    ) -> tuple[bool, list[tuple[tuple[clingo.Symbol, ...], frozenset[int]]]]:
+        """One solver call at horizon t: whether it finished, and its models (each
+        better than the one before)."""
+        nonlocal t_solve, rules
+        found: list[tuple[tuple[clingo.Symbol, ...], frozenset[int]]] = []
+
+        def on_model(model: clingo.Model) -> bool:
+            kept = frozenset(
+                s.arguments[0].number for s in model.symbols(shown=True) if s.name == "keep"
+            )
+            found.append((occurs_by_step(model), kept))
+            return not first
+
+        announce("solve", t, part)
+        began = time.perf_counter()
+        finished, result = _solve_assuming(ctl, on_model, deadline, assumptions)
+        t_solve += time.perf_counter() - began
+        rules = _rules(ctl)
+        return finished and not result.interrupted, found
 
     announce("ground", 0, "base")
     began = time.perf_counter()
     ctl.ground([("base", [])])
     t_ground += time.perf_counter() - began
     previous: clingo.Symbol | None = None
+    last_step = 0.0  # grounding cannot be cut: a step is not started unless one fits
     for t in range(0, t_max + 1):
-        if time.perf_counter() >= deadline:
+        if time.perf_counter() + last_step >= deadline:
             cut = f"horizons {t}..{t_max} not tried within {timeout:g} s"
             break
         parts: list[tuple[str, list[clingo.Symbol]]] = [("check", [clingo.Number(t)])]
@@ -227,39 +259,41 @@ def solve_optimal(
         announce("ground", t, f"step({t})")
         began = time.perf_counter()
         ctl.ground(parts)
-        t_ground += time.perf_counter() - began
+        last_step = time.perf_counter() - began
+        t_ground += last_step
         query = clingo.Function("query", [clingo.Number(t)])
         if previous is not None:
             ctl.release_external(previous)
         ctl.assign_external(query, True)
         previous = query
-        found: list[tuple[tuple[clingo.Symbol, ...], frozenset[int]]] = []
-
-        def on_model(model: clingo.Model, found: list[Any] = found) -> bool:
-            kept = frozenset(
-                s.arguments[0].number for s in model.symbols(shown=True) if s.name == "keep"
-            )
-            found.append((occurs_by_step(model), kept))
-            return True  # the models improve: the last one is the best
-
-        announce("solve", t, f"length {t} (most items kept)")
-        began = time.perf_counter()
-        finished, result = _solve_until(ctl, on_model, deadline)
-        t_solve += time.perf_counter() - began
-        rules = _rules(ctl)
+        if best is None:
+            _opt_mode(ctl, "opt")
+            finished, found = run(t, f"length {t} (every item dropped)", dropped, first=True)
+            if not found:
+                if not finished:
+                    cut = f"length {t} undecided even with every skeleton item dropped"
+                    break
+                continue
+            best = (0, *found[0])
+        if best[0] == items:
+            break
+        _opt_mode(ctl, f"opt,{-(best[0] + 1)}")  # costs are negated counts
+        finished, found = run(t, f"length {t} (more than {best[0]} items kept)", [], first=False)
         if found:
             actions, kept = found[-1]
-            if best is None or len(kept) > best[0]:
-                best = (len(kept), actions, kept)
-        if not finished or result.interrupted:
+            best = (len(kept), actions, kept)
+        if not finished:
             cut = f"length {t} not solved to optimality, {t + 1}..{t_max} not tried"
             break
-        if best is not None and best[0] == items:
+        if best[0] == items:
             break
     if best is None:
-        status = Status.TIMEOUT if cut else Status.UNSOLVABLE
-        reason = cut or f"no plan of length 0..{t_max} even with every skeleton item dropped"
-        return Outcome(status, (), t_max, t_ground, t_solve, rules, reason, frozenset(), False)
+        if cut:  # the horizon reached: no goal-only plan is shorter
+            return Outcome(Status.TIMEOUT, (), t, t_ground, t_solve, rules, cut, frozenset(), False)
+        reason = f"no plan of length 0..{t_max} even with every skeleton item dropped"
+        return Outcome(
+            Status.UNSOLVABLE, (), t_max, t_ground, t_solve, rules, reason, frozenset(), False
+        )
     kept_count, actions, kept = best
     optimal = not cut or kept_count == items
     return Outcome(
@@ -281,6 +315,28 @@ def _solve_until(
     """Solve, cancelled at ``deadline`` (a ``time.perf_counter()`` value): whether the
     search finished, and clingo's result."""
     with ctl.solve(async_=True, on_model=on_model) as handle:
+        finished = handle.wait(max(0.0, deadline - time.perf_counter()))
+        if not finished:
+            handle.cancel()
+            handle.wait()
+        return finished, handle.get()
+
+
+def _opt_mode(ctl: clingo.Control, mode: str) -> None:
+    """clingo's ``--opt-mode`` for the next solver call (``opt,B``: models of cost <= B)."""
+    solve_options = ctl.configuration.solve
+    assert isinstance(solve_options, clingo.Configuration)
+    solve_options.opt_mode = mode
+
+
+def _solve_assuming(
+    ctl: clingo.Control,
+    on_model: Callable[[clingo.Model], bool],
+    deadline: float,
+    assumptions: Sequence[tuple[clingo.Symbol, bool]],
+) -> tuple[bool, clingo.SolveResult]:
+    """:func:`_solve_until` under ``assumptions`` (literals and their truth values)."""
+    with ctl.solve(async_=True, on_model=on_model, assumptions=assumptions) as handle:
         finished = handle.wait(max(0.0, deadline - time.perf_counter()))
         if not finished:
             handle.cancel()

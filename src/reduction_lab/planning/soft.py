@@ -3,19 +3,25 @@ subsequence of its items that one satisfies, and the task's goal condition.
 
 The CLMASP paper's planner (Section "Improve Efficiency of Answer Set Planning with
 Rough Solutions") returns no plan when the skeleton P = P1; ...; Pm asks the
-impossible. Here the run relaxes it in three steps, all inside the one deadline:
+impossible. Here the run relaxes it in four steps, all inside the one deadline, each a
+fallback for the next, so that it never returns less than a simpler search would:
 
 1. the items the precheck rules out (:func:`reduction_lab.planning.precheck.impossible_items`:
    a node id not in the scene, an action never applicable) are dropped at once;
-2. if none was, the paper's search runs on the whole skeleton with half of the time
-   left (:data:`STRICT_SHARE`); a plan it finds is returned as the strict run's;
-3. otherwise the remaining items P_i1; ...; P_ik are searched with a choice over which
+2. -S's own search for the goal condition φ_goal of
+   :func:`reduction_lab.planning.goal.goal_condition` alone, over -S's D*, with at most
+   half of the time left (:data:`FALLBACK_SHARE`): its plan (every item dropped) is
+   kept to fall back on, at -S's cost;
+3. if no item was dropped, the paper's search on the whole skeleton with half of the
+   time left (:data:`STRICT_SHARE`); a plan it finds is returned as the strict run's;
+4. otherwise the remaining items P_i1; ...; P_ik are searched with a choice over which
    are kept (:func:`reduction_lab.skeletons.encoding.encode_soft`): a trajectory must
-   satisfy the kept items in their order, followed by the goal condition φ_goal of
-   :func:`reduction_lab.planning.goal.goal_condition` in its last state, and
-   ``#maximize`` prefers more kept items at each horizon
-   (:func:`reduction_lab.planning.incremental.solve_optimal`). With every item dropped
-   this is the -S variant's program, so the run solves whatever -S solves in the time.
+   satisfy the kept items in their order, followed by φ_goal in its last state, and
+   ``#maximize`` prefers more kept items
+   (:func:`reduction_lab.planning.incremental.solve_optimal`, anytime: after its
+   first plan each horizon only looks for plans keeping more items than the best so
+   far). Cut by the deadline, the best plan found is returned, its kept count printed
+   as a lower bound ``≥``; with none, step 2's plan is.
 
 Every plan is certified against the full program with the strict encoding of the kept
 items followed by φ_goal; the result lists the items dropped and why.
@@ -31,7 +37,7 @@ from reduction_lab.planning import bounded, incremental, precheck
 from reduction_lab.planning.goal import goal_condition
 from reduction_lab.planning.program import build_control
 from reduction_lab.planning.result import PlanResult
-from reduction_lab.planning.search import Run
+from reduction_lab.planning.search import Attempt, Run
 from reduction_lab.planning.status import Ended, Status
 from reduction_lab.planning.variants import Variant
 from reduction_lab.skeletons.encoding import SkeletonEncoding, encode, encode_soft
@@ -40,7 +46,9 @@ from reduction_lab.virtualhome import world_model
 from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.instances import Instance
 
-STRICT_SHARE = 0.5  # of the time left: the paper's search on the whole skeleton first
+# of the time left: at most this share for the goal-only plan, then this share of what
+# is left for the paper's search on the whole skeleton; the rest for the optimisation
+FALLBACK_SHARE, STRICT_SHARE = 0.5, 0.5
 # kept back from the soft search for the certificates (the simulator's first run in a
 # process loads its resources, about a second): this share of the time left, at most 5 s
 CERTIFY_SHARE, CERTIFY_RESERVE = 0.3, 5.0
@@ -74,25 +82,14 @@ def search(
     }
     remaining = [(i, p) for i, p in enumerate(parts, start=1) if i not in ruled_out]
     kept_parts = tuple(p for _, p in remaining)
-    widenings = 0
-    if not ruled_out and not precheck.too_long(plan_skeleton, tmax):
-        now = time.perf_counter()
-        share = now + STRICT_SHARE * max(0.0, deadline - now)
-        result, attempt = run.strict(attempt, ladder, plan_skeleton, all_actions, share)
-        if result.status == Status.SOLVED or time.perf_counter() >= deadline:
-            return result
-        widenings = attempt.widenings
-        note = f"no plan with every skeleton item ({result.ended}): {result.reason}"
-        attempt = replace(attempt, reasons=(*attempt.reasons, note))
     condition = goal_condition(instance)
     goal = condition.formula()
     encoding = encode_soft(kept_parts, goal)
     soft_ladder = run.ladder(
         Skeleton(kept_parts).objects() | condition.objects(), variant.reduction
     )
-    attempt = replace(attempt, domain=soft_ladder[0], widenings=0, outcome=None)
 
-    def solve(
+    def solver(
         facts: world_model.GraphFacts,
         on_phase: Callable[[incremental.Phase], None],
         timeout: float,
@@ -105,11 +102,73 @@ def search(
     def certificate(outcome: incremental.Outcome) -> SkeletonEncoding:
         return encode(_kept_skeleton(kept_parts, outcome.kept or frozenset(), goal))
 
+    def soft_deadline() -> float:
+        now = time.perf_counter()
+        return deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * max(0.0, deadline - now))
+
+    # the bottom rung first: -S's search for the goal alone, over -S's D*, at -S's cost
+    # (the soft program over the items' objects can ground a far larger program)
+    goal_ladder = run.ladder(condition.objects(), variant.reduction)
+    goal_only = replace(attempt, domain=goal_ladder[0], widenings=0, outcome=None)
     now = time.perf_counter()
-    soft_deadline = deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * max(0.0, deadline - now))
-    result, attempt = run.descend(
-        attempt, soft_ladder, solve, certificate, f"0..{tmax}", soft_deadline
-    )
+    cheap = min(soft_deadline(), now + FALLBACK_SHARE * max(0.0, deadline - now))
+    fallback = run.strict(goal_only, goal_ladder, condition.skeleton(), all_actions, cheap)
+    if not kept_parts:
+        return _finish(_standing(fallback, fallback[1], ""), remaining, ruled_out, tmax, len(parts))
+    spent, widenings = fallback[1].spent, 0
+    soft = replace(attempt, domain=soft_ladder[0], widenings=0, outcome=None, spent=spent)
+    if not ruled_out and not precheck.too_long(plan_skeleton, tmax):
+        # the top rung: the paper's search on the whole skeleton; its plan wins
+        now = time.perf_counter()
+        share = now + STRICT_SHARE * max(0.0, deadline - now)
+        strict_from = replace(attempt, spent=spent)
+        result, strict_attempt = run.strict(strict_from, ladder, plan_skeleton, all_actions, share)
+        if result.status == Status.SOLVED:
+            return result
+        widenings = strict_attempt.widenings
+        note = f"no plan with every skeleton item ({result.ended}): {result.reason}"
+        soft = replace(soft, spent=strict_attempt.spent, reasons=(*soft.reasons, note))
+        if time.perf_counter() >= deadline:
+            if fallback[0].status != Status.SOLVED:
+                return result
+            standing = _standing(fallback, strict_attempt, "no time left to keep more items")
+            return _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
+    # the middle rung: the kept-items optimisation
+    chosen_run = run.descend(soft, soft_ladder, solver, certificate, f"0..{tmax}", soft_deadline())
+    if chosen_run[0].status != Status.SOLVED and fallback[0].status == Status.SOLVED:
+        # the goal-only plan stands when the optimisation found nothing in its time
+        why = f"no plan keeping more items: {chosen_run[0].reason}"
+        standing = _standing(fallback, chosen_run[1], why)
+        return _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
+    return _finish(chosen_run, remaining, ruled_out, tmax, len(parts), widenings)
+
+
+def _standing(
+    fallback: tuple[PlanResult, Attempt], last: Attempt, why: str
+) -> tuple[PlanResult, Attempt]:
+    """The goal-only plan as the run's answer (every item dropped), with the time every
+    rung took."""
+    result, attempt = fallback
+    spent = last.spent
+    notes = (*result.notes, why) if why else result.notes
+    kept = replace(result, t_ground=spent.t_ground, t_solve=spent.t_solve, notes=notes)
+    if attempt.outcome is not None:
+        reason = why or "the goal-only search"
+        outcome = replace(attempt.outcome, kept=frozenset(), optimal=False, reason=reason)
+        attempt = replace(attempt, outcome=outcome)
+    return kept, attempt
+
+
+def _finish(
+    ran: tuple[PlanResult, Attempt],
+    remaining: list[tuple[int, Part]],
+    ruled_out: dict[int, str],
+    tmax: int,
+    items: int,
+    widenings: int = 0,
+) -> PlanResult:
+    """The soft run's result: the dropped items and why, and how many were kept."""
+    result, attempt = ran
     outcome = attempt.outcome
     dropped = dict(ruled_out)
     notes = list(result.notes)
@@ -120,7 +179,7 @@ def search(
         kept = len(outcome.kept)
         bound = "" if outcome.optimal else "≥ "
         notes.append(
-            f"soft skeleton: kept {bound}{kept} of {len(parts)} items "
+            f"soft skeleton: kept {bound}{kept} of {items} items "
             f"(over D* of {result.domain_reduced} objects, plans up to length {tmax})"
         )
     return replace(
