@@ -291,8 +291,9 @@ def test_timeout_is_honoured_while_grounding_over_every_object(run_cli, scene_fi
     result = run_cli(
         "plan", "--instance", "scene1/task", "--instances", path,
         "--skeleton", f"switchon({switch})", "--no-reduction", "--timeout", "3",
-        "--format", "json",
+        "--format", "json", "--strict-skeleton",
     )  # fmt: skip
+    # strict: the soft search's goal-only step could plan this goal-free task in time
     wall = time.perf_counter() - began
     assert result.exit_code == 1, result.stderr
     record = json.loads(result.stdout)

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import time
 from collections.abc import Iterable
 
 import clingo
@@ -12,11 +13,11 @@ from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from reduction_lab.evaluation.rows import EvalRow
-from reduction_lab.planning import certify, goal, incremental
+from reduction_lab.planning import bounded, certify, goal, incremental, soft
 from reduction_lab.planning import examples as home
 from reduction_lab.planning import planner as pipeline
 from reduction_lab.planning.program import build_control, plan_lines
-from reduction_lab.planning.result import PlanResult
+from reduction_lab.planning.result import PlanResult, Progress
 from reduction_lab.planning.status import Ended, Status
 from reduction_lab.planning.variants import FULL, NO_SKELETON
 from reduction_lab.skeletons.encoding import encode, encode_soft
@@ -249,3 +250,32 @@ def test_the_run_never_returns_less_than_the_goal_only_search() -> None:
         "skeleton item 2 {state(5,on)}",
     ]
     assert any("kept ≥ 0 of 2 items" in note or "kept 0 of 2" in note for note in result.notes)
+
+
+def test_a_run_killed_while_keeping_more_items_returns_the_goal_only_plan() -> None:
+    # the precheck rules item 2 out, so the goal-only plan is found first; every report
+    # of the optimisation after it carries that plan, and a kill returns it
+    reports: list[Progress] = []
+    result = soft.search(
+        home.home_instance(),
+        parse_skeleton("switchon(7); open(7)"),
+        FULL,
+        tmax=40,
+        deadline=time.perf_counter() + 120,
+        certify=True,
+        all_actions=False,
+        environment=OFFLINE,
+        report=reports.append,
+    )
+    assert result.status == Status.SOLVED
+    holding = [report for report in reports if report.standing is not None]
+    assert holding, "the optimisation ran without the goal-only plan in its reports"
+    held = holding[-1].standing
+    assert held is not None and held.status == Status.SOLVED
+    assert held.dropped and held.dropped[-1].startswith("skeleton item 2 open(7)")
+    assert "stopped at the deadline while looking for plans keeping more items" in held.notes
+    killed = bounded.Killed(elapsed=10.0, last=holding[-1], since_last=0.5)
+    stopped = pipeline._stopped(home.home_instance(), FULL, 10.0, killed, 10.2)
+    assert stopped.status == Status.SOLVED and stopped.plan == held.plan
+    assert stopped.t_wall == 10.2
+    assert stopped.t_ground + stopped.t_solve >= holding[-1].t_ground + holding[-1].t_solve

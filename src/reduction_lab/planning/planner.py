@@ -153,6 +153,9 @@ def _stopped(
         )
     t_ground = last.t_ground + (run.since_last if last.kind == "ground" else 0.0)
     t_solve = last.t_solve + (run.since_last if last.kind == "solve" else 0.0)
+    if last.standing is not None:
+        # the run already held a certified plan (soft skeletons): it is the answer
+        return replace(last.standing, t_ground=t_ground, t_solve=t_solve, t_wall=wall)
     reason = (
         f"stopped at the deadline ({timeout:g} s) while {last.activity} over "
         f"{last.domain} objects (level {last.level})"

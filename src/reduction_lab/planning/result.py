@@ -114,3 +114,6 @@ class Progress:
     t_solve: float
     widenings: int
     notes: tuple[str, ...]
+    # a certified plan the run already holds (the soft search's goal-only plan), returned
+    # if the run is killed while it looks for a better one
+    standing: PlanResult | None = None

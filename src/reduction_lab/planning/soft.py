@@ -8,20 +8,21 @@ fallback for the next, so that it never returns less than a simpler search would
 
 1. the items the precheck rules out (:func:`reduction_lab.planning.precheck.impossible_items`:
    a node id not in the scene, an action never applicable) are dropped at once;
-2. -S's own search for the goal condition φ_goal of
+2. if none was, the paper's search on the whole skeleton with a quarter of the time
+   left (:data:`STRICT_SHARE`); a plan it finds is returned as the strict run's, at the
+   strict run's cost (most skeletons are satisfiable as a whole);
+3. -S's own search for the goal condition φ_goal of
    :func:`reduction_lab.planning.goal.goal_condition` alone, over -S's D*, with at most
    half of the time left (:data:`FALLBACK_SHARE`): its plan (every item dropped) is
    kept to fall back on, at -S's cost;
-3. if no item was dropped, the paper's search on the whole skeleton with half of the
-   time left (:data:`STRICT_SHARE`); a plan it finds is returned as the strict run's;
-4. otherwise the remaining items P_i1; ...; P_ik are searched with a choice over which
+4. then the remaining items P_i1; ...; P_ik are searched with a choice over which
    are kept (:func:`reduction_lab.skeletons.encoding.encode_soft`): a trajectory must
    satisfy the kept items in their order, followed by φ_goal in its last state, and
    ``#maximize`` prefers more kept items
    (:func:`reduction_lab.planning.incremental.solve_optimal`, anytime: after its
    first plan each horizon only looks for plans keeping more items than the best so
    far). Cut by the deadline, the best plan found is returned, its kept count printed
-   as a lower bound ``≥``; with none, step 2's plan is.
+   as a lower bound ``≥``; with none, step 3's plan is.
 
 Every plan is certified against the full program with the strict encoding of the kept
 items followed by φ_goal; the result lists the items dropped and why.
@@ -32,11 +33,12 @@ from __future__ import annotations
 import time
 from collections.abc import Callable
 from dataclasses import replace
+from functools import partial
 
 from reduction_lab.planning import bounded, incremental, precheck
 from reduction_lab.planning.goal import goal_condition
 from reduction_lab.planning.program import build_control
-from reduction_lab.planning.result import PlanResult
+from reduction_lab.planning.result import PlanResult, Progress
 from reduction_lab.planning.search import Attempt, Run
 from reduction_lab.planning.status import Ended, Status
 from reduction_lab.planning.variants import Variant
@@ -46,9 +48,9 @@ from reduction_lab.virtualhome import world_model
 from reduction_lab.virtualhome.environment import Environment
 from reduction_lab.virtualhome.instances import Instance
 
-# of the time left: at most this share for the goal-only plan, then this share of what
-# is left for the paper's search on the whole skeleton; the rest for the optimisation
-FALLBACK_SHARE, STRICT_SHARE = 0.5, 0.5
+# of the time left: at most this share for the paper's search on the whole skeleton, then
+# at most this share of what is left for the goal-only plan; the rest for the optimisation
+STRICT_SHARE, FALLBACK_SHARE = 0.25, 0.5
 # kept back from the soft search for the certificates (the simulator's first run in a
 # process loads its resources, about a second): this share of the time left, at most 5 s
 CERTIFY_SHARE, CERTIFY_RESERVE = 0.3, 5.0
@@ -106,34 +108,44 @@ def search(
         now = time.perf_counter()
         return deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * max(0.0, deadline - now))
 
-    # the bottom rung first: -S's search for the goal alone, over -S's D*, at -S's cost
-    # (the soft program over the items' objects can ground a far larger program)
+    spent, widenings, reasons = attempt.spent, 0, attempt.reasons
+    if not ruled_out and not precheck.too_long(plan_skeleton, tmax):
+        # the top rung first: the paper's search on the whole skeleton, which most
+        # skeletons satisfy; its plan wins, at the strict run's cost
+        now = time.perf_counter()
+        share = now + STRICT_SHARE * max(0.0, deadline - now)
+        result, strict_attempt = run.strict(attempt, ladder, plan_skeleton, all_actions, share)
+        if result.status == Status.SOLVED:
+            return result
+        spent, widenings = strict_attempt.spent, strict_attempt.widenings
+        reasons = (*reasons, f"no plan with every skeleton item ({result.ended}): {result.reason}")
+    # the bottom rung: -S's search for the goal alone, over -S's D*, at -S's cost (the
+    # soft program over the items' objects can ground a far larger program)
     goal_ladder = run.ladder(condition.objects(), variant.reduction)
-    goal_only = replace(attempt, domain=goal_ladder[0], widenings=0, outcome=None)
+    goal_only = replace(attempt, domain=goal_ladder[0], widenings=0, outcome=None, spent=spent)
     now = time.perf_counter()
     cheap = min(soft_deadline(), now + FALLBACK_SHARE * max(0.0, deadline - now))
     fallback = run.strict(goal_only, goal_ladder, condition.skeleton(), all_actions, cheap)
     if not kept_parts:
         return _finish(_standing(fallback, fallback[1], ""), remaining, ruled_out, tmax, len(parts))
-    spent, widenings = fallback[1].spent, 0
-    soft = replace(attempt, domain=soft_ladder[0], widenings=0, outcome=None, spent=spent)
-    if not ruled_out and not precheck.too_long(plan_skeleton, tmax):
-        # the top rung: the paper's search on the whole skeleton; its plan wins
-        now = time.perf_counter()
-        share = now + STRICT_SHARE * max(0.0, deadline - now)
-        strict_from = replace(attempt, spent=spent)
-        result, strict_attempt = run.strict(strict_from, ladder, plan_skeleton, all_actions, share)
-        if result.status == Status.SOLVED:
-            return result
-        widenings = strict_attempt.widenings
-        note = f"no plan with every skeleton item ({result.ended}): {result.reason}"
-        soft = replace(soft, spent=strict_attempt.spent, reasons=(*soft.reasons, note))
+    soft = replace(
+        attempt,
+        domain=soft_ladder[0],
+        widenings=0,
+        outcome=None,
+        spent=fallback[1].spent,
+        reasons=reasons,
+    )
+    if fallback[0].status == Status.SOLVED:
         if time.perf_counter() >= deadline:
-            if fallback[0].status != Status.SOLVED:
-                return result
-            standing = _standing(fallback, strict_attempt, "no time left to keep more items")
+            standing = _standing(fallback, fallback[1], "no time left to keep more items")
             return _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
-    # the middle rung: the kept-items optimisation
+        # a kill at the deadline (grounding cannot be interrupted) returns this plan
+        why = "stopped at the deadline while looking for plans keeping more items"
+        standing = _standing(fallback, fallback[1], why)
+        held = _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
+        run = replace(run, report=partial(_holding, report, held))
+    # the last rung: the kept-items optimisation
     chosen_run = run.descend(soft, soft_ladder, solver, certificate, f"0..{tmax}", soft_deadline())
     if chosen_run[0].status != Status.SOLVED and fallback[0].status == Status.SOLVED:
         # the goal-only plan stands when the optimisation found nothing in its time
@@ -141,6 +153,11 @@ def search(
         standing = _standing(fallback, chosen_run[1], why)
         return _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
     return _finish(chosen_run, remaining, ruled_out, tmax, len(parts), widenings)
+
+
+def _holding(report: bounded.Report, held: PlanResult, progress: Progress) -> None:
+    """Report ``progress`` with the plan the run holds."""
+    report(replace(progress, standing=held))
 
 
 def _standing(
