@@ -24,6 +24,8 @@ from typing import Literal
 
 from clingo import Symbol, SymbolType
 
+from reduction_lab.atom_table import AtomTable, NumberedProgram, NumberedRule
+
 GroundingMode = Literal["exact", "clingo"]
 
 AUXILIARY = "__rl_aux"
@@ -90,6 +92,24 @@ class GroundRule:
     upper: int | None = None
 
     @staticmethod
+    def _canonical(
+        head: tuple[Symbol, ...],
+        positive: tuple[Symbol, ...],
+        negative: tuple[Symbol, ...],
+        choice: bool,
+        lower: int | None,
+        upper: int | None,
+    ) -> GroundRule:
+        """The rule of parts already in canonical form (bodies sorted and free of
+        duplicates, choice normalised), made without the dataclass's per-field checks:
+        grounding makes one per rule instance."""
+        rule = object.__new__(GroundRule)
+        fields = rule.__dict__
+        fields["head"], fields["positive"], fields["negative"] = head, positive, negative
+        fields["choice"], fields["lower"], fields["upper"] = choice, lower, upper
+        return rule
+
+    @staticmethod
     def normal(
         head: Symbol, positive: Iterable[Symbol] = (), negative: Iterable[Symbol] = ()
     ) -> GroundRule:
@@ -135,6 +155,11 @@ class GroundRule:
     def atoms(self) -> frozenset[Symbol]:
         """Every atom the rule mentions."""
         return frozenset((*self.head, *self.positive, *self.negative))
+
+    @property
+    def atoms_in_order(self) -> tuple[Symbol, ...]:
+        """Every atom the rule mentions: head, positive body, negative body."""
+        return (*self.head, *self.positive, *self.negative)
 
     def body_text(self) -> str:
         parts = [str(atom) for atom in self.positive]
@@ -188,6 +213,43 @@ class GroundProgram:
         """Build a program, dropping duplicate rules but keeping first-seen order."""
         return GroundProgram(tuple(dict.fromkeys(rules)), frozenset(domain), mode)
 
+    @staticmethod
+    def from_numbered(
+        numbered: NumberedProgram, domain: Iterable[Symbol] = (), mode: GroundingMode = "exact"
+    ) -> GroundProgram:
+        """The program of ``numbered`` (rules free of duplicates, bodies in clingo's symbol
+        order), which it keeps as its :attr:`numbered` view."""
+        at = numbered.atoms.symbols.__getitem__
+        rules = tuple(
+            GroundRule._canonical(
+                tuple(map(at, head)), tuple(map(at, pos)), tuple(map(at, neg)), *choice
+            )
+            for head, pos, neg, *choice in numbered.rules
+        )
+        program = GroundProgram(rules, frozenset(domain), mode)
+        program.__dict__["numbered"] = numbered  # the cached_property's value, computed
+        return program
+
+    @cached_property
+    def numbered(self) -> NumberedProgram:
+        """The program over atoms numbered once (:mod:`reduction_lab.atom_table`)."""
+        table = AtomTable.of(a for rule in self.rules for a in rule.atoms_in_order)
+        index = table.index
+        return NumberedProgram(
+            table,
+            tuple(
+                NumberedRule(
+                    tuple(index[a] for a in rule.head),
+                    tuple(index[a] for a in rule.positive),
+                    tuple(index[a] for a in rule.negative),
+                    rule.choice,
+                    rule.lower,
+                    rule.upper,
+                )
+                for rule in self.rules
+            ),
+        )
+
     def project(self, answer: frozenset[Symbol], show_all: bool = False) -> frozenset[Symbol]:
         """An answer set as printed: the atoms of clingo's output table that hold in it
         (with ``show_all``, or without a table, every atom but the auxiliary ones)."""
@@ -217,12 +279,9 @@ class GroundProgram:
     @cached_property
     def atoms(self) -> tuple[Symbol, ...]:
         """Every atom of the program (in heads or bodies), sorted."""
-        seen: set[Symbol] = set()
-        for rule in self.rules:
-            seen.update(rule.head)
-            seen.update(rule.positive)
-            seen.update(rule.negative)
-        return tuple(sorted(seen))
+        numbered = self.numbered
+        symbols = numbered.atoms.symbols
+        return tuple(symbols[a] for a in numbered.mentioned)
 
     @cached_property
     def head_atoms(self) -> frozenset[Symbol]:

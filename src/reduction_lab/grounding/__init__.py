@@ -81,6 +81,7 @@ from reduction_lab.grounding.compile import (
     guarded_rule,
     is_function_free,
     meta_rules,
+    no_guard,
 )
 from reduction_lab.grounding.decode import decode_atom, identity, read_rules
 from reduction_lab.grounding.estimate import RuleSize, check_estimate, rule_sizes, total_estimate
@@ -216,7 +217,11 @@ def ground(
     )
     lines = [str(definition) for definition in program.definitions]
     lines += [f"__rl_dom({constant})." for constant in sorted(constants)]
-    guard = domain_guard if is_function_free(program) else callback_guard
+    function_free = is_function_free(program)
+    if mode == "clingo" and domain is None:
+        guard = no_guard
+    else:
+        guard = domain_guard if function_free else callback_guard
     if needs_facts:
         lines += [guarded_rule(plan, guard) for plan in plans]
     encode = atom_record if const_names_clash(program) else atom_term
@@ -224,7 +229,7 @@ def ground(
     for plan in plans:
         lines += meta_rules(plan, mode, guard, encode)
     control = clingo.Control(["--warn=none"])
-    bounded = guard is domain_guard and total_estimate(plans, sizes, len(constants)) <= max_rules
+    bounded = function_free and total_estimate(plans, sizes, len(constants)) <= max_rules
     if mode == "clingo" and not bounded:  # else |D|^variables bounds clingo's work too
         control.register_observer(StatementLimit(STATEMENTS_PER_RULE * max_rules + len(constants)))
     try:
@@ -239,6 +244,6 @@ def ground(
         ) from None
     except RuntimeError as error:
         raise ReductionLabError(f"clingo could not ground the program: {error}") from None
-    rules = read_rules(control, plans, needs_facts, max_rules, decode)
-    result = GroundProgram.from_rules(rules, constants, mode)
+    numbered = read_rules(control, plans, needs_facts, max_rules, decode)
+    result = GroundProgram.from_numbered(numbered, constants, mode)
     return replace(result, notes=(SHOW_IGNORED,)) if program.has_show else result

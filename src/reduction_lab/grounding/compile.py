@@ -10,7 +10,10 @@ whose constants lie in D), and the rule becomes
   assignments σ (in ``clingo`` mode the body literals of r are kept too, so clingo
   instantiates only where they may hold);
 * ``__rl_r(i, σ, head, pos, neg, bounds) :- __rl_i(i, σ).``, the record of rσ, whose
-  arguments clingo evaluates (arithmetic, intervals, ``#const``);
+  arguments clingo evaluates (arithmetic, intervals, ``#const``); a normal rule or a
+  constraint has one flat record ``__rl_n(i, head, pos…, neg…)`` with ``__rl_i``'s body
+  instead (one statement less per instance, and read with one call; two assignments
+  giving the same rule give one record, as the ground program has the rule once);
 * ``__rl_e(i, j, σ, local, atom, pos, neg) :- __rl_i(i, σ), ...`` for the j-th element
   of a choice rule, one instance per assignment of the element's local variables.
 
@@ -43,9 +46,15 @@ __all__ = [
     "guarded_rule",
     "is_function_free",
     "meta_rules",
+    "no_guard",
 ]
 
 _T = ast.ASTType
+
+NORMAL_RECORD = "__rl_n"
+"""The record of an instance rσ of a normal rule or constraint: ``__rl_n(i, h, p…, n…)``,
+its head (if any), positive and negative body atoms in the rule's order (their numbers
+are the rule's), one arity per rule shape."""
 
 Guard = Callable[[str], str]
 """The literal (clingo text) that restricts a variable to values over D."""
@@ -54,6 +63,12 @@ Guard = Callable[[str], str]
 def domain_guard(variable: str) -> str:
     """``__rl_dom(X)``: X is a constant of D (enough when Π is function-free)."""
     return f"__rl_dom({variable})"
+
+
+def no_guard(variable: str) -> str:
+    """No literal: in ``clingo`` mode over the reached universe U(Π) the guard lets every
+    value through that clingo's grounding produces (:mod:`reduction_lab.universe`)."""
+    return ""
 
 
 def callback_guard(variable: str) -> str:
@@ -220,6 +235,7 @@ def guarded_rule(plan: RulePlan, guard: Guard) -> str:
                 *element.bindings,
                 *(guard(v) for v in element.guarded_variables),
             ]
+            condition = [literal for literal in condition if literal]
             elements.append(f"{element.atom}" + (": " + ", ".join(condition) if condition else ""))
         head = "{ " + "; ".join(elements) + " }"
     elif plan.head is not None:
@@ -254,10 +270,12 @@ def meta_rules(
     positive = _tuple(map(encode, plan.positive))
     negative = _tuple(map(encode, plan.negative))
     bounds = _tuple([plan.lower or "#inf", plan.upper or "#sup"]) if plan.choice else "()"
-    lines = [
-        f"__rl_i({i},{sigma}){_join_body(body)}.",
-        f"__rl_r({i},{sigma},{head},{positive},{negative},{bounds}) :- __rl_i({i},{sigma}).",
-    ]
+    if not plan.choice:
+        atoms = [plan.head] if plan.head is not None else []
+        arguments = [str(i), *map(encode, [*atoms, *plan.positive, *plan.negative])]
+        return [f"{NORMAL_RECORD}({','.join(arguments)}){_join_body(body)}."]
+    record = f"__rl_r({i},{sigma},{head},{positive},{negative},{bounds})"
+    lines = [f"__rl_i({i},{sigma}){_join_body(body)}.", f"{record} :- __rl_i({i},{sigma})."]
     for j, element in enumerate(plan.elements):
         local = _tuple(element.local_variables)
         local_guards = [variable_guard(v) for v in element.guarded_variables]

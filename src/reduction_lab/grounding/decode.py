@@ -16,13 +16,23 @@ from collections.abc import Callable
 import clingo
 from clingo import Symbol, SymbolType
 
+from reduction_lab.atom_table import (
+    Atom,
+    Interner,
+    NumberedProgram,
+    NumberedRule,
+    arguments,
+    atom_reps,
+    is_negative,
+)
 from reduction_lab.errors import GroundingLimitError, ReductionLabError
 from reduction_lab.ground_program import GroundRule
+from reduction_lab.grounding.compile import NORMAL_RECORD
 from reduction_lab.grounding.plan import RulePlan
 from reduction_lab.syntax import location_of
 from reduction_lab.unsupported import Construct, refusal
 
-__all__ = ["consistency_constraints", "decode_atom", "identity", "read_rules"]
+__all__ = ["decode_atom", "identity", "read_rules"]
 
 
 def identity(symbol: Symbol) -> Symbol:
@@ -50,8 +60,10 @@ def read_rules(
     check_facts: bool,
     max_rules: int,
     decode: Callable[[Symbol], Symbol],
-) -> list[GroundRule]:
-    """The ground rules recorded in ``control`` (grounded), at most ``max_rules`` of them.
+) -> NumberedProgram:
+    """The ground rules recorded in ``control`` (grounded), at most ``max_rules`` of them,
+    over atoms numbered once (read by clingo's symbol representation, so no atom is
+    hashed or compared through cffi per occurrence).
 
     With ``check_facts``, the atoms of a choice element's condition are looked up among
     clingo's atoms: a fact holds, an absent atom does not, any other atom is refused."""
@@ -79,25 +91,75 @@ def read_rules(
                     holds = False
         return holds
 
-    indexed: list[tuple[int, GroundRule]] = []
-    for atom in atoms.by_signature("__rl_r", 6):
-        i, sigma, head, positive, negative, bounds = atom.symbol.arguments
-        plan = plans[i.number]
-        pos = [decode(a) for a in positive.arguments]
-        neg = [decode(a) for a in negative.arguments]
-        if plan.choice:
-            chosen = [
-                decode(element_head)
-                for _j, element_head, c_pos, c_neg in elements.get((i.number, sigma), [])
-                if condition_holds(plan, c_pos, c_neg)
-            ]
-            low, up = (_bound(value, plan) for value in bounds.arguments)
-            rule = GroundRule.choice_rule(chosen, pos, neg, low, up)
-        elif not head.arguments:
-            rule = GroundRule.constraint(pos, neg)
-        else:
-            rule = GroundRule.normal(decode(head.arguments[0]), pos, neg)
-        indexed.append((i.number, rule))
+    interner = Interner()
+    numbers, table, number = interner.numbers, interner.atoms, interner.number
+
+    def numbered(reps: list[int]) -> tuple[int, ...]:
+        if decode is not identity:
+            reps = [decode(Symbol(rep))._rep for rep in reps]
+        found = []
+        for rep in reps:
+            k = numbers.get(rep)
+            found.append(number(rep) if k is None else k)
+        if len(found) <= 1:
+            return tuple(found)
+        # A body's canonical order is clingo's symbol order (GroundRule's); bodies are short.
+        return tuple(sorted(set(found), key=table.__getitem__))
+
+    plan_numbers: dict[int, int] = {}
+
+    def plan_number(rep: int) -> int:
+        found = plan_numbers.get(rep)
+        if found is None:
+            found = plan_numbers[rep] = Symbol(rep).number
+        return found
+
+    indexed: list[tuple[int, NumberedRule]] = []
+    arities = [arity for name, arity, _ in atoms.signatures if name == NORMAL_RECORD]
+    normal_records = (
+        rep for arity in sorted(arities) for rep in atom_reps(control, NORMAL_RECORD, arity)
+    )
+    get, by_symbol_order = numbers.get, table.__getitem__
+    for record in normal_records:
+        i_rep, *parts = arguments(record)
+        i = plan_number(i_rep)
+        plan = plans[i]
+        if decode is not identity:
+            parts = [decode(Symbol(rep))._rep for rep in parts]
+        found = [get(rep) for rep in parts]
+        if None in found:
+            found = [number(rep) for rep in parts]
+        heads = 0 if plan.head is None else 1
+        split = heads + len(plan.positive)
+        pos, neg = found[heads:split], found[split:]
+        # A body's canonical order is clingo's symbol order (GroundRule's); bodies are short.
+        rule = NumberedRule(
+            tuple(found[:heads]),
+            tuple(sorted(set(pos), key=by_symbol_order)) if len(pos) > 1 else tuple(pos),
+            tuple(sorted(set(neg), key=by_symbol_order)) if len(neg) > 1 else tuple(neg),
+        )
+        indexed.append((i, rule))
+        if len(indexed) > max_rules:
+            raise GroundingLimitError(
+                f"the ground program has more than {max_rules} rules; raise --max-ground-rules"
+            )
+    for record in atom_reps(control, "__rl_r", 6):
+        i_rep, sigma_rep, _head, positive_rep, negative_rep, bounds_rep = arguments(record)
+        i = plan_number(i_rep)
+        plan = plans[i]
+        pos, neg = numbered(arguments(positive_rep)), numbered(arguments(negative_rep))
+        chosen = [
+            decode(element_head)
+            for _j, element_head, c_pos, c_neg in elements.get((i, Symbol(sigma_rep)), [])
+            if condition_holds(plan, c_pos, c_neg)
+        ]
+        low, up = (_bound(Symbol(value), plan) for value in arguments(bounds_rep))
+        choice = GroundRule.choice_rule(
+            [Atom.of(a) for a in chosen], [table[a] for a in pos], [table[a] for a in neg], low, up
+        )
+        head = tuple(number(a._rep) for a in choice.head)
+        rule = NumberedRule(head, pos, neg, choice.choice, choice.lower, choice.upper)
+        indexed.append((i, rule))
         if len(indexed) > max_rules:
             raise GroundingLimitError(
                 f"the ground program has more than {max_rules} rules; raise --max-ground-rules"
@@ -105,17 +167,21 @@ def read_rules(
     # Source order of the rules; within a rule, clingo's (deterministic) order of instances.
     indexed.sort(key=lambda item: item[0])
     rules = [rule for _index, rule in indexed]
-    rules.extend(consistency_constraints(rules))
-    return rules
+    rules.extend(_consistency_constraints(interner))
+    return NumberedProgram(interner.table(), tuple(dict.fromkeys(rules)))
 
 
-def consistency_constraints(rules: list[GroundRule]) -> list[GroundRule]:
+def _consistency_constraints(interner: Interner) -> list[NumberedRule]:
     """``:- p, -p.`` for every classically negated atom whose complement occurs."""
-    atoms = {atom for rule in rules for atom in rule.atoms}
+    table = interner.atoms
+    negated = [atom for atom in table if is_negative(atom._rep)]
+    if not negated:
+        return []
     constraints = []
-    for atom in sorted(atoms):
-        if atom.type == SymbolType.Function and atom.negative:
-            complement = clingo.Function(atom.name, atom.arguments, True)
-            if complement in atoms:
-                constraints.append(GroundRule.constraint([complement, atom]))
+    for atom in sorted(negated):
+        complement = clingo.Function(atom.name, atom.arguments, True)
+        found = interner.numbers.get(complement._rep)
+        if found is not None:  # every atom numbered is mentioned by a rule
+            pair = (found, interner.numbers[atom._rep])
+            constraints.append(NumberedRule((), tuple(sorted(pair, key=table.__getitem__)), ()))
     return constraints
