@@ -2,8 +2,11 @@
 
     python bench/engine_grounding.py [--quick] [--records FILE] [--from-records FILE]
 
-Families: a transitive closure over n nodes, and a planning-like program (objects moved
-between places over time, several variables per rule, compound fluents). Each row grounds
+Families: a transitive closure over n nodes, a planning-like program (objects moved
+between places over time, several variables per rule, compound fluents), and three real
+encodings over bigger instances: clingo's `queens2.lp` (n queens), the Potassco guide's
+blocks world `bw.lp` (n blocks, horizon 2n; both from tests/corpus/) and a Towers of
+Hanoi in the guide's shape (n disks, 2^n - 1 moves). Each row grounds
 the same program three ways in the same process: clingo's own `Control.ground` of the
 text (the baseline), our `clingo` mode and our `exact` mode (skipped once it would take
 too long), and reports ground rules, seconds, rules per second and the ratio to the
@@ -36,6 +39,7 @@ from reduction_lab.errors import GroundingLimitError
 from reduction_lab.grounding import ground
 from reduction_lab.syntax import parse_program
 
+CORPUS = Path(__file__).parent.parent / "tests" / "corpus"
 EXACT_LIMIT = 400_000  # assignments; beyond this exact mode is skipped (it would take minutes)
 
 
@@ -59,6 +63,41 @@ def planning(objects: int, horizon: int = 4, places: int = 3) -> str:
         ":- not goal.",
     ]
     return "\n".join(lines) + "\n"
+
+
+def queens(n: int) -> str:
+    """clingo's examples/gringo/queens/queens2.lp with ``#const n`` set to ``n``."""
+    text = (CORPUS / "clingo" / "queens2.lp").read_text()
+    return text.replace("#const n = 10.", f"#const n = {n}.")
+
+
+def blocks_world(blocks: int) -> str:
+    """The guide's bw.lp over ``blocks`` blocks on the table, horizon 2·blocks, goal: one tower."""
+    lines = [(CORPUS / "guide" / "bw.lp").read_text(), f"#const lasttime={2 * blocks}."]
+    lines += [f"block(b{i}). on(b{i},table,0)." for i in range(blocks)]
+    lines += [f":- not on(b{i},b{i - 1},lasttime)." for i in range(1, blocks)]
+    return "\n".join(lines) + "\n"
+
+
+def hanoi(disks: int) -> str:
+    """Towers of Hanoi in the guide's shape (toh.lp), its ``#count`` written as two rules."""
+    moves = 2**disks - 1
+    return f"""peg(a;b;c). disk(1..{disks}). init_on(1..{disks},a). goal_on(1..{disks},c).
+moves({moves}). time(1..{moves}).
+1 {{ move(D,P,T) : disk(D), peg(P) }} 1 :- time(T).
+move(D,T) :- move(D,P,T).
+on(D,P,0) :- init_on(D,P).
+on(D,P,T) :- move(D,P,T).
+on(D,P,T+1) :- on(D,P,T), not move(D,T+1), time(T+1).
+blocked(D-1,P,T+1) :- on(D,P,T), time(T+1).
+blocked(D-1,P,T) :- blocked(D,P,T), disk(D).
+:- move(D,P,T), blocked(D-1,P,T).
+:- move(D,T), on(D,P,T-1), blocked(D,P,T).
+:- goal_on(D,P), not on(D,P,M), moves(M).
+:- on(D,P,T), on(D,Q,T), P < Q.
+placed(D,T) :- on(D,P,T).
+:- disk(D), time(T), not placed(D,T).
+"""
 
 
 def clingo_baseline(text: str) -> int:
@@ -107,18 +146,21 @@ HEADER = [
     "s",
     "rules/s",
     "vs baseline",
+    "per rule vs baseline",
 ]
 
 
 def cells(r: Record) -> list[object]:
     base = r["baseline_s"]
-    exact: list[object] = ["over limit", "–", "–", "–"]
+    exact: list[object] = ["over limit", "–", "–", "–", "–"]
     if r["exact_rules"] is not None:
+        per_rule = (r["exact_s"] / r["exact_rules"]) / (base / r["clingo_rules"])
         exact = [
             r["exact_rules"],
             f"{r['exact_s']:.2f}",
             f"{r['exact_rules'] / r['exact_s']:,.0f}",
             f"{r['exact_s'] / base:,.0f}×",
+            f"{per_rule:,.1f}×",
         ]
     return [
         r["family"],
@@ -151,6 +193,11 @@ def main() -> None:
     records = [run_record("engine_grounding.py")]
     records += [measure("transitive closure", n, transitive_closure(n)) for n in closure_sizes]
     records += [measure("planning (objects)", n, planning(n)) for n in planning_sizes]
+    real = [(queens, [20, 28]), (blocks_world, [8, 12]), (hanoi, [4, 5])]
+    for family, sizes in real:
+        name = {queens: "queens2.lp", blocks_world: "bw.lp (guide)", hanoi: "Towers of Hanoi"}
+        records += [measure(name[family], n, family(n)) for n in sizes[:1] if arguments.quick]
+        records += [measure(name[family], n, family(n)) for n in sizes if not arguments.quick]
     if arguments.records:
         write_jsonl_gz(arguments.records, records)
     print(table(records))

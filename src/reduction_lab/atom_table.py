@@ -30,8 +30,8 @@ from dataclasses import dataclass
 from functools import cached_property
 from typing import NamedTuple
 
-from clingo import Control, Symbol
-from clingo._internal import _ffi, _handle_error, _lib
+from clingo import Control, Symbol, SymbolType
+from clingo._internal import _ffi, _handle_error, _lib  # type: ignore[attr-defined, unused-ignore]
 
 __all__ = [
     "Atom",
@@ -87,13 +87,39 @@ def atom_reps(control: Control, name: str, arity: int) -> Iterator[int]:
         _handle_error(step(atoms, iterator[0], iterator))
 
 
+SymbolKey = tuple[object, ...]
+
+
+def symbol_key(symbol: Symbol) -> SymbolKey:
+    """A key that sorts symbols in clingo's order (``Symbol.__lt__``) with Python's own
+    comparisons: ``#inf`` < numbers < positive constants < negated constants < strings <
+    compound terms (positive first, then by arity, name and arguments) < ``#sup``;
+    sorting n atoms by it costs n keys, not n log n comparisons through cffi."""
+    kind = symbol.type
+    if kind == SymbolType.Number:
+        return (1, symbol.number)
+    if kind == SymbolType.Function:
+        items = symbol.arguments
+        if not items:
+            return (2 if symbol.positive else 3, symbol.name)
+        return (5, 0 if symbol.positive else 1, len(items), symbol.name, *map(symbol_key, items))
+    if kind == SymbolType.String:
+        return (4, symbol.string)
+    return (0,) if kind == SymbolType.Infimum else (7,)
+
+
+def symbol_of(rep: int) -> Symbol:
+    """The symbol with clingo's representation ``rep``."""
+    return Symbol(rep)  # type: ignore[no-untyped-call, unused-ignore]
+
+
 class Atom(Symbol):
     """A ``clingo.Symbol`` with its hash computed once and equality by representation."""
 
     __slots__ = ("_hash",)
 
     def __init__(self, rep: int) -> None:
-        super().__init__(rep)
+        super().__init__(rep)  # type: ignore[no-untyped-call, unused-ignore]
         self._hash: int = _lib.clingo_symbol_hash(rep)
 
     @staticmethod
@@ -151,7 +177,8 @@ class AtomTable:
     @cached_property
     def order(self) -> tuple[int, ...]:
         """The numbers of the atoms sorted by clingo's symbol order."""
-        return tuple(sorted(range(len(self.symbols)), key=self.symbols.__getitem__))
+        keys = [symbol_key(atom) for atom in self.symbols]
+        return tuple(sorted(range(len(keys)), key=keys.__getitem__))
 
     def __len__(self) -> int:
         return len(self.symbols)
@@ -188,7 +215,7 @@ class NumberedProgram:
     @cached_property
     def mentioned(self) -> tuple[int, ...]:
         """The numbers of the atoms some rule mentions, in clingo's symbol order."""
-        seen = set()
+        seen: set[int] = set()
         for rule in self.rules:
             seen.update(rule.head)
             seen.update(rule.positive)

@@ -21,11 +21,12 @@ may be passed wherever one is read; :meth:`DependencyGraph.to_networkx` gives on
 from __future__ import annotations
 
 from collections.abc import Collection, Hashable, Iterable, Iterator, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
 from clingo import Symbol
 
+from reduction_lab.atom_table import NumberedProgram
 from reduction_lab.ground_program import GroundProgram
 
 if TYPE_CHECKING:
@@ -49,11 +50,25 @@ class Digraph(Protocol):
 
 
 @dataclass(frozen=True)
+class NumberedGraph:
+    """G_Π over atom numbers: ``nodes`` in the graph's order, ``succ[k]`` the successors of
+    atom k, ``rank[k]`` its place in clingo's symbol order, ``symbols[k]`` the atom."""
+
+    nodes: tuple[int, ...]
+    succ: tuple[tuple[int, ...], ...]
+    rank: tuple[int, ...]
+    symbols: tuple[Symbol, ...]
+
+
+@dataclass(frozen=True)
 class DependencyGraph:
     """G_Π as two adjacency maps over its atoms, in the program's atom order."""
 
     succ: Mapping[Symbol, frozenset[Symbol]]
     pred: Mapping[Symbol, frozenset[Symbol]]
+    numbered: NumberedGraph | None = field(default=None, compare=False, repr=False)
+    """The same graph over the numbers of the program's atom table, when built from a
+    program (then SCCs are computed over numbers)."""
 
     @staticmethod
     def from_arcs(
@@ -122,11 +137,78 @@ class DependencyGraph:
 
 
 def dependency_graph(program: GroundProgram) -> DependencyGraph:
-    """G_Π: atoms as vertices, an arc head -> positive body atom for every rule."""
-    return DependencyGraph.from_arcs(
-        program.atoms,
-        ((head, body) for rule in program.rules for head in rule.head for body in rule.positive),
+    """G_Π: atoms as vertices, an arc head -> positive body atom for every rule (built
+    over the program's atom numbers, :mod:`reduction_lab.atom_table`)."""
+    return numbered_dependency_graph(program.numbered)
+
+
+def numbered_dependency_graph(program: NumberedProgram) -> DependencyGraph:
+    """G_Π of a numbered program, its vertices in clingo's symbol order."""
+    symbols = program.atoms.symbols
+    size = len(symbols)
+    succ: list[set[int]] = [set() for _ in range(size)]
+    pred: list[set[int]] = [set() for _ in range(size)]
+    for head, body in program.positive_arcs:
+        succ[head].add(body)
+        pred[body].add(head)
+    nodes = program.mentioned
+    rank = [0] * size
+    for place, number in enumerate(program.atoms.order):
+        rank[number] = place
+    numbered = NumberedGraph(nodes, tuple(map(tuple, succ)), tuple(rank), symbols)
+    return DependencyGraph(
+        {symbols[a]: frozenset([symbols[b] for b in succ[a]]) for a in nodes},
+        {symbols[a]: frozenset([symbols[b] for b in pred[a]]) for a in nodes},
+        numbered,
     )
+
+
+def _numbered_components(graph: NumberedGraph) -> list[list[int]]:
+    """Tarjan's strongly connected components over atom numbers, iteratively."""
+    size = len(graph.symbols)
+    index = [-1] * size
+    low = [0] * size
+    on_stack = [False] * size
+    stack: list[int] = []
+    found: list[list[int]] = []
+    succ = graph.succ
+    counter = 0
+    for root in graph.nodes:
+        if index[root] >= 0:
+            continue
+        work: list[tuple[int, Iterator[int]]] = [(root, iter(succ[root]))]
+        index[root] = low[root] = counter
+        counter += 1
+        stack.append(root)
+        on_stack[root] = True
+        while work:
+            node, successors = work[-1]
+            for successor in successors:
+                if index[successor] < 0:
+                    index[successor] = low[successor] = counter
+                    counter += 1
+                    stack.append(successor)
+                    on_stack[successor] = True
+                    work.append((successor, iter(succ[successor])))
+                    break
+                if on_stack[successor] and index[successor] < low[node]:
+                    low[node] = index[successor]
+            else:
+                work.pop()
+                if work:
+                    parent = work[-1][0]
+                    if low[node] < low[parent]:
+                        low[parent] = low[node]
+                if low[node] == index[node]:
+                    component = []
+                    while True:
+                        member = stack.pop()
+                        on_stack[member] = False
+                        component.append(member)
+                        if member == node:
+                            break
+                    found.append(component)
+    return found
 
 
 def _components(graph: Digraph) -> list[list[Any]]:
@@ -178,8 +260,13 @@ def _components(graph: Digraph) -> list[list[Any]]:
 
 def strongly_connected_components(graph: Digraph) -> list[frozenset[Symbol]]:
     """The SCCs of G_Π, largest first, ties broken by their smallest atom."""
-    components = [frozenset(c) for c in _components(graph)]
-    return sorted(components, key=lambda c: (-len(c), min(c)))
+    numbered = graph.numbered if isinstance(graph, DependencyGraph) else None
+    if numbered is None:
+        components = [frozenset(c) for c in _components(graph)]
+        return sorted(components, key=lambda c: (-len(c), min(c)))
+    rank, symbols = numbered.rank, numbered.symbols
+    keyed = sorted((-len(c), min(rank[a] for a in c), c) for c in _numbered_components(numbered))
+    return [frozenset([symbols[a] for a in c]) for _size, _first, c in keyed]
 
 
 def is_strongly_connected(graph: Digraph) -> bool:

@@ -222,9 +222,9 @@ class GroundProgram:
         at = numbered.atoms.symbols.__getitem__
         rules = tuple(
             GroundRule._canonical(
-                tuple(map(at, head)), tuple(map(at, pos)), tuple(map(at, neg)), *choice
+                tuple(map(at, head)), tuple(map(at, pos)), tuple(map(at, neg)), choice, low, up
             )
-            for head, pos, neg, *choice in numbered.rules
+            for head, pos, neg, choice, low, up in numbered.rules
         )
         program = GroundProgram(rules, frozenset(domain), mode)
         program.__dict__["numbered"] = numbered  # the cached_property's value, computed

@@ -24,6 +24,7 @@ from reduction_lab.atom_table import (
     arguments,
     atom_reps,
     is_negative,
+    symbol_of,
 )
 from reduction_lab.errors import GroundingLimitError, ReductionLabError
 from reduction_lab.ground_program import GroundRule
@@ -70,8 +71,9 @@ def read_rules(
     atoms = control.symbolic_atoms
     elements: dict[tuple[int, Symbol], list[tuple[int, Symbol, Symbol, Symbol]]] = {}
     for atom in atoms.by_signature("__rl_e", 7):
-        i, j, sigma, _local, head, positive, negative = atom.symbol.arguments
-        elements.setdefault((i.number, sigma), []).append((j.number, head, positive, negative))
+        rule_number, j, sigma, _local, head, positive, negative = atom.symbol.arguments
+        key = (rule_number.number, sigma)
+        elements.setdefault(key, []).append((j.number, head, positive, negative))
 
     def condition_holds(plan: RulePlan, positive: Symbol, negative: Symbol) -> bool:
         holds = True
@@ -96,7 +98,7 @@ def read_rules(
 
     def numbered(reps: list[int]) -> tuple[int, ...]:
         if decode is not identity:
-            reps = [decode(Symbol(rep))._rep for rep in reps]
+            reps = [decode(symbol_of(rep))._rep for rep in reps]
         found = []
         for rep in reps:
             k = numbers.get(rep)
@@ -111,7 +113,7 @@ def read_rules(
     def plan_number(rep: int) -> int:
         found = plan_numbers.get(rep)
         if found is None:
-            found = plan_numbers[rep] = Symbol(rep).number
+            found = plan_numbers[rep] = symbol_of(rep).number
         return found
 
     indexed: list[tuple[int, NumberedRule]] = []
@@ -120,23 +122,30 @@ def read_rules(
         rep for arity in sorted(arities) for rep in atom_reps(control, NORMAL_RECORD, arity)
     )
     get, by_symbol_order = numbers.get, table.__getitem__
+    new_rule = tuple.__new__  # NumberedRule's own __new__ is a Python call per rule
     for record in normal_records:
         i_rep, *parts = arguments(record)
         i = plan_number(i_rep)
         plan = plans[i]
         if decode is not identity:
-            parts = [decode(Symbol(rep))._rep for rep in parts]
-        found = [get(rep) for rep in parts]
-        if None in found:
+            parts = [decode(symbol_of(rep))._rep for rep in parts]
+        found = [get(rep, -1) for rep in parts]
+        if -1 in found:
             found = [number(rep) for rep in parts]
         heads = 0 if plan.head is None else 1
         split = heads + len(plan.positive)
         pos, neg = found[heads:split], found[split:]
         # A body's canonical order is clingo's symbol order (GroundRule's); bodies are short.
-        rule = NumberedRule(
-            tuple(found[:heads]),
-            tuple(sorted(set(pos), key=by_symbol_order)) if len(pos) > 1 else tuple(pos),
-            tuple(sorted(set(neg), key=by_symbol_order)) if len(neg) > 1 else tuple(neg),
+        rule = new_rule(
+            NumberedRule,
+            (
+                tuple(found[:heads]),
+                tuple(sorted(set(pos), key=by_symbol_order)) if len(pos) > 1 else tuple(pos),
+                tuple(sorted(set(neg), key=by_symbol_order)) if len(neg) > 1 else tuple(neg),
+                False,
+                None,
+                None,
+            ),
         )
         indexed.append((i, rule))
         if len(indexed) > max_rules:
@@ -147,18 +156,23 @@ def read_rules(
         i_rep, sigma_rep, _head, positive_rep, negative_rep, bounds_rep = arguments(record)
         i = plan_number(i_rep)
         plan = plans[i]
-        pos, neg = numbered(arguments(positive_rep)), numbered(arguments(negative_rep))
+        in_body, out_body = numbered(arguments(positive_rep)), numbered(arguments(negative_rep))
         chosen = [
             decode(element_head)
-            for _j, element_head, c_pos, c_neg in elements.get((i, Symbol(sigma_rep)), [])
+            for _j, element_head, c_pos, c_neg in elements.get((i, symbol_of(sigma_rep)), [])
             if condition_holds(plan, c_pos, c_neg)
         ]
-        low, up = (_bound(Symbol(value), plan) for value in arguments(bounds_rep))
+        low, up = (_bound(symbol_of(value), plan) for value in arguments(bounds_rep))
         choice = GroundRule.choice_rule(
-            [Atom.of(a) for a in chosen], [table[a] for a in pos], [table[a] for a in neg], low, up
+            [Atom.of(a) for a in chosen],
+            [table[a] for a in in_body],
+            [table[a] for a in out_body],
+            low,
+            up,
         )
-        head = tuple(number(a._rep) for a in choice.head)
-        rule = NumberedRule(head, pos, neg, choice.choice, choice.lower, choice.upper)
+        chosen_atoms = tuple(number(a._rep) for a in choice.head)
+        bounds = (choice.choice, choice.lower, choice.upper)
+        rule = NumberedRule(chosen_atoms, in_body, out_body, *bounds)
         indexed.append((i, rule))
         if len(indexed) > max_rules:
             raise GroundingLimitError(
