@@ -25,8 +25,11 @@ Both modes follow the same mechanics: each rule ``r_i`` is compiled into a meta
 rule ``__rl_i(i, σ) :- guards, ...`` whose instances are exactly the kept
 assignments σ, and a record ``__rl_r(i, σ, head, pos, neg, bounds)`` whose
 arguments clingo evaluates (arithmetic, intervals, ``#const``); the engine never
-evaluates a term itself. An instance whose terms are undefined (``a+1``) is
-dropped, as clingo drops it.
+evaluates a term itself (a normal rule or constraint has the one flat record
+``__rl_n(i, head, pos…, neg…) :- guards, ...`` instead, see
+:mod:`~reduction_lab.grounding.compile`). An instance whose terms are undefined
+(``a+1``) is dropped, as clingo drops it. The records are read back over atoms
+numbered once (:mod:`reduction_lab.atom_table`).
 
 Details that matter for the theory (see ``docs/definitions.md``):
 
