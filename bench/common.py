@@ -11,23 +11,20 @@ committed under ``docs/results/``.
 from __future__ import annotations
 
 import argparse
-import datetime
-import gzip
-import json
-import os
-import platform
-import subprocess
 import sys
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import TypeVar
+
+from reduction_lab import records
 
 T = TypeVar("T")
-Record = dict[str, Any]
+Record = records.Record
 
-RUN = "run"
-"""The ``kind`` of a file's first record, the one that describes the run."""
+RUN = records.RUN
+read_jsonl_gz = records.read_jsonl_gz
+write_jsonl_gz = records.write_jsonl_gz
 
 
 def timed(function: Callable[[], T], repeat: int = 1) -> tuple[T, float]:
@@ -56,49 +53,11 @@ def markdown_table(
     return "\n".join(lines)
 
 
-def write_jsonl_gz(path: Path, records: Iterable[Record]) -> None:
-    """Write ``records`` as JSON lines to a gzip file whose bytes depend on them alone
-    (no file name or time in the gzip header)."""
-    text = "".join(json.dumps(r, ensure_ascii=False, separators=(",", ":")) + "\n" for r in records)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("wb") as raw, gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0) as out:
-        out.write(text.encode("utf-8"))
-
-
-def read_jsonl_gz(path: Path) -> list[Record]:
-    """The records of a file :func:`write_jsonl_gz` wrote (or any gzip of JSON lines)."""
-    with gzip.open(path, "rt", encoding="utf-8") as lines:
-        return [json.loads(line) for line in lines if line.strip()]
-
-
-def _commit() -> str | None:
-    try:
-        found = subprocess.run(
-            ["git", "rev-parse", "--short", "HEAD"],
-            capture_output=True,
-            text=True,
-            check=True,
-            cwd=Path(__file__).parent,
-        )
-    except (OSError, subprocess.CalledProcessError):
-        return None
-    return found.stdout.strip() or None
-
-
 def run_record(script: str) -> Record:
-    """The first record of a run: its command, date (UTC), commit, machine and the load
-    average when it started (the machines are shared; a ratio is comparable across
-    loads, an absolute time is not)."""
-    return {
-        "kind": RUN,
-        "command": " ".join(["python", f"bench/{script}", *sys.argv[1:]]),
-        "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d"),
-        "commit": _commit(),
-        "python": platform.python_version(),
-        "machine": platform.processor() or platform.machine(),
-        "cpus": os.cpu_count(),
-        "load_average": [round(x, 2) for x in os.getloadavg()],
-    }
+    """The first record of a run of ``bench/SCRIPT`` with this process's arguments."""
+    return records.run_record(
+        " ".join(["python", f"bench/{script}", *sys.argv[1:]]), Path(__file__).parent
+    )
 
 
 def add_record_options(parser: argparse.ArgumentParser) -> None:

@@ -18,18 +18,13 @@ the table of ``docs/benchmarks.md`` from the committed file with :func:`table`).
 from __future__ import annotations
 
 import argparse
-import datetime
-import gzip
-import json
-import os
-import platform
-import subprocess
 import sys
 import time
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 from typing import Any
 
+from reduction_lab import records
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.skeletons import embeddings as em
 from reduction_lab.skeletons import sgr
@@ -225,44 +220,6 @@ def report_markdown(
     return table(measure(path, backends, levels, limit, seed, located)) + "\n"
 
 
-def _commit() -> str | None:
-    try:
-        found = subprocess.run(
-            ["git", "rev-parse", "--short", "HEAD"],
-            capture_output=True,
-            text=True,
-            check=True,
-            cwd=Path(__file__).parent,
-        )
-    except (OSError, subprocess.CalledProcessError):
-        return None
-    return found.stdout.strip() or None
-
-
-def run_record(argv: Sequence[str]) -> dict[str, Any]:
-    """The first record of a records file: the command, date (UTC), commit, machine and
-    the load average when the run started (the machines are shared)."""
-    return {
-        "kind": "run",
-        "command": " ".join(["python", "-m", MODULE, *argv]),
-        "date": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d"),
-        "commit": _commit(),
-        "python": platform.python_version(),
-        "machine": platform.processor() or platform.machine(),
-        "cpus": os.cpu_count(),
-        "load_average": [round(x, 2) for x in os.getloadavg()],
-    }
-
-
-def write_records(path: Path, records: Iterable[dict[str, Any]]) -> None:
-    """JSON lines, gzipped without a file name or time in the header (the same records
-    give the same bytes)."""
-    text = "".join(json.dumps(r, ensure_ascii=False, separators=(",", ":")) + "\n" for r in records)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    with path.open("wb") as raw, gzip.GzipFile(filename="", mode="wb", fileobj=raw, mtime=0) as out:
-        out.write(text.encode("utf-8"))
-
-
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--instances", type=Path, required=True)
@@ -273,7 +230,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--data-dir", default=None)
     parser.add_argument("--records", type=Path, help="also write the rows here (.jsonl.gz)")
     args = parser.parse_args(argv)
-    started = run_record(sys.argv[1:] if argv is None else argv)
+    started = records.run_record(
+        " ".join(["python", "-m", MODULE, *(sys.argv[1:] if argv is None else argv)])
+    )
     if args.records is not None and not args.records.parent.is_dir():
         print(f"error: --records {args.records}: no such directory", file=sys.stderr)
         return 2
@@ -291,7 +250,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     if args.records is not None:
         try:
-            write_records(args.records, [started, *rows])
+            records.write_jsonl_gz(args.records, [started, *rows])
         except OSError as error:
             print(f"error: --records {args.records}: {error.strerror}", file=sys.stderr)
             return 2
