@@ -109,16 +109,23 @@ def search(
         return deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * max(0.0, deadline - now))
 
     spent, widenings, reasons = attempt.spent, 0, attempt.reasons
+    widen_strict: Attempt | None = None
     if not ruled_out and not precheck.too_long(plan_skeleton, tmax):
-        # the top rung first: the paper's search on the whole skeleton, which most
-        # skeletons satisfy; its plan wins, at the strict run's cost
+        # the top rung first: the paper's search on the whole skeleton over D*, which most
+        # skeletons satisfy; its plan wins, at the strict run's cost. Its widenings wait
+        # until the goal-only plan is held: a wider grounding cannot be cut short
         now = time.perf_counter()
         share = now + STRICT_SHARE * max(0.0, deadline - now)
-        result, strict_attempt = run.strict(attempt, ladder, plan_skeleton, all_actions, share)
+        result, strict_attempt = run.strict(attempt, ladder[:1], plan_skeleton, all_actions, share)
         if result.status == Status.SOLVED:
             return result
-        spent, widenings = strict_attempt.spent, strict_attempt.widenings
-        reasons = (*reasons, f"no plan with every skeleton item ({result.ended}): {result.reason}")
+        spent = strict_attempt.spent
+        why = f"no plan with every skeleton item over D* ({result.ended}): {result.reason}"
+        reasons = (*reasons, why)
+        if result.status == Status.UNSOLVABLE and len(ladder) > 1:
+            widen_strict = replace(
+                strict_attempt, domain=ladder[1], widenings=1, reasons=reasons, outcome=None
+            )
     # the bottom rung: -S's search for the goal alone, over -S's D*, at -S's cost (the
     # soft program over the items' objects can ground a far larger program)
     goal_ladder = run.ladder(condition.objects(), variant.reduction)
@@ -126,16 +133,9 @@ def search(
     now = time.perf_counter()
     cheap = min(soft_deadline(), now + FALLBACK_SHARE * max(0.0, deadline - now))
     fallback = run.strict(goal_only, goal_ladder, condition.skeleton(), all_actions, cheap)
+    spent = fallback[1].spent
     if not kept_parts:
         return _finish(_standing(fallback, fallback[1], ""), remaining, ruled_out, tmax, len(parts))
-    soft = replace(
-        attempt,
-        domain=soft_ladder[0],
-        widenings=0,
-        outcome=None,
-        spent=fallback[1].spent,
-        reasons=reasons,
-    )
     if fallback[0].status == Status.SOLVED:
         if time.perf_counter() >= deadline:
             standing = _standing(fallback, fallback[1], "no time left to keep more items")
@@ -145,6 +145,25 @@ def search(
         standing = _standing(fallback, fallback[1], why)
         held = _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
         run = replace(run, report=partial(_holding, report, held))
+    if widen_strict is not None:
+        # the whole skeleton over the wider levels of D* (admissible, not safe)
+        now = time.perf_counter()
+        share = now + STRICT_SHARE * max(0.0, deadline - now)
+        widened = replace(widen_strict, spent=spent)
+        result, strict_attempt = run.strict(widened, ladder, plan_skeleton, all_actions, share)
+        if result.status == Status.SOLVED:
+            return result
+        spent, widenings = strict_attempt.spent, strict_attempt.widenings
+        why = f"no plan with every skeleton item ({result.ended}): {result.reason}"
+        reasons = (*attempt.reasons, why)
+    soft = replace(
+        attempt,
+        domain=soft_ladder[0],
+        widenings=0,
+        outcome=None,
+        spent=spent,
+        reasons=reasons,
+    )
     # the last rung: the kept-items optimisation
     chosen_run = run.descend(soft, soft_ladder, solver, certificate, f"0..{tmax}", soft_deadline())
     if chosen_run[0].status != Status.SOLVED and fallback[0].status == Status.SOLVED:
