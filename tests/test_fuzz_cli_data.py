@@ -151,12 +151,12 @@ def test_every_count_flag_is_bounded(param: click.Parameter) -> None:
 
 PINNED_MESSAGES = [
     pytest.param(
-        ["ground", "{a ; b.}"],
+        ["ground", "--mode", "exact", "{a ; b.}"],  # auto grounds it in clingo mode
         "is not supported",
         id="disjunctive head",
     ),
     pytest.param(
-        ["ground", "{a :- #count { X : p(X) } > 1.}"],
+        ["ground", "--mode", "exact", "{a :- #count { X : p(X) } > 1.}"],
         "is not supported",
         id="body aggregate",
     ),
