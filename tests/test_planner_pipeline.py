@@ -294,17 +294,7 @@ def test_a_timeout_is_a_timeout_never_unsolvable() -> None:
 
 
 def test_shortest_plan_first() -> None:
-    ctl = clingo.Control(["--warn=none"])
-    ctl.add("base", [], "at(0,0).")
-    ctl.add(
-        "step",
-        ["t"],
-        "1 { occurs(go,t); occurs(stay,t) } 1.\n"
-        "at(X+1,t) :- at(X,t-1), occurs(go,t).\nat(X,t) :- at(X,t-1), occurs(stay,t).\n"
-        "#show occurs/2.",
-    )
-    ctl.add("check", ["t"], "#external query(t).\n:- query(t), not at(3,t).")
-    outcome = incremental.solve(ctl, t_max=10)
+    outcome = incremental.solve(_walk_to_three(), t_max=10)
     assert outcome.status == "solved" and outcome.horizon == 3
     assert [str(a) for a in outcome.actions] == ["go", "go", "go"]
     ctl2 = clingo.Control(["--warn=none"])
