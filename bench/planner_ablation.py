@@ -37,7 +37,6 @@ import json
 import os
 import random
 import statistics
-import subprocess
 import sys
 import time
 from collections.abc import Sequence
@@ -63,6 +62,7 @@ from reduction_lab.planning.variants import (
     Variant,
     parse_variants,
 )
+from reduction_lab.records import commit as checkout_commit
 from reduction_lab.virtualhome import environment, instances, simulator
 from reduction_lab.virtualhome.instances import Instance
 
@@ -97,21 +97,6 @@ def _configure(located: environment.Environment) -> None:
     ``environment.detect`` configured it here."""
     if located.simulator:
         simulator.configure(located.require_data().resources_dir)
-
-
-def current_commit() -> str:
-    """The checkout's commit, with ``+dirty`` when tracked files differ from it."""
-    root = Path(__file__).resolve().parent.parent
-    commit = subprocess.run(
-        ["git", "rev-parse", "--short", "HEAD"], cwd=root, capture_output=True, text=True
-    ).stdout.strip()
-    dirty = subprocess.run(
-        ["git", "status", "--porcelain", "--untracked-files=no"],
-        cwd=root,
-        capture_output=True,
-        text=True,
-    ).stdout.strip()
-    return (commit or "unknown") + ("+dirty" if dirty else "")
 
 
 def read_results(path: Path) -> list[EvalRow]:
@@ -341,7 +326,7 @@ def main() -> None:
     elif args.instances is None:
         parser.error("--instances is required (unless --from-records or --summarize-only)")
     else:
-        stamp = {"commit": current_commit(), "timeout": args.timeout}
+        stamp = {"commit": checkout_commit() or "unknown", "timeout": args.timeout}
         done: list[EvalRow] = []
         if args.resume and args.out.exists():
             done = read_results(args.out)

@@ -30,18 +30,21 @@ RUN = "run"
 
 def commit(where: Path | None = None) -> str | None:
     """The short hash of the checkout's HEAD (``where``: a path inside it; by default this
-    package's own), or ``None`` outside a git checkout (an installed package)."""
+    package's own), with ``+dirty`` when tracked files differ from it, or ``None`` outside
+    a git checkout (an installed package)."""
+    folder = where or Path(__file__).parent
     try:
-        found = subprocess.run(
-            ["git", "rev-parse", "--short", "HEAD"],
-            capture_output=True,
-            text=True,
-            check=True,
-            cwd=where or Path(__file__).parent,
-        )
+        found = _git(folder, "rev-parse", "--short", "HEAD")
+        changed = _git(folder, "status", "--porcelain", "--untracked-files=no")
     except (OSError, subprocess.CalledProcessError):
         return None
-    return found.stdout.strip() or None
+    return (found + "+dirty" if changed else found) or None
+
+
+def _git(folder: Path, *arguments: str) -> str:
+    return subprocess.run(
+        ["git", *arguments], capture_output=True, text=True, check=True, cwd=folder
+    ).stdout.strip()
 
 
 def run_record(command: str, where: Path | None = None) -> Record:
