@@ -24,7 +24,7 @@ Implies(p & q, ~r)
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterable
+from collections.abc import Collection, Iterable, Iterator
 from functools import cached_property
 from typing import TYPE_CHECKING
 
@@ -74,9 +74,18 @@ class Encoding:
         self.atom_ids: dict[Symbol, int] = {a: k + 1 for k, a in enumerate(program.atoms)}
         self.atoms_by_id: dict[int, Symbol] = {k: a for a, k in self.atom_ids.items()}
         self.pool = IDPool(start_from=len(self.atom_ids) + len(program.rules) + 1)
-        self.rule_ids: dict[GroundRule, int] = {
-            rule: len(self.atom_ids) + k + 1 for k, rule in enumerate(program.rules)
-        }
+        self._first_body = len(self.atom_ids) + 1  # β of the k-th rule is this + k
+
+    @cached_property
+    def rule_ids(self) -> dict[GroundRule, int]:
+        """The body variable β_r of each rule, by rule. Built on first use: the clauses
+        of the whole program number the rules by position, since hashing every rule
+        (a tuple of clingo symbols) is a large share of the cost of starting a solver."""
+        return {rule: self._first_body + k for k, rule in enumerate(self.program.rules)}
+
+    def _numbered_rules(self) -> Iterator[tuple[int, GroundRule]]:
+        """Each rule with its body variable β_r, in the program's order."""
+        return enumerate(self.program.rules, start=self._first_body)
 
     @property
     def atom_count(self) -> int:
@@ -94,10 +103,11 @@ class Encoding:
         """A fresh auxiliary variable."""
         return int(self.pool.id())
 
-    def body_definition(self, rule: GroundRule) -> list[Clause]:
-        """Clauses for β_r ↔ body(r)."""
-        beta = self.body(rule)
-        literals = [self.atom(a) for a in rule.positive] + [-self.atom(a) for a in rule.negative]
+    def body_definition(self, rule: GroundRule, beta: int | None = None) -> list[Clause]:
+        """Clauses for β_r ↔ body(r) (``beta``: β_r when the caller knows it)."""
+        beta = self.body(rule) if beta is None else beta
+        ids = self.atom_ids
+        literals = [ids[a] for a in rule.positive] + [-ids[a] for a in rule.negative]
         clauses = [[-beta, literal] for literal in literals]
         clauses.append([beta] + [-literal for literal in literals])
         return clauses
@@ -105,7 +115,11 @@ class Encoding:
     @cached_property
     def body_definitions(self) -> list[Clause]:
         """β_r ↔ body(r) for every rule."""
-        return [clause for rule in self.program.rules for clause in self.body_definition(rule)]
+        return [
+            clause
+            for beta, rule in self._numbered_rules()
+            for clause in self.body_definition(rule, beta)
+        ]
 
     def loop_formula_clause(self, loop: Collection[Symbol]) -> Clause:
         """LF(L, Π) as one clause over atom and body variables."""
@@ -120,9 +134,10 @@ class Encoding:
         clauses.append(self.loop_formula_clause(loop))
         return CNF(from_clauses=clauses)
 
-    def rule_clauses(self, rule: GroundRule) -> list[Clause]:
-        """The rule as clauses: β_r → head, ¬β_r, or β_r → bounds for a choice."""
-        beta = self.body(rule)
+    def rule_clauses(self, rule: GroundRule, beta: int | None = None) -> list[Clause]:
+        """The rule as clauses: β_r → head, ¬β_r, or β_r → bounds for a choice
+        (``beta``: β_r when the caller knows it)."""
+        beta = self.body(rule) if beta is None else beta
         if rule.choice:
             return self._bound_clauses(rule, beta)
         if not rule.head:
@@ -142,22 +157,26 @@ class Encoding:
 
     def support_clauses(self) -> list[Clause]:
         """Completion's support part: an atom is true only if a rule with it in the head fires."""
-        clauses = []
-        for atom, variable in self.atom_ids.items():
-            rules = self.program.rules_with_head(atom)
-            clauses.append([-variable] + [self.body(rule) for rule in rules])
-        return clauses
+        supports: dict[Symbol, list[int]] = {}
+        for beta, rule in self._numbered_rules():
+            for atom in rule.head:
+                supports.setdefault(atom, []).append(beta)
+        return [[-variable, *supports.get(atom, ())] for atom, variable in self.atom_ids.items()]
+
+    def program_clauses(self) -> list[Clause]:
+        """Every rule as clauses (:meth:`rule_clauses`), in the program's order."""
+        return [
+            clause
+            for beta, rule in self._numbered_rules()
+            for clause in self.rule_clauses(rule, beta)
+        ]
 
     def completion_clauses(self) -> list[Clause]:
         """Clark's completion of the program as clauses (with body definitions).
 
         A plain list: wrapping it in a pysat ``CNF`` copies every clause, which is
         a large share of the cost of starting a solver on a big program."""
-        clauses = list(self.body_definitions)
-        for rule in self.program.rules:
-            clauses += self.rule_clauses(rule)
-        clauses += self.support_clauses()
-        return clauses
+        return [*self.body_definitions, *self.program_clauses(), *self.support_clauses()]
 
     def completion(self) -> CNF:
         """Clark's completion of the program as a CNF (with body definitions)."""

@@ -92,9 +92,7 @@ class _CompletionSearch:
         self.graph = instance.full_graph
         self.forbidden = forbidden
         self.encoding = Encoding(self.program)
-        clauses = list(self.encoding.body_definitions)
-        for rule in self.program.rules:
-            clauses += self.encoding.rule_clauses(rule)
+        clauses = [*self.encoding.body_definitions, *self.encoding.program_clauses()]
         self.solver = Solver(name=CHECK_SAT_BACKEND, bootstrap_with=clauses)
         # A large J (many atoms of Π|_D true) serves many answer sets of Π|_D at once.
         atom_ids = self.encoding.atom_ids

@@ -106,12 +106,12 @@ class IndexedProgram:
         for rule in program.rules:
             if not rule.head:
                 continue  # a constraint has no definite rule in the reduct
-            positive = {index[a] for a in rule.positive}
+            positive = rule.positive  # sorted and free of duplicates (GroundRule)
             number = len(rules)
             for atom in positive:
-                watchers[atom].append(number)
-            for atom in {index[a] for a in rule.negative}:
-                blockers[atom].append(number)
+                watchers[index[atom]].append(number)
+            for atom in rule.negative:
+                blockers[index[atom]].append(number)
             rules.append((tuple(index[a] for a in rule.head), len(positive), rule.choice))
         self._rules = rules
         self._watchers = [tuple(w) for w in watchers]
