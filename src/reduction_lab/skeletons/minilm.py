@@ -58,7 +58,7 @@ class MiniLM:
     heads: int
     eps: float
     max_length: int
-    tokenizer: Any  # tokenizers.Tokenizer (untyped for mypy without the package)
+    tokenizer: Any  # tokenizers' Tokenizer or CompiledTokenizer (untyped without the package)
 
     @property
     def dimensions(self) -> int:
@@ -154,11 +154,27 @@ def _tensors(path: Path) -> dict[str, Array]:
     }
 
 
+def _tokenizer(path: Path, max_length: int) -> Any:
+    """The tokenizer of ``path`` as an encoder of unpadded token ids truncated at
+    ``max_length``: tokenizers 0.x sets this on the tokenizer itself, 1.x compiles a
+    tokenizer from its settings (``encode_batch`` and ``ids`` are the same in both)."""
+    from tokenizers import Tokenizer
+
+    tokenizer = Tokenizer.from_file(str(path))
+    if not hasattr(tokenizer, "compile"):  # tokenizers 0.x
+        tokenizer.no_padding()
+        tokenizer.enable_truncation(max_length)
+        return tokenizer
+    from tokenizers import Truncation
+
+    tokenizer.padding = None
+    tokenizer.truncation = Truncation(max_length=max_length)
+    return tokenizer.compile()
+
+
 def load(where: Path) -> MiniLM:
     """The model in the directory ``where`` (config.json, model.safetensors,
     tokenizer.json and, if there, sentence_bert_config.json)."""
-    from tokenizers import Tokenizer
-
     config = json.loads((where / "config.json").read_text(encoding="utf-8"))
     if config.get("hidden_act") != "gelu" or config.get("position_embedding_type") not in (
         None,
@@ -194,10 +210,8 @@ def load(where: Path) -> MiniLM:
                 output_norm=norm(f"{p}.output"),
             )
         )
-    tokenizer = Tokenizer.from_file(str(where / "tokenizer.json"))
-    tokenizer.no_padding()
     max_length = min(max_length, int(config["max_position_embeddings"]))
-    tokenizer.enable_truncation(max_length)
+    tokenizer = _tokenizer(where / "tokenizer.json", max_length)
     return MiniLM(
         word=t["embeddings.word_embeddings.weight"],
         position=t["embeddings.position_embeddings.weight"],
