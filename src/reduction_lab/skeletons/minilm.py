@@ -160,7 +160,7 @@ def _tokenizer(path: Path, max_length: int) -> Any:
     tokenizer from its settings (``encode_batch`` and ``ids`` are the same in both)."""
     from tokenizers import Tokenizer
 
-    tokenizer = Tokenizer.from_file(str(path))
+    tokenizer: Any = Tokenizer.from_file(str(path))  # its interface depends on the version
     if not hasattr(tokenizer, "compile"):  # tokenizers 0.x
         tokenizer.no_padding()
         tokenizer.enable_truncation(max_length)
