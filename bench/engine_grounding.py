@@ -10,17 +10,24 @@ Hanoi in the guide's shape (n disks, 2^n - 1 moves). Each row grounds
 the same program three ways in the same process: clingo's own `Control.ground` of the
 text (the baseline), our `clingo` mode and our `exact` mode (skipped once it would take
 too long), and reports ground rules, seconds, rules per second and the ratio to the
-baseline. The dependency graph of the `clingo`-mode program is built and timed too.
+baseline. Beside it, clingo's command-line grounding `clingo --text` of the same text (a
+second baseline: the ground program printed, to /dev/null), run in this process through
+`clingo_main` and timed around its `ground` call. The dependency graph of the
+`clingo`-mode program is built and timed too.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
 import sys
+import tempfile
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
 import clingo
+from clingo.application import Application, clingo_main
 
 sys.path.insert(0, str(Path(__file__).parent))
 from common import (
@@ -107,11 +114,52 @@ def clingo_baseline(text: str) -> int:
     return sum(1 for _ in control.symbolic_atoms)
 
 
+class _TextGrounding(Application):
+    """clingo's command line run in this process (``clingo_main``), so that ``--text``, a
+    command-line option the ``Control`` API does not take, applies: ``main`` times the
+    grounding, which prints the ground program as it goes."""
+
+    program_name = "clingo"
+
+    def __init__(self) -> None:
+        self.seconds = 0.0
+
+    def main(self, control: clingo.Control, files: Sequence[str]) -> None:
+        for name in files:
+            control.load(name)
+        began = time.perf_counter()
+        control.ground([("base", [])])
+        self.seconds = time.perf_counter() - began
+
+
+def clingo_text(text: str, repeat: int = 3) -> float:
+    """Seconds of clingo's own ``clingo --text`` grounding of ``text`` (its output to
+    /dev/null), the best of ``repeat``."""
+    best = float("inf")
+    with tempfile.NamedTemporaryFile("w", suffix=".lp") as program:
+        program.write(text)
+        program.flush()
+        sys.stdout.flush()
+        saved, null = os.dup(1), os.open(os.devnull, os.O_WRONLY)
+        os.dup2(null, 1)  # clingo writes the ground program to file descriptor 1
+        try:
+            for _ in range(repeat):
+                run = _TextGrounding()
+                clingo_main(run, ["--text", "--warn=none", program.name])
+                best = min(best, run.seconds)
+        finally:
+            os.dup2(saved, 1)
+            os.close(null)
+            os.close(saved)
+    return best
+
+
 def measure(family: str, size: int, text: str) -> Record:
     """One row's measurements: seconds and ground rules of each way of grounding."""
     program = parse_program(text)
     _atoms, base_seconds = timed(lambda: clingo_baseline(text), repeat=3)
-    guarded, clingo_seconds = timed(lambda: ground(program, mode="clingo"))
+    text_seconds = clingo_text(text)
+    guarded, clingo_seconds = timed(lambda: ground(program, mode="clingo"), repeat=3)
     _components, graph_seconds = timed(
         lambda: strongly_connected_components(dependency_graph(guarded))
     )
@@ -119,6 +167,7 @@ def measure(family: str, size: int, text: str) -> Record:
         "family": family,
         "n": size,
         "baseline_s": base_seconds,
+        "text_s": text_seconds,
         "clingo_rules": len(guarded),
         "clingo_s": clingo_seconds,
         "graph_s": graph_seconds,
@@ -141,6 +190,8 @@ HEADER = [
     "s",
     "rules/s",
     "vs baseline",
+    "clingo --text",
+    "vs --text",
     "G_Π + SCCs s",
     "exact rules",
     "s",
@@ -170,9 +221,18 @@ def cells(r: Record) -> list[object]:
         f"{r['clingo_s']:.2f}",
         f"{r['clingo_rules'] / r['clingo_s']:,.0f}",
         f"{r['clingo_s'] / base:,.0f}×",
+        *_versus_text(r),
         f"{r['graph_s']:.2f}",
         *exact,
     ]
+
+
+def _versus_text(r: Record) -> list[str]:
+    """The ``--text`` baseline and clingo mode's ratio to it (none in older records)."""
+    text = r.get("text_s")
+    if text is None:
+        return ["–", "–"]
+    return [f"{text * 1000:.1f} ms", f"{r['clingo_s'] / text:,.1f}×"]
 
 
 def table(records: Sequence[Record]) -> str:
