@@ -204,6 +204,7 @@ def _registry() -> dict[str, Entry]:
                 _bench_module("theory_battery").merged(r[0], r[1])
             ),
         ),
+        _bench("theory-battery-commits", "theory_battery_commits"),
         _bench("theory-hit-rates", "theory_hit_rates", "rates_table"),
         _bench("theory-hit-seeds", "theory_hit_rates", "seeds_table"),
         *_planner_entries(),
