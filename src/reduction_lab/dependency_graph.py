@@ -20,7 +20,7 @@ may be passed wherever one is read; :meth:`DependencyGraph.to_networkx` gives on
 
 from __future__ import annotations
 
-from collections.abc import Collection, Hashable, Iterable, Iterator, Mapping
+from collections.abc import Callable, Collection, Hashable, Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any, Protocol
 
@@ -163,56 +163,14 @@ def numbered_dependency_graph(program: NumberedProgram) -> DependencyGraph:
     )
 
 
-def _numbered_components(graph: NumberedGraph) -> list[list[int]]:
-    """Tarjan's strongly connected components over atom numbers, iteratively."""
-    size = len(graph.symbols)
-    index = [-1] * size
-    low = [0] * size
-    on_stack = [False] * size
-    stack: list[int] = []
-    found: list[list[int]] = []
-    succ = graph.succ
-    counter = 0
-    for root in graph.nodes:
-        if index[root] >= 0:
-            continue
-        work: list[tuple[int, Iterator[int]]] = [(root, iter(succ[root]))]
-        index[root] = low[root] = counter
-        counter += 1
-        stack.append(root)
-        on_stack[root] = True
-        while work:
-            node, successors = work[-1]
-            for successor in successors:
-                if index[successor] < 0:
-                    index[successor] = low[successor] = counter
-                    counter += 1
-                    stack.append(successor)
-                    on_stack[successor] = True
-                    work.append((successor, iter(succ[successor])))
-                    break
-                if on_stack[successor] and index[successor] < low[node]:
-                    low[node] = index[successor]
-            else:
-                work.pop()
-                if work:
-                    parent = work[-1][0]
-                    if low[node] < low[parent]:
-                        low[parent] = low[node]
-                if low[node] == index[node]:
-                    component = []
-                    while True:
-                        member = stack.pop()
-                        on_stack[member] = False
-                        component.append(member)
-                        if member == node:
-                            break
-                    found.append(component)
-    return found
-
-
 def _components(graph: Digraph) -> list[list[Any]]:
-    """Tarjan's strongly connected components, iteratively.
+    """Tarjan's strongly connected components of ``graph``, iteratively."""
+    return _tarjan(graph, graph.succ.__getitem__)
+
+
+def _tarjan(roots: Iterable[Any], successors_of: Callable[[Any], Iterable[Any]]) -> list[list[Any]]:
+    """Tarjan's strongly connected components of the graph reached from ``roots``,
+    iteratively (over atoms, or over atom numbers for :class:`NumberedGraph`).
 
     Written here rather than taken from networkx: it is the only graph algorithm
     on the path of every command, and importing networkx costs a third of a
@@ -223,10 +181,10 @@ def _components(graph: Digraph) -> list[list[Any]]:
     stack: list[Hashable] = []
     on_stack: set[Hashable] = set()
     found: list[list[Any]] = []
-    for root in graph:
+    for root in roots:
         if root in index:
             continue
-        work: list[tuple[Hashable, Iterator[Any]]] = [(root, iter(graph.succ[root]))]
+        work: list[tuple[Hashable, Iterator[Any]]] = [(root, iter(successors_of(root)))]
         index[root] = low[root] = len(index)
         stack.append(root)
         on_stack.add(root)
@@ -237,7 +195,7 @@ def _components(graph: Digraph) -> list[list[Any]]:
                     index[successor] = low[successor] = len(index)
                     stack.append(successor)
                     on_stack.add(successor)
-                    work.append((successor, iter(graph.succ[successor])))
+                    work.append((successor, iter(successors_of(successor))))
                     break
                 if successor in on_stack:
                     low[node] = min(low[node], index[successor])
@@ -265,7 +223,8 @@ def strongly_connected_components(graph: Digraph) -> list[frozenset[Symbol]]:
         components = [frozenset(c) for c in _components(graph)]
         return sorted(components, key=lambda c: (-len(c), min(c)))
     rank, symbols = numbered.rank, numbered.symbols
-    keyed = sorted((-len(c), min(rank[a] for a in c), c) for c in _numbered_components(numbered))
+    found = _tarjan(numbered.nodes, numbered.succ.__getitem__)
+    keyed = sorted((-len(c), min(rank[a] for a in c), c) for c in found)
     return [frozenset([symbols[a] for a in c]) for _size, _first, c in keyed]
 
 
