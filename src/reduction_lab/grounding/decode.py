@@ -96,6 +96,13 @@ def read_rules(
     interner = Interner()
     numbers, table, number = interner.numbers, interner.atoms, interner.number
 
+    by_symbol_order = table.__getitem__
+
+    def canonical(body: list[int]) -> tuple[int, ...]:
+        """A body's canonical order: clingo's symbol order, as GroundRule's (bodies are
+        short), without duplicates."""
+        return tuple(sorted(set(body), key=by_symbol_order)) if len(body) > 1 else tuple(body)
+
     def numbered(reps: list[int]) -> tuple[int, ...]:
         if decode is not identity:
             reps = [decode(symbol_of(rep))._rep for rep in reps]
@@ -103,10 +110,7 @@ def read_rules(
         for rep in reps:
             k = numbers.get(rep)
             found.append(number(rep) if k is None else k)
-        if len(found) <= 1:
-            return tuple(found)
-        # A body's canonical order is clingo's symbol order (GroundRule's); bodies are short.
-        return tuple(sorted(set(found), key=table.__getitem__))
+        return canonical(found)
 
     plan_numbers: dict[int, int] = {}
 
@@ -121,7 +125,7 @@ def read_rules(
     normal_records = (
         rep for arity in sorted(arities) for rep in atom_reps(control, NORMAL_RECORD, arity)
     )
-    get, by_symbol_order = numbers.get, table.__getitem__
+    get = numbers.get
     new_rule = tuple.__new__  # NumberedRule's own __new__ is a Python call per rule
     for record in normal_records:
         i_rep, *parts = arguments(record)
@@ -134,19 +138,8 @@ def read_rules(
             found = [number(rep) for rep in parts]
         heads = 0 if plan.head is None else 1
         split = heads + len(plan.positive)
-        pos, neg = found[heads:split], found[split:]
-        # A body's canonical order is clingo's symbol order (GroundRule's); bodies are short.
-        rule = new_rule(
-            NumberedRule,
-            (
-                tuple(found[:heads]),
-                tuple(sorted(set(pos), key=by_symbol_order)) if len(pos) > 1 else tuple(pos),
-                tuple(sorted(set(neg), key=by_symbol_order)) if len(neg) > 1 else tuple(neg),
-                False,
-                None,
-                None,
-            ),
-        )
+        head, pos, neg = found[:heads], canonical(found[heads:split]), canonical(found[split:])
+        rule = new_rule(NumberedRule, (tuple(head), pos, neg, False, None, None))
         indexed.append((i, rule))
         if len(indexed) > max_rules:
             raise GroundingLimitError(
