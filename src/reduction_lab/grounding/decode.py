@@ -138,8 +138,8 @@ def read_rules(
             found = [number(rep) for rep in parts]
         heads = 0 if plan.head is None else 1
         split = heads + len(plan.positive)
-        head, pos, neg = found[:heads], canonical(found[heads:split]), canonical(found[split:])
-        rule = new_rule(NumberedRule, (tuple(head), pos, neg, False, None, None))
+        pos, neg = canonical(found[heads:split]), canonical(found[split:])
+        rule = new_rule(NumberedRule, (tuple(found[:heads]), pos, neg, False, None, None))
         indexed.append((i, rule))
         if len(indexed) > max_rules:
             raise GroundingLimitError(
