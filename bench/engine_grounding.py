@@ -253,11 +253,14 @@ def main() -> None:
     records = [run_record("engine_grounding.py")]
     records += [measure("transitive closure", n, transitive_closure(n)) for n in closure_sizes]
     records += [measure("planning (objects)", n, planning(n)) for n in planning_sizes]
-    real = [(queens, [20, 28]), (blocks_world, [8, 12]), (hanoi, [6, 7])]
-    for family, sizes in real:
-        name = {queens: "queens2.lp", blocks_world: "bw.lp (guide)", hanoi: "Towers of Hanoi"}
-        records += [measure(name[family], n, family(n)) for n in sizes[:1] if arguments.quick]
-        records += [measure(name[family], n, family(n)) for n in sizes if not arguments.quick]
+    real = [
+        ("queens2.lp", queens, [20, 28]),
+        ("bw.lp (guide)", blocks_world, [8, 12]),
+        ("Towers of Hanoi", hanoi, [6, 7]),
+    ]
+    for name, family, sizes in real:
+        chosen = sizes[:1] if arguments.quick else sizes
+        records += [measure(name, n, family(n)) for n in chosen]
     if arguments.records:
         write_jsonl_gz(arguments.records, records)
     print(table(records))
