@@ -20,9 +20,9 @@ import pytest
 from conftest import built_in_homes, virtualhome_data_or_skip
 
 from reduction_lab.evaluation import store
-from reduction_lab.evaluation.config import EvalConfig
-from reduction_lab.evaluation.evaluate import evaluate
-from reduction_lab.planning.status import Status
+from reduction_lab.planning import planner as pipeline
+from reduction_lab.planning.planner import PlanResult
+from reduction_lab.planning.status import Ended, Status
 from reduction_lab.planning.variants import NO_REDUCTION
 from reduction_lab.virtualhome import data, environment, instances
 from reduction_lab.virtualhome.instances import Instance, write_jsonl
@@ -162,14 +162,18 @@ def test_an_absent_scheduler_fails_at_once(tmp_path: Path) -> None:
     assert not (tmp_path / "out" / store.RESULTS).exists()
 
 
-def _evaluate_timed(pair: tuple[Instance, EvalConfig]) -> tuple[Status, float, bool]:
-    """One ``-R`` pair evaluated on a worker: its status, its seconds, and whether the
-    worker process is daemonic (a nanny's worker is)."""
-    instance, config = pair
-    started = time.monotonic()
-    row = evaluate(instance, NO_REDUCTION, config)
-    daemonic = multiprocessing.current_process().daemon
-    return row.status, time.monotonic() - started, daemonic
+def _plan_on_worker(
+    pair: tuple[Instance, environment.Environment],
+) -> tuple[PlanResult, float, bool]:
+    """One ``-R`` run of the planner on a worker with a 3 s budget: its result, the
+    seconds the call took there, and whether the worker process is daemonic (a nanny's
+    worker is)."""
+    instance, env = pair
+    started = time.perf_counter()
+    result = pipeline.plan_instance(
+        instance, None, variant=NO_REDUCTION, environment=env, timeout=3.0
+    )
+    return result, time.perf_counter() - started, multiprocessing.current_process().daemon
 
 
 def _one_scene_instance(located: data.DataDir) -> Instance:
@@ -183,14 +187,15 @@ def _one_scene_instance(located: data.DataDir) -> Instance:
 def test_deadlines_hold_on_daemonic_workers(cluster: str) -> None:
     located = virtualhome_data_or_skip()
     instance = _one_scene_instance(located)
-    config = EvalConfig(
-        skeletons="synthetic:none", timeout=3.0, environment=environment.detect(str(located.root))
-    )
+    env = environment.detect(str(located.root))
     with distributed.Client(cluster.replace("dask://", "tcp://")) as client:
-        status, seconds, daemonic = client.submit(_evaluate_timed, (instance, config)).result()
+        result, seconds, daemonic = client.submit(_plan_on_worker, (instance, env)).result()
     assert daemonic
-    assert status is Status.TIMEOUT  # over all objects of a scene: far beyond 3 s
-    assert seconds < 4.0, f"a pair with a 3 s budget took {seconds:.1f} s on a worker"
+    # Only a child killed mid-grounding reports this: a deadline checked in the worker's
+    # own process would wait for the step over every object of the scene (60-115 s).
+    assert result.status is Status.TIMEOUT and result.ended is Ended.DEADLINE
+    assert result.reason.startswith("stopped at the deadline (3 s) while grounding")
+    assert result.t_wall <= seconds < 3.0 + pipeline.TIMEOUT_SLACK
 
 
 class _Counted:
