@@ -68,6 +68,7 @@ from dataclasses import replace
 import clingo
 from clingo import Symbol
 
+from reduction_lab.bulk import collector_paused
 from reduction_lab.errors import (
     GroundingLimitError,
     ReductionLabError,
@@ -235,18 +236,19 @@ def ground(
     bounded = function_free and total_estimate(plans, sizes, len(constants)) <= max_rules
     if mode == "clingo" and not bounded:  # else |D|^variables bounds clingo's work too
         control.register_observer(StatementLimit(STATEMENTS_PER_RULE * max_rules + len(constants)))
-    try:
-        control.add("base", [], "\n".join(lines))
-        control.ground([("base", [])], context=DomainContext(constants))
-    except StatementLimitPassed:
-        raise GroundingLimitError(
-            f"grounding in clingo mode passed the limit of {max_rules} rules and was stopped "
-            f"(more than {STATEMENTS_PER_RULE} ground statements per rule, plus D): a "
-            "recursion the estimate cannot bound, through function terms or arithmetic, or "
-            "a larger ground program; raise --max-ground-rules"
-        ) from None
-    except RuntimeError as error:
-        raise ReductionLabError(f"clingo could not ground the program: {error}") from None
-    numbered = read_rules(control, plans, needs_facts, max_rules, decode)
-    result = GroundProgram.from_numbered(numbered, constants, mode)
+    with collector_paused():  # 10^5 acyclic rules: see reduction_lab.bulk
+        try:
+            control.add("base", [], "\n".join(lines))
+            control.ground([("base", [])], context=DomainContext(constants))
+        except StatementLimitPassed:
+            raise GroundingLimitError(
+                f"grounding in clingo mode passed the limit of {max_rules} rules and was stopped "
+                f"(more than {STATEMENTS_PER_RULE} ground statements per rule, plus D): a "
+                "recursion the estimate cannot bound, through function terms or arithmetic, or "
+                "a larger ground program; raise --max-ground-rules"
+            ) from None
+        except RuntimeError as error:
+            raise ReductionLabError(f"clingo could not ground the program: {error}") from None
+        numbered = read_rules(control, plans, needs_facts, max_rules, decode)
+        result = GroundProgram.from_numbered(numbered, constants, mode)
     return replace(result, notes=(SHOW_IGNORED,)) if program.has_show else result

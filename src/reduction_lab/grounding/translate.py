@@ -62,6 +62,7 @@ from enum import StrEnum
 import clingo
 from clingo import Function, Number, Symbol, TruthValue, ast
 
+from reduction_lab.bulk import collector_paused
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
 from reduction_lab.errors import (
     GroundingLimitError,
@@ -328,6 +329,14 @@ def translate(
     declaration's (an atom that is not an external of the ground program is a
     :class:`ReductionLabError` naming the parameter ``assign``).
     """
+    with collector_paused():  # 10^5 acyclic rules: see reduction_lab.bulk
+        return _translated(program, parts, max_rules, assignments)
+
+
+def _translated(
+    program: Program, parts: Sequence[Part], max_rules: int, assignments: Sequence[Assignment]
+) -> GroundProgram:
+    """:func:`translate` with the collector paused."""
     messages: list[str] = []
     control = clingo.Control(["--warn=none"], logger=lambda _code, text: messages.append(text))
     reader = _Reader(max_rules)
