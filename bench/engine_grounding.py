@@ -43,6 +43,7 @@ from common import (
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
 from reduction_lab.errors import GroundingLimitError
+from reduction_lab.ground_program import GroundingMode
 from reduction_lab.grounding import ground
 from reduction_lab.syntax import parse_program
 
@@ -159,7 +160,7 @@ def measure(family: str, size: int, text: str) -> Record:
     program = parse_program(text)
     _atoms, base_seconds = timed(lambda: clingo_baseline(text), repeat=3)
     text_seconds = clingo_text(text)
-    guarded, clingo_seconds = timed(lambda: ground(program, mode="clingo"), repeat=3)
+    guarded, clingo_seconds = timed(lambda: ground(program, mode=GroundingMode.CLINGO), repeat=3)
     _components, graph_seconds = timed(
         lambda: strongly_connected_components(dependency_graph(guarded))
     )
@@ -175,7 +176,9 @@ def measure(family: str, size: int, text: str) -> Record:
         "exact_s": None,
     }
     try:
-        exact, exact_seconds = timed(lambda: ground(program, mode="exact", max_rules=EXACT_LIMIT))
+        exact, exact_seconds = timed(
+            lambda: ground(program, mode=GroundingMode.EXACT, max_rules=EXACT_LIMIT)
+        )
         record |= {"exact_rules": len(exact), "exact_s": exact_seconds}
     except GroundingLimitError:
         pass  # over the limit: the exact cells stay empty

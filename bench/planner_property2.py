@@ -48,6 +48,7 @@ from common import (
 )
 
 from reduction_lab.generators.planning import random_problem
+from reduction_lab.ground_program import GroundingMode
 from reduction_lab.herbrand import herbrand_universe
 
 
@@ -68,7 +69,7 @@ def check(problem, strict: bool, directory: Path) -> dict:  # type: ignore[no-un
         "--property",
         "admissible,loop-admissible",
         "--mode",
-        "exact",
+        GroundingMode.EXACT,
         "--format",
         "json",
         "--timeout",

@@ -15,7 +15,7 @@ from reduction_lab.errors import ReductionLabError
 from reduction_lab.planning import bounded, incremental
 from reduction_lab.planning import examples as home
 from reduction_lab.planning import planner as pipeline
-from reduction_lab.planning.status import Ended, Status
+from reduction_lab.planning.status import Ended, Status, Work
 from reduction_lab.skeletons.parsing import parse_skeleton
 from reduction_lab.virtualhome import environment
 
@@ -98,7 +98,7 @@ def test_no_widening_after_the_deadline(monkeypatch: pytest.MonkeyPatch) -> None
 def test_the_planner_reports_where_it_was_stopped(monkeypatch: pytest.MonkeyPatch) -> None:
     # grounding that never ends (the fork inherits the patched module)
     def endless(ctl, **options):  # type: ignore[no-untyped-def]
-        options["on_phase"](incremental.Phase("ground", 2, "step(2)", 0.0, 0.0, 0))
+        options["on_phase"](incremental.Phase(Work.GROUND, 2, "step(2)", 0.0, 0.0, 0))
         time.sleep(60)
 
     monkeypatch.setattr(incremental, "solve", endless)

@@ -14,7 +14,7 @@ misses it is a failure of the verifier, not a confirmation of the claim.
 >>> claim = Claim("c", "t", "s", sample=lambda seed, k: seed, check=lambda n: None)
 >>> claim.expectation
 <ClaimVerdict.HOLDS: 'holds'>
->>> Claim("c", "t", "s", sample=lambda s, k: s, check=lambda n: None, kind="existential",
+>>> Claim("c", "t", "s", sample=lambda s, k: s, check=lambda n: None, kind=Kind.EXISTENTIAL,
 ...       expected=ClaimVerdict.HOLDS)
 Traceback (most recent call last):
 ValueError: claim c: an existential claim expects witnessed or not witnessed, not holds
@@ -25,13 +25,20 @@ from __future__ import annotations
 import hashlib
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
-from typing import Any, Literal
+from enum import StrEnum
+from typing import Any
 
 from clingo import Symbol
 
 from reduction_lab.theory.verdicts import ClaimVerdict
 
-Kind = Literal["universal", "existential"]
+
+class Kind(StrEnum):
+    """What a claim states about its inputs."""
+
+    UNIVERSAL = "universal"  # for every input: a counterexample refutes it
+    EXISTENTIAL = "existential"  # for some input: a witness proves it
+
 
 DEFAULT_MAX_RULES = 4
 """The default bound on the number of (non-fact) rules of a generated program."""
@@ -78,9 +85,9 @@ class Outcome:
     by_definition: bool = False
 
 
-_EXPECTABLE: dict[str, tuple[ClaimVerdict, ...]] = {
-    "universal": (ClaimVerdict.HOLDS, ClaimVerdict.COUNTEREXAMPLE),
-    "existential": (ClaimVerdict.WITNESSED, ClaimVerdict.NOT_WITNESSED),
+_EXPECTABLE: dict[Kind, tuple[ClaimVerdict, ...]] = {
+    Kind.UNIVERSAL: (ClaimVerdict.HOLDS, ClaimVerdict.COUNTEREXAMPLE),
+    Kind.EXISTENTIAL: (ClaimVerdict.WITNESSED, ClaimVerdict.NOT_WITNESSED),
 }
 
 
@@ -94,7 +101,7 @@ class Claim:
     sample: Callable[[int, int], Any]
     """``sample(seed, max_rules)``: the input of a seed."""
     check: Callable[[Any], Counterexample | None]
-    kind: Kind = "universal"
+    kind: Kind = Kind.UNIVERSAL
     fixed: bool = False
     """A claim about one fixed input (the example Π′): one sample is enough."""
     sizes: str = ""
@@ -115,6 +122,11 @@ class Claim:
     A scope with fewer rules in all contains none, so there it is expected to hold."""
 
     def __post_init__(self) -> None:
+        try:  # a claim module may spell the kind as its text
+            object.__setattr__(self, "kind", Kind(self.kind))
+        except ValueError:
+            kinds = " or ".join(kind.value for kind in Kind)
+            raise ValueError(f"claim {self.name}: kind {self.kind!r} is not {kinds}") from None
         allowed = _EXPECTABLE[self.kind]
         if self.expected is not None and self.expected not in allowed:
             raise ValueError(
@@ -127,7 +139,7 @@ class Claim:
         """The verdict a correct verifier reports, given enough samples."""
         if self.expected is not None:
             return self.expected
-        return ClaimVerdict.WITNESSED if self.kind == "existential" else ClaimVerdict.HOLDS
+        return ClaimVerdict.WITNESSED if self.kind is Kind.EXISTENTIAL else ClaimVerdict.HOLDS
 
     def expectation_within(self, max_rules: int) -> ClaimVerdict:
         """The verdict expected of an exhaustive run over programs of at most ``max_rules``
@@ -135,7 +147,7 @@ class Claim:
         larger, when the claim holds (is not witnessed) on every such program."""
         if self.smallest_rules is None or max_rules >= self.smallest_rules:
             return self.expectation
-        if self.kind == "existential":
+        if self.kind is Kind.EXISTENTIAL:
             return ClaimVerdict.NOT_WITNESSED
         return ClaimVerdict.HOLDS
 

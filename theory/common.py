@@ -27,7 +27,7 @@ from clingo import Symbol
 from reduction_lab.generators.choices import RandomChooser
 from reduction_lab.generators.domains import ProgramWithDomain, build_program_with_domain
 from reduction_lab.generators.programs import SHAPES, ProgramShape
-from reduction_lab.ground_program import GroundProgram
+from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import ground
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.reductions import Budget, Property, Verdict
@@ -96,11 +96,13 @@ class Case:
         # Built directly (not with prepare_instance, which refuses D = ∅: here an
         # empty D is a legitimate input, HU(Π) itself when Π has no constants).
         universe = herbrand_universe(self.program)
-        full = ground(self.program, None, "exact")
+        full = ground(self.program, None, GroundingMode.EXACT)
         # D = HU(Π) (often so for a planning problem's D*): Π|_D is Π|_HU(Π), ground once.
         same = self.domain == universe
-        reduced = full if same else ground(self.program, self.domain, "exact")
-        return ReductionInstance(self.program, self.domain, universe, "exact", full, reduced)
+        reduced = full if same else ground(self.program, self.domain, GroundingMode.EXACT)
+        return ReductionInstance(
+            self.program, self.domain, universe, GroundingMode.EXACT, full, reduced
+        )
 
     def whole(self) -> Case:
         """The case D = HU(Π), sharing this case's ground program Π|_HU(Π)."""
@@ -110,7 +112,7 @@ class Case:
             instance.program,
             instance.universe,
             instance.universe,
-            "exact",
+            GroundingMode.EXACT,
             instance.full,
             instance.full,
         )

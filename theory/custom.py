@@ -104,7 +104,7 @@ def program_claim(
     check: ProgramCheck,
     *,
     title: str = "",
-    kind: Kind = "universal",
+    kind: Kind = Kind.UNIVERSAL,
     expected: ClaimVerdict | None = None,
     shape: ProgramShape | str | None = None,
 ) -> Claim:
@@ -148,7 +148,7 @@ def planning_claim(
     check: PlanningCheck,
     *,
     title: str = "",
-    kind: Kind = "universal",
+    kind: Kind = Kind.UNIVERSAL,
     expected: ClaimVerdict | None = None,
 ) -> Claim:
     """A claim about a planning problem with a skeleton plan (the samples of the

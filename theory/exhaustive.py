@@ -81,7 +81,7 @@ from reduction_lab.generators.planning import PlanningProblem
 from reduction_lab.generators.sat_reduction import Formula
 from reduction_lab.generators.scopes import SCOPES, AnyScope, Scope, parse_any_scope
 from reduction_lab.generators.specs import ProgramSpec
-from reduction_lab.ground_program import GroundProgram
+from reduction_lab.ground_program import GroundingMode, GroundProgram
 from reduction_lab.grounding import ground
 from reduction_lab.herbrand import herbrand_universe
 from reduction_lab.reductions.instance import ReductionInstance
@@ -251,12 +251,20 @@ def prime(sample: ProgramWithDomain, shared: Shared) -> Case:
         text = sample.spec.text()
         if text not in shared:
             program = case.program
-            shared[text] = (program, herbrand_universe(program), ground(program, None, "exact"))
+            shared[text] = (
+                program,
+                herbrand_universe(program),
+                ground(program, None, GroundingMode.EXACT),
+            )
         program, universe, full = shared[text]
-        reduced = full if sample.domain == universe else ground(program, sample.domain, "exact")
+        reduced = (
+            full
+            if sample.domain == universe
+            else ground(program, sample.domain, GroundingMode.EXACT)
+        )
         case.__dict__["program"] = program
         case.__dict__["instance"] = ReductionInstance(
-            program, sample.domain, universe, "exact", full, reduced
+            program, sample.domain, universe, GroundingMode.EXACT, full, reduced
         )
     return case
 

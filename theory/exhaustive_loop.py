@@ -18,7 +18,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from reduction_lab.theory.base import Claim, Counterexample
+from reduction_lab.theory.base import Claim, Counterexample, Kind
 from reduction_lab.theory.report import ClaimResult
 from reduction_lab.theory.verdicts import Mode
 
@@ -84,7 +84,7 @@ def smallest_text(result: ClaimResult) -> str | None:
     """What an exhaustive hit's minimality rests on, in one line (``None``: no hit)."""
     if result.smallest is None or result.coverage.mode is not Mode.EXHAUSTIVE:
         return None
-    label = "witness" if result.kind == "existential" else "counterexample"
+    label = "witness" if result.kind is Kind.EXISTENTIAL else "counterexample"
     unit = result.coverage.unit
     size = _size_text(unit, result.smallest)
     if result.coverage.errors:

@@ -26,7 +26,7 @@ from reduction_lab.generators.programs import ProgramSpec, build_program
 from reduction_lab.ground_program import GroundProgram, GroundRule
 from reduction_lab.grounding import ground
 from reduction_lab.loops import enumerate_loops
-from reduction_lab.semantics import answer_sets
+from reduction_lab.semantics import Oracle, answer_sets
 from reduction_lab.semantics.reduct import is_answer_set, is_model
 from reduction_lab.theory.base import Claim, Counterexample, atoms_text, program_size
 from reduction_lab.theory.common import PROGRAM_SIZES, shape_for
@@ -66,7 +66,7 @@ def interpretations(program: GroundProgram, seed: int) -> list[frozenset[Symbol]
     sampled = {
         frozenset(a for a in atoms if rng.random() < 0.5) for _ in range(SAMPLED_INTERPRETATIONS)
     }
-    sampled |= set(answer_sets(program, "clingo"))
+    sampled |= set(answer_sets(program, Oracle.CLINGO))
     return sorted(sampled, key=sorted)
 
 
@@ -93,8 +93,8 @@ def check(spec: ProgramSpec) -> Counterexample | None:
             return fail("loop formulas vs the Gelfond-Lifschitz definition", interpretation)
         if by_loops:
             lf_models.add(interpretation)
-    for oracle in ("clingo", "sat", "reduct"):
-        if oracle == "reduct" and len(program.head_atoms) > 20:
+    for oracle in Oracle:
+        if oracle is Oracle.REDUCT and len(program.head_atoms) > 20:
             continue
         found = set(answer_sets(program, oracle))
         if exhaustive and found != lf_models:

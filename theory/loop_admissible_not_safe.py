@@ -17,7 +17,7 @@ from __future__ import annotations
 from reduction_lab.generators.domains import ProgramWithDomain
 from reduction_lab.reductions import Property
 from reduction_lab.theory import reference
-from reduction_lab.theory.base import Claim, Counterexample, atoms_text
+from reduction_lab.theory.base import Claim, Counterexample, Kind, atoms_text
 from reduction_lab.theory.common import (
     PROGRAM_DOMAIN_FAMILY,
     PROGRAM_DOMAIN_SIZES,
@@ -55,7 +55,7 @@ CLAIM = Claim(
     statement=STATEMENT,
     sample=sample_program_with_domain,
     check=check,
-    kind="existential",
+    kind=Kind.EXISTENTIAL,
     sizes=PROGRAM_DOMAIN_SIZES,
     family=PROGRAM_DOMAIN_FAMILY,
 )

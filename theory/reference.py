@@ -31,7 +31,7 @@ from reduction_lab.dependency_graph import dependency_graph, is_nontrivial
 from reduction_lab.dependency_graph import strongly_connected_components as sccs
 from reduction_lab.ground_program import GroundProgram, GroundRule
 from reduction_lab.loops import is_loop, loops_in_component
-from reduction_lab.semantics import answer_sets
+from reduction_lab.semantics import Oracle, answer_sets
 from reduction_lab.semantics.clingo_oracle import load_into_backend
 
 LOOP_LIMIT = 20_000
@@ -45,11 +45,11 @@ class TooManyLoops(Exception):
 @lru_cache(maxsize=8)
 def all_answer_sets(program: GroundProgram) -> list[frozenset[Symbol]]:
     """Every answer set, from clingo (memoised: the claims of a family ask repeatedly)."""
-    return sorted(answer_sets(program, oracle="clingo"), key=sorted)
+    return sorted(answer_sets(program, Oracle.CLINGO), key=sorted)
 
 
 def has_answer_set(program: GroundProgram) -> bool:
-    return next(iter(answer_sets(program, oracle="clingo", limit=1)), None) is not None
+    return next(iter(answer_sets(program, Oracle.CLINGO, limit=1)), None) is not None
 
 
 def with_rules(program: GroundProgram, extra: Iterable[GroundRule]) -> GroundProgram:

@@ -9,8 +9,9 @@ counterexample of a false claim included) or a sample raised an error, and
 :data:`EXIT_UNKNOWN` when nothing contradicts the records but a budget left a claim
 undecided.
 
+>>> from reduction_lab.theory.base import Kind
 >>> from reduction_lab.theory.verdicts import ClaimVerdict, Coverage, Mode
->>> missed = ClaimResult("c", "t", "universal", Coverage(Mode.RANDOM, 200, 200, seed=3),
+>>> missed = ClaimResult("c", "t", Kind.UNIVERSAL, Coverage(Mode.RANDOM, 200, 200, seed=3),
 ...                      None, 1.0, expected=ClaimVerdict.COUNTEREXAMPLE)
 >>> missed.verdict, missed.as_expected, exit_status([missed])
 (<ClaimVerdict.HOLDS: 'holds'>, False, 1)
@@ -25,7 +26,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from reduction_lab.theory.base import Counterexample
+from reduction_lab.theory.base import Counterexample, Kind
 from reduction_lab.theory.verdicts import (
     ClaimVerdict,
     Coverage,
@@ -47,7 +48,7 @@ class ClaimResult:
 
     name: str
     title: str
-    kind: str
+    kind: Kind
     coverage: Coverage
     counterexample: Counterexample | None
     seconds: float
@@ -64,7 +65,7 @@ class ClaimResult:
 
     @property
     def verdict(self) -> ClaimVerdict:
-        return decide(self.coverage.hits, self.coverage, self.kind == "existential")
+        return decide(self.coverage.hits, self.coverage, self.kind is Kind.EXISTENTIAL)
 
     @property
     def verdict_text(self) -> str:

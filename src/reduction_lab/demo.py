@@ -51,7 +51,7 @@ def run(echo: Callable[[str], object], environment: Environment) -> None:
         echo(f"-- Π′|_D for D = {{{names}}} ({len(ground_program)} rules) --")
         echo(ground_program.text().rstrip("\n"))
         for oracle in ORACLES:
-            answers = sorted_answer_sets(ground_program, oracle)  # type: ignore[arg-type]
+            answers = sorted_answer_sets(ground_program, oracle)
             echo(f"answer sets ({oracle:>6}): {_format_answers(answers)}")
         report = check_all(program, frozenset(domain))
         verdicts = ", ".join(f"{result.property}: {result.verdict}" for result in report.results)

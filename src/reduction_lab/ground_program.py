@@ -19,14 +19,23 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
+from enum import StrEnum
 from functools import cached_property
-from typing import Literal
 
 from clingo import Symbol, SymbolType
 
 from reduction_lab.atom_table import AtomTable, NumberedProgram, NumberedRule
 
-GroundingMode = Literal["exact", "clingo"]
+
+class GroundingMode(StrEnum):
+    """How Π|_D is computed (``docs/definitions.md``): ``exact`` instantiates every rule
+    for every assignment of its variables over D, the paper's definition read literally;
+    ``clingo`` is clingo's own grounding with every variable guarded by D, which leaves
+    out instances whose positive body can never hold (the same answer sets)."""
+
+    EXACT = "exact"
+    CLINGO = "clingo"
+
 
 AUXILIARY = "__rl_aux"
 """The predicate of the atoms a translation adds (clingo's own auxiliary atoms, the
@@ -198,7 +207,7 @@ class GroundProgram:
 
     rules: tuple[GroundRule, ...]
     domain: frozenset[Symbol] = field(default_factory=frozenset)
-    mode: GroundingMode = "exact"
+    mode: GroundingMode = GroundingMode.EXACT
     translated: bool = False
     shown: tuple[ShownSymbol, ...] | None = None
     notes: tuple[str, ...] = ()
@@ -209,14 +218,16 @@ class GroundProgram:
     def from_rules(
         rules: Iterable[GroundRule],
         domain: Iterable[Symbol] = (),
-        mode: GroundingMode = "exact",
+        mode: GroundingMode = GroundingMode.EXACT,
     ) -> GroundProgram:
         """Build a program, dropping duplicate rules but keeping first-seen order."""
         return GroundProgram(tuple(dict.fromkeys(rules)), frozenset(domain), mode)
 
     @staticmethod
     def from_numbered(
-        numbered: NumberedProgram, domain: Iterable[Symbol] = (), mode: GroundingMode = "exact"
+        numbered: NumberedProgram,
+        domain: Iterable[Symbol] = (),
+        mode: GroundingMode = GroundingMode.EXACT,
     ) -> GroundProgram:
         """The program of ``numbered`` (rules free of duplicates, bodies in clingo's symbol
         order), which it keeps as its :attr:`numbered` view."""

@@ -41,7 +41,7 @@ from reduction_lab.ground_program import GroundProgram
 from reduction_lab.grounding import Assignment, Part
 from reduction_lab.grounding.translate import PROJECT_NOTE, projected_answer_sets
 from reduction_lab.loops import count_loops, enumerate_loops, external_supports
-from reduction_lab.semantics import ORACLES, optimal_answer_sets, printed_answer_sets
+from reduction_lab.semantics import ORACLES, Oracle, optimal_answer_sets, printed_answer_sets
 from reduction_lab.universe import UniverseKind
 
 LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
@@ -257,9 +257,10 @@ when there is one, as for every command that did its job)."""
 @assign_option
 @click.option(
     "--oracle",
-    type=click.Choice(list(ORACLES)),
-    default="clingo",
+    type=click.Choice([oracle.value for oracle in ORACLES]),
+    default=Oracle.CLINGO.value,
     show_default=True,
+    callback=lambda _ctx, _param, value: Oracle(value),
     help="clingo; sat (completion + loop formulas); reduct (the Gelfond-Lifschitz definition).",
 )
 @click.option(
@@ -301,7 +302,7 @@ def models_command(
     max_rules: int,
     parts: tuple[Part, ...],
     assignments: tuple[Assignment, ...],
-    oracle: str,
+    oracle: Oracle,
     number: int,
     show: str,
     project: bool,
@@ -327,17 +328,17 @@ def models_command(
     ]
     best: tuple[int, ...] | None = None
     if optimal:
-        best, full = optimal_answer_sets(ground_program, oracle)  # type: ignore[arg-type]
+        best, full = optimal_answer_sets(ground_program, oracle)
         answers = sorted(sorted(ground_program.project(a, show == "all")) for a in full)
         if project:
             answers = projected_answer_sets(ground_program, full)
     elif project:
-        every = printed_answer_sets(ground_program, oracle, show_all=True)  # type: ignore[arg-type]
+        every = printed_answer_sets(ground_program, oracle, show_all=True)
         answers = projected_answer_sets(ground_program, every)[: number or None]
     else:
         answers = printed_answer_sets(
             ground_program,
-            oracle,  # type: ignore[arg-type]
+            oracle,
             number or None,
             show_all=show == "all",
         )

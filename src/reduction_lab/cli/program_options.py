@@ -11,7 +11,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Iterable
 from pathlib import Path
-from typing import Any, Literal, TypeVar
+from typing import Any, TypeVar
 
 import click
 import clingo
@@ -37,8 +37,9 @@ from reduction_lab.unsupported import Construct
 
 F = TypeVar("F", bound=Callable[..., Any])
 
-ModeChoice = Literal["auto", "exact", "clingo"]
-"""A ``--mode`` of the theory engine's commands: a grounding mode, or ``auto``."""
+ModeChoice = GroundingMode | None
+"""A ``--mode`` of the theory engine's commands: a grounding mode, or ``None`` for
+``auto`` (the mode the program needs, :func:`resolve_mode`)."""
 
 STDIN = "-"
 """The program file name that means standard input, as for clingo."""
@@ -71,14 +72,15 @@ def domain_option(function: F) -> F:
 def mode_option(function: F) -> F:
     return click.option(
         "--mode",
-        type=click.Choice(["exact", "clingo"]),
-        default="exact",
+        type=click.Choice([m.value for m in GroundingMode]),
+        default=GroundingMode.EXACT.value,
         show_default=True,
+        callback=lambda _ctx, _param, value: GroundingMode(value),
         help="exact: the paper's Π|_D read literally; clingo: clingo's grounding guarded by D.",
     )(function)
 
 
-AUTO: ModeChoice = "auto"
+AUTO = "auto"
 """``--mode auto``: the grounding mode the program needs (:func:`resolve_mode`)."""
 
 
@@ -86,9 +88,10 @@ def engine_mode_option(function: F) -> F:
     """``--mode`` of the theory engine's commands, which also take extended programs."""
     return click.option(
         "--mode",
-        type=click.Choice([AUTO, "exact", "clingo"]),
+        type=click.Choice([AUTO, *(m.value for m in GroundingMode)]),
         default=AUTO,
         show_default=True,
+        callback=lambda _ctx, _param, value: None if value == AUTO else GroundingMode(value),
         help="exact: the paper's Π|_D read literally; clingo: clingo's grounding guarded by "
         "D; auto: clingo for an extended program (aggregates, ...: grounded by clingo and "
         "translated) or one grounded with --part, exact otherwise.",
@@ -96,13 +99,15 @@ def engine_mode_option(function: F) -> F:
 
 
 def resolve_mode(program: Program, mode: ModeChoice, parts: tuple[Part, ...]) -> GroundingMode:
-    """The grounding mode ``--mode`` asks for: ``auto`` is ``clingo`` for an extended
-    program or other parts than ``base`` (the only mode that grounds them) and ``exact``
-    otherwise; an explicit mode is kept (``exact`` on an extended program is then refused
-    with its reason by :func:`~reduction_lab.grounding.ground`)."""
-    if mode == "exact" or mode == "clingo":
+    """The grounding mode ``--mode`` asks for: ``auto`` (``None``) is ``clingo`` for an
+    extended program or other parts than ``base`` (the only mode that grounds them) and
+    ``exact`` otherwise; an explicit mode is kept (``exact`` on an extended program is
+    then refused with its reason by :func:`~reduction_lab.grounding.ground`)."""
+    if mode is not None:
         return mode
-    return "clingo" if program.extended or (parts and parts != BASE) else "exact"
+    if program.extended or (parts and parts != BASE):
+        return GroundingMode.CLINGO
+    return GroundingMode.EXACT
 
 
 def max_rules_option(function: F) -> F:

@@ -37,7 +37,7 @@ from reduction_lab.cli.options import (
 )
 from reduction_lab.generators.scopes import parse_any_scope
 from reduction_lab.jobs import Executor, progress_bar
-from reduction_lab.theory.base import DEFAULT_MAX_RULES, Claim
+from reduction_lab.theory.base import DEFAULT_MAX_RULES, Claim, Kind
 from reduction_lab.theory.battery import ClaimResult, plan, run_battery
 from reduction_lab.theory.claims import CLAIMS, ClaimModuleError, load_claims
 from reduction_lab.theory.exhaustive import (
@@ -284,7 +284,7 @@ def render_table(results: list[ClaimResult]) -> str:
     lines.insert(1, "  ".join("-" * w for w in widths))
     for r in results:
         if r.counterexample is not None:
-            label = "witness" if r.kind == "existential" else "smallest counterexample"
+            label = "witness" if r.kind is Kind.EXISTENTIAL else "smallest counterexample"
             lines += [
                 "",
                 f"{r.name}: {label} found (clingo syntax)",

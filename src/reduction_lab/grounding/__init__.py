@@ -156,7 +156,7 @@ def check_intervals(program: Program, max_rules: int = DEFAULT_MAX_GROUND_RULES)
 def ground(
     program: Program,
     domain: Iterable[Symbol] | None = None,
-    mode: GroundingMode = "exact",
+    mode: GroundingMode = GroundingMode.EXACT,
     max_rules: int = DEFAULT_MAX_GROUND_RULES,
     parts: tuple[Part, ...] = BASE,
     assignments: tuple[Assignment, ...] = (),
@@ -181,10 +181,12 @@ def ground(
     domain only (else an :class:`UnsupportedConstructError` naming the
     parameter ``mode`` or ``domain``, with the reason).
     """
-    if mode not in ("exact", "clingo"):
+    try:
+        mode = GroundingMode(mode)
+    except ValueError:
         raise ReductionLabError(
             "unknown grounding mode (exact or clingo)", parameter="mode", value=repr(mode)
-        )
+        ) from None
     for part in parts:
         known = part.name == "base" or (part.name, len(part.arguments)) in program.parts
         if not known:
@@ -199,7 +201,7 @@ def ground(
         )
     if program.extended or parts != BASE:
         constructs = program.describe_extensions() or "program parts"
-        if mode == "exact":
+        if mode is GroundingMode.EXACT:
             raise UnsupportedConstructError(
                 EXTENDED_EXACT.format(constructs=constructs), parameter="mode", value="exact"
             )
@@ -214,15 +216,15 @@ def ground(
         constants = program_universe(program, max_rules=max_rules).terms
     else:
         constants = frozenset(domain)
-    if mode == "exact":
+    if mode is GroundingMode.EXACT:
         check_estimate(plans, sizes, max_rules, len(constants))
-    needs_facts = mode == "clingo" or any(
+    needs_facts = mode is GroundingMode.CLINGO or any(
         element.positive or element.negative for plan in plans for element in plan.elements
     )
     lines = [str(definition) for definition in program.definitions]
     lines += [f"__rl_dom({constant})." for constant in sorted(constants)]
     function_free = is_function_free(program)
-    if mode == "clingo" and domain is None:
+    if mode is GroundingMode.CLINGO and domain is None:
         guard = no_guard
     else:
         guard = domain_guard if function_free else callback_guard
@@ -234,7 +236,7 @@ def ground(
         lines += meta_rules(plan, mode, guard, encode)
     control = clingo.Control(["--warn=none"])
     bounded = function_free and total_estimate(plans, sizes, len(constants)) <= max_rules
-    if mode == "clingo" and not bounded:  # else |D|^variables bounds clingo's work too
+    if mode is GroundingMode.CLINGO and not bounded:  # else |D|^variables bounds clingo's work too
         control.register_observer(StatementLimit(STATEMENTS_PER_RULE * max_rules + len(constants)))
     with collector_paused():  # 10^5 acyclic rules: see reduction_lab.bulk
         try:

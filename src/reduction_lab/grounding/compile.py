@@ -253,9 +253,9 @@ def meta_rules(
     one ``__rl_e`` per choice element, with atoms written by ``encode``."""
     i = plan.index
     sigma = _tuple(plan.variables)
-    variable_guard = domain_guard if mode == "exact" else guard
+    variable_guard = domain_guard if mode is GroundingMode.EXACT else guard
     guards = [variable_guard(v) for v in plan.guarded_variables]
-    if mode == "exact":
+    if mode is GroundingMode.EXACT:
         body = [*guards, *plan.builtins, *plan.bindings]
     else:
         body = [
@@ -280,7 +280,7 @@ def meta_rules(
         local = _tuple(element.local_variables)
         local_guards = [variable_guard(v) for v in element.guarded_variables]
         body = [f"__rl_i({i},{sigma})", *local_guards, *element.builtins, *element.bindings]
-        if mode == "clingo":
+        if mode is GroundingMode.CLINGO:
             body += [*map(_positive_literal, element.positive)]
             body += [*map(_negative_literal, element.negative)]
         record = ",".join(

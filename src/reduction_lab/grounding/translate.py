@@ -73,6 +73,7 @@ from reduction_lab.errors import (
 from reduction_lab.ground_program import (
     AUXILIARY,
     CostTerm,
+    GroundingMode,
     GroundProgram,
     GroundRule,
     ShownSymbol,
@@ -401,7 +402,7 @@ def _translated(
     result = GroundProgram(
         tuple(dict.fromkeys(translation.rules)),
         frozenset(),
-        "clingo",
+        GroundingMode.CLINGO,
         translated=True,
         shown=tuple(shown),
         notes=notes,

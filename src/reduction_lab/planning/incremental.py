@@ -27,14 +27,14 @@ from dataclasses import dataclass
 
 import clingo
 
-from reduction_lab.planning.status import Status
+from reduction_lab.planning.status import Status, Work
 
 
 @dataclass(frozen=True)
 class Phase:
     """What the loop starts next, with the time spent so far (a progress report)."""
 
-    kind: str  # "ground" | "solve"
+    kind: Work  # GROUND or SOLVE
     horizon: int  # the t of step(t)/check(t) or of the solver call; 0 with base
     part: str  # "base", "step(3)", "length 3"
     t_ground: float
@@ -43,7 +43,7 @@ class Phase:
 
     def describe(self) -> str:
         """``grounding step(3)`` or ``solving for length 3``."""
-        return f"grounding {self.part}" if self.kind == "ground" else f"solving for {self.part}"
+        return f"grounding {self.part}" if self.kind is Work.GROUND else f"solving for {self.part}"
 
 
 @dataclass(frozen=True)
@@ -89,13 +89,13 @@ def solve(
     rules = 0
     extract = extract or occurs_by_step
 
-    def announce(kind: str, horizon: int, part: str) -> None:
+    def announce(kind: Work, horizon: int, part: str) -> None:
         if on_phase is not None:
             on_phase(Phase(kind, horizon, part, t_ground, t_solve, rules))
 
     def ground(parts: list[tuple[str, list[clingo.Symbol]]], horizon: int, part: str) -> None:
         nonlocal t_ground
-        announce("ground", horizon, part)
+        announce(Work.GROUND, horizon, part)
         began = time.perf_counter()
         ctl.ground(parts)
         t_ground += time.perf_counter() - began
@@ -136,7 +136,7 @@ def solve(
             found.append(extract(model))
             return False  # the first model is a shortest plan: stop
 
-        announce("solve", t, f"length {t}")
+        announce(Work.SOLVE, t, f"length {t}")
         began = time.perf_counter()
         finished, result = _solve_until(ctl, on_model, deadline)
         t_solve += time.perf_counter() - began
@@ -217,7 +217,7 @@ def solve_optimal(
     cut = ""
     dropped = [(clingo.Function("keep", [clingo.Number(i)]), False) for i in range(1, items + 1)]
 
-    def announce(kind: str, horizon: int, part: str) -> None:
+    def announce(kind: Work, horizon: int, part: str) -> None:
         if on_phase is not None:
             on_phase(Phase(kind, horizon, part, t_ground, t_solve, rules))
 
@@ -236,14 +236,14 @@ def solve_optimal(
             found.append((occurs_by_step(model), kept))
             return not first
 
-        announce("solve", t, part)
+        announce(Work.SOLVE, t, part)
         began = time.perf_counter()
         finished, result = _solve_assuming(ctl, on_model, deadline, assumptions)
         t_solve += time.perf_counter() - began
         rules = _rules(ctl)
         return finished and not result.interrupted, found
 
-    announce("ground", 0, "base")
+    announce(Work.GROUND, 0, "base")
     began = time.perf_counter()
     ctl.ground([("base", [])])
     t_ground += time.perf_counter() - began
@@ -256,7 +256,7 @@ def solve_optimal(
         parts: list[tuple[str, list[clingo.Symbol]]] = [("check", [clingo.Number(t)])]
         if t > 0:
             parts.insert(0, ("step", [clingo.Number(t)]))
-        announce("ground", t, f"step({t})")
+        announce(Work.GROUND, t, f"step({t})")
         began = time.perf_counter()
         ctl.ground(parts)
         last_step = time.perf_counter() - began

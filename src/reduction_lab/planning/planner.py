@@ -24,7 +24,7 @@ from functools import partial
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.planning import bounded, search, soft
 from reduction_lab.planning.result import PlanResult, Progress
-from reduction_lab.planning.status import Ended, Status
+from reduction_lab.planning.status import Ended, Status, Work
 from reduction_lab.planning.variants import FULL, PLANNER_VARIANTS, Variant
 from reduction_lab.skeletons.language import Item, Skeleton
 from reduction_lab.skeletons.resolution import as_skeleton, resolve_for_instance
@@ -151,8 +151,8 @@ def _stopped(
             ended=Ended.DEADLINE,
             t_wall=wall,
         )
-    t_ground = last.t_ground + (run.since_last if last.kind == "ground" else 0.0)
-    t_solve = last.t_solve + (run.since_last if last.kind == "solve" else 0.0)
+    t_ground = last.t_ground + (run.since_last if last.kind is Work.GROUND else 0.0)
+    t_solve = last.t_solve + (run.since_last if last.kind is Work.SOLVE else 0.0)
     if last.standing is not None:
         # the run already held a certified plan (soft skeletons): it is the answer
         return replace(last.standing, t_ground=t_ground, t_solve=t_solve, t_wall=wall)

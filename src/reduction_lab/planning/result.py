@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from typing import Any
 
-from reduction_lab.planning.status import Ended, Status
+from reduction_lab.planning.status import Ended, Status, Work
 from reduction_lab.planning.variants import PLANNER_VARIANTS, Variant, variant
 
 
@@ -106,7 +106,7 @@ class Progress:
     """Where a planning run is (sent from the planning process before each phase)."""
 
     activity: str  # "grounding step(3)", "solving for length 3", "certifying ..."
-    kind: str  # "ground" | "solve" | "other": where time since the report goes
+    kind: Work  # where the time since the report goes
     level: int
     domain: int  # |D*| at this level
     ground_rules: int

@@ -22,7 +22,7 @@ from reduction_lab.planning import certify as certificates
 from reduction_lab.planning.goal import goal_condition, ground_truth_skeleton
 from reduction_lab.planning.program import build_control, plan_lines
 from reduction_lab.planning.result import PlanResult, Progress
-from reduction_lab.planning.status import Ended, Status
+from reduction_lab.planning.status import Ended, Status, Work
 from reduction_lab.planning.variants import Variant
 from reduction_lab.skeletons.encoding import SkeletonEncoding, encode
 from reduction_lab.skeletons.language import Skeleton
@@ -92,7 +92,7 @@ class Attempt:
     def progress(self, activity: str, step: incremental.Phase | None = None) -> Progress:
         spent = self.spent
         if step is None:
-            kind, rules, t_ground, t_solve = "other", spent.rules, spent.t_ground, spent.t_solve
+            kind, rules, t_ground, t_solve = Work.OTHER, spent.rules, spent.t_ground, spent.t_solve
         else:
             kind, rules = step.kind, step.ground_rules
             t_ground, t_solve = spent.t_ground + step.t_ground, spent.t_solve + step.t_solve

@@ -1,7 +1,8 @@
 """How a planning run ends: its status, and why it ended (the records of every plan).
 
 ``Status`` is the outcome the paper's metrics read (R_sol counts ``solved``); ``Ended``
-says which stage of the planner decided it, for the reader of a row.
+says which stage of the planner decided it, for the reader of a row; ``Work`` what a
+running planner was doing when it last reported (T_ASP's grounding and solving parts).
 """
 
 from __future__ import annotations
@@ -29,3 +30,11 @@ class Ended(StrEnum):
     CERTIFICATE = "certificate"  # no plan passed the full-program certificate
     SIMULATOR = "simulator"  # the simulator rejected the world model's plan
     DEADLINE = "deadline"  # the timeout
+
+
+class Work(StrEnum):
+    """What a planning run's time goes to, as its progress reports say."""
+
+    GROUND = "ground"  # clingo grounding a part (counted in T_ASP's grounding time)
+    SOLVE = "solve"  # clingo solving (T_ASP's solving time)
+    OTHER = "other"  # the rest: checking the skeleton, the certificates (not in T_ASP)

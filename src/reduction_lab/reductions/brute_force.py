@@ -35,7 +35,7 @@ from reduction_lab.reductions.verdicts import (
     UnextendableAnswerSet,
     Witness,
 )
-from reduction_lab.semantics import answer_sets
+from reduction_lab.semantics import Oracle, answer_sets
 from reduction_lab.semantics.reduct import is_model
 
 MAX_BRUTE_FORCE_ATOMS = 16
@@ -43,7 +43,7 @@ MAX_BRUTE_FORCE_ATOMS = 16
 
 
 def _answer_sets(program: GroundProgram) -> list[frozenset[Symbol]]:
-    return sorted(answer_sets(program, oracle="clingo"), key=sorted)
+    return sorted(answer_sets(program, Oracle.CLINGO), key=sorted)
 
 
 def brute_unextendable(instance: ReductionInstance) -> UnextendableAnswerSet | None:

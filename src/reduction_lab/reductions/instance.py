@@ -83,7 +83,7 @@ def validate_domain(
 def prepare_instance(
     program: Program,
     domain: Iterable[Symbol],
-    mode: GroundingMode = "exact",
+    mode: GroundingMode = GroundingMode.EXACT,
     max_rules: int = DEFAULT_MAX_GROUND_RULES,
     *,
     universe: frozenset[Symbol] | None = None,

@@ -13,7 +13,7 @@ auxiliary atoms; :func:`printed_answer_sets` projects them as clingo prints them
 from __future__ import annotations
 
 from collections.abc import Iterator
-from typing import Literal
+from enum import StrEnum
 
 from clingo import Symbol
 
@@ -23,8 +23,16 @@ from reduction_lab.semantics.clingo_oracle import clingo_answer_sets
 from reduction_lab.semantics.reduct import answer_sets_by_definition, is_answer_set, is_model
 from reduction_lab.semantics.sat_oracle import AnswerSetSolver, sat_answer_sets
 
-Oracle = Literal["clingo", "sat", "reduct"]
-ORACLES: tuple[str, ...] = ("clingo", "sat", "reduct")
+
+class Oracle(StrEnum):
+    """The three independent ways to the answer sets (they must agree: Theorem 1)."""
+
+    CLINGO = "clingo"  # clingo on the ground program, fed through its backend
+    SAT = "sat"  # Clark's completion plus loop formulas, python-sat (ASSAT)
+    REDUCT = "reduct"  # the Gelfond-Lifschitz definition, testing candidates
+
+
+ORACLES: tuple[Oracle, ...] = tuple(Oracle)
 
 __all__ = [
     "ORACLES",
@@ -43,25 +51,27 @@ __all__ = [
 
 
 def answer_sets(
-    program: GroundProgram, oracle: Oracle = "clingo", limit: int | None = None
+    program: GroundProgram, oracle: Oracle = Oracle.CLINGO, limit: int | None = None
 ) -> Iterator[frozenset[Symbol]]:
     """The answer sets of a ground program from the chosen oracle (at most ``limit``)."""
-    if oracle == "clingo":
+    try:
+        oracle = Oracle(oracle)
+    except ValueError:
+        raise ReductionLabError(
+            f"unknown oracle '{oracle}' (clingo, sat or reduct)", parameter="oracle"
+        ) from None
+    if oracle is Oracle.CLINGO:
         return clingo_answer_sets(program, limit)
-    if oracle == "sat":
+    if oracle is Oracle.SAT:
         return sat_answer_sets(program, limit)
-    if oracle == "reduct":
-        generator = answer_sets_by_definition(program)
-        if limit is None:
-            return generator
-        return (answer for _, answer in zip(range(limit), generator, strict=False))
-    raise ReductionLabError(
-        f"unknown oracle '{oracle}' (clingo, sat or reduct)", parameter="oracle"
-    )
+    generator = answer_sets_by_definition(program)
+    if limit is None:
+        return generator
+    return (answer for _, answer in zip(range(limit), generator, strict=False))
 
 
 def sorted_answer_sets(
-    program: GroundProgram, oracle: Oracle = "clingo", limit: int | None = None
+    program: GroundProgram, oracle: Oracle = Oracle.CLINGO, limit: int | None = None
 ) -> list[list[Symbol]]:
     """Answer sets as sorted lists of atoms, in a canonical order (for output and comparison)."""
     return sorted(sorted(answer) for answer in answer_sets(program, oracle, limit))
@@ -69,7 +79,7 @@ def sorted_answer_sets(
 
 def printed_answer_sets(
     program: GroundProgram,
-    oracle: Oracle = "clingo",
+    oracle: Oracle = Oracle.CLINGO,
     limit: int | None = None,
     show_all: bool = False,
     optimal: bool = False,
@@ -95,7 +105,7 @@ def printed_answer_sets(
 
 
 def optimal_answer_sets(
-    program: GroundProgram, oracle: Oracle = "clingo"
+    program: GroundProgram, oracle: Oracle = Oracle.CLINGO
 ) -> tuple[tuple[int, ...] | None, list[frozenset[Symbol]]]:
     """The least cost (``None`` without answer sets) and the answer sets that have it,
     picked out of all answer sets: the costs of :meth:`GroundProgram.cost`, compared
