@@ -11,6 +11,7 @@ from reduction_lab import demo as demo_module
 from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import (
     CLINGO_COUNT,
+    Format,
     data_dir_option,
     domain_option,
     emit_json,
@@ -62,7 +63,7 @@ LOOP_COUNT_LIMIT = 100_000  # per SCC, for the summary line of `loops`
 @max_rules_option
 @part_option
 @assign_option
-@format_option("text", "json")
+@format_option(Format.TEXT, Format.JSON)
 def ground_command(
     files: tuple[str, ...],
     domain_text: str | None,
@@ -71,13 +72,13 @@ def ground_command(
     max_rules: int,
     parts: tuple[Part, ...],
     assignments: tuple[Assignment, ...],
-    output_format: str,
+    output_format: Format,
 ) -> None:
     """Print Π|_D, the ground program of PROG.lp over D."""
     _program, ground_program = ground_from_options(
         files, domain_text, mode, max_rules, universe_kind, parts, assignments
     )
-    if output_format == "json":
+    if output_format is Format.JSON:
         record: dict[str, Any] = {
             "domain": symbols(ground_program.domain),
             "mode": ground_program.mode,
@@ -121,7 +122,7 @@ def _echo_notes(program: GroundProgram) -> None:
 @max_rules_option
 @part_option
 @assign_option
-@format_option("text", "json", "dot")
+@format_option(Format.TEXT, Format.JSON, Format.DOT)
 def graph_command(
     files: tuple[str, ...],
     domain_text: str | None,
@@ -130,7 +131,7 @@ def graph_command(
     max_rules: int,
     parts: tuple[Part, ...],
     assignments: tuple[Assignment, ...],
-    output_format: str,
+    output_format: Format,
 ) -> None:
     """Print the positive dependency graph G_Π of Π|_D: atoms, arcs and SCCs."""
     _program, ground_program = ground_from_options(
@@ -139,7 +140,7 @@ def graph_command(
     graph = dependency_graph(ground_program)
     components = strongly_connected_components(graph)
     arcs = sorted(graph.edges)
-    if output_format == "json":
+    if output_format is Format.JSON:
         emit_json(
             {
                 "atoms": symbols(graph.nodes),
@@ -147,7 +148,7 @@ def graph_command(
                 "sccs": [symbols(component) for component in components],
             }
         )
-    elif output_format == "dot":
+    elif output_format is Format.DOT:
         click.echo(_dot(graph, components), nl=False)
     else:
         click.echo(f"% {graph.number_of_nodes()} atoms, {graph.number_of_edges()} arcs")
@@ -192,7 +193,7 @@ def _dot(graph: DependencyGraph, components: list[frozenset[Symbol]]) -> str:
 @assign_option
 @limit_option("loops, in the order they are enumerated")
 @click.option("--formulas", is_flag=True, help="Print each loop's external supports and LF(L, Π).")
-@format_option("text", "json")
+@format_option(Format.TEXT, Format.JSON)
 def loops_command(
     files: tuple[str, ...],
     domain_text: str | None,
@@ -203,7 +204,7 @@ def loops_command(
     assignments: tuple[Assignment, ...],
     limit: int | None,
     formulas: bool,
-    output_format: str,
+    output_format: Format,
 ) -> None:
     """Enumerate the loops of Π|_D (singletons included), SCC by SCC."""
     _program, ground_program = ground_from_options(
@@ -213,7 +214,7 @@ def loops_command(
     loops = list(enumerate_loops(graph, limit=None if limit is None else limit + 1))
     complete = limit is None or len(loops) <= limit
     loops = loops[:limit] if limit is not None else loops
-    described = formulas or output_format == "json"
+    described = formulas or output_format is Format.JSON
     entries: list[dict[str, Any]] = []
     for loop in loops:
         entry: dict[str, Any] = {"atoms": symbols(loop)}
@@ -221,7 +222,7 @@ def loops_command(
             entry["external_supports"] = [str(r) for r in external_supports(loop, ground_program)]
             entry["formula"] = str(loop_formula_sympy(loop, ground_program))
         entries.append(entry)
-    if output_format == "json":
+    if output_format is Format.JSON:
         emit_json({"loops": entries, "complete": complete})
         return
     for entry in entries:
@@ -293,7 +294,7 @@ when there is one, as for every command that did its job)."""
     help="Only the answer sets of least cost (#minimize, weak constraints), picked out of "
     "all of them (not with -n).",
 )
-@format_option("text", "json")
+@format_option(Format.TEXT, Format.JSON)
 def models_command(
     files: tuple[str, ...],
     domain_text: str | None,
@@ -307,7 +308,7 @@ def models_command(
     show: str,
     project: bool,
     optimal: bool,
-    output_format: str,
+    output_format: Format,
 ) -> None:
     """Compute the answer sets of Π|_D with one of the three oracles (exit 20: none)."""
     _program, ground_program = ground_from_options(
@@ -342,7 +343,7 @@ def models_command(
             number or None,
             show_all=show == "all",
         )
-    if output_format == "json":
+    if output_format is Format.JSON:
         found: dict[str, Any] = {
             "oracle": oracle,
             "answer_sets": [[str(a) for a in s] for s in answers],

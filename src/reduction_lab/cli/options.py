@@ -21,6 +21,7 @@ from __future__ import annotations
 import json
 import sys
 from collections.abc import Callable
+from enum import StrEnum
 from typing import Any, TypeVar
 
 import click
@@ -95,18 +96,28 @@ def timeout_option(scope: str, default: float | None = None) -> Callable[[F], F]
     return decorate
 
 
-def format_option(*choices: str) -> Callable[[F], F]:
-    """``--format``: ``text`` first and the default, then ``json`` (then any other)."""
-    if choices[:2] != ("text", "json"):
+class Format(StrEnum):
+    """A command's ``--format``."""
+
+    TEXT = "text"  # for a reader
+    JSON = "json"  # for a program: one JSON document on stdout
+    DOT = "dot"  # Graphviz (``graph``)
+
+
+def format_option(*choices: Format) -> Callable[[F], F]:
+    """``--format``: ``text`` first and the default, then ``json`` (then any other),
+    parsed into a :class:`Format`."""
+    if choices[:2] != (Format.TEXT, Format.JSON):
         raise ValueError(f"--format choices start with text, json; got {choices}")
 
     def decorate(function: F) -> F:
         return click.option(
             "--format",
             "output_format",
-            type=click.Choice(list(choices)),
-            default=choices[0],
+            type=click.Choice([choice.value for choice in choices]),
+            default=choices[0].value,
             show_default=True,
+            callback=lambda _ctx, _param, value: Format(value),
             help="Output format (JSON goes to stdout, errors to stderr).",
         )(function)
 
@@ -237,6 +248,7 @@ __all__ = [
     "WORKERS",
     "AliasedOption",
     "DaskAddress",
+    "Format",
     "PropertyList",
     "RelationSignature",
     "Seconds",

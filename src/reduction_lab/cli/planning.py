@@ -12,6 +12,7 @@ import click
 from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import (
     SKELETON,
+    Format,
     SkeletonSource,
     count,
     data_dir_option,
@@ -131,7 +132,7 @@ def _text(result: PlanResult) -> str:
     help="The paper's planner: no plan when none satisfies the whole skeleton "
     "(default: drop the items no plan satisfies, listed as dropped).",
 )
-@format_option("text", "json")
+@format_option(Format.TEXT, Format.JSON)
 @data_dir_option("for the simulator's resource files")
 @click.option(
     "--demo",
@@ -150,7 +151,7 @@ def plan_command(
     timeout: float,
     no_certify: bool,
     strict_skeleton: bool,
-    output_format: str,
+    output_format: Format,
     data_dir: str | None,
     demo: bool,
 ) -> None:
@@ -165,7 +166,7 @@ def plan_command(
     located = environment.detect(data_dir)
 
     if demo:
-        if output_format == "json":
+        if output_format is Format.JSON:
             click.echo(json.dumps(home.demo_record(located), indent=2))
         else:
             home.run(click.echo, located)
@@ -189,7 +190,7 @@ def plan_command(
         all_actions=all_actions,
         strict_skeleton=strict_skeleton,
     )
-    if output_format == "json":
+    if output_format is Format.JSON:
         click.echo(json.dumps(result.to_json(), indent=2))
     else:
         click.echo(_text(result))

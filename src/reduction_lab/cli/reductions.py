@@ -18,6 +18,7 @@ from reduction_lab.cli.options import (
     POSITIVE,
     PROPERTIES,
     RELATION,
+    Format,
     emit_json,
     examples,
     format_option,
@@ -77,7 +78,7 @@ def _check_options(function: F) -> F:
             help="SAT calls allowed for each property; undecided ones are 'unknown'.",
         ),
         max_rules_option,
-        format_option("text", "json"),
+        format_option(Format.TEXT, Format.JSON),
     ]
     for option in reversed(options):
         function = option(function)
@@ -138,7 +139,7 @@ def check_command(
     timeout: float | None,
     max_sat_calls: int | None,
     max_rules: int,
-    output_format: str,
+    output_format: Format,
     universe_kind: UniverseKind,
 ) -> int:
     """Decide whether D is an admissible, safe and loop-admissible reduction of PROG.lp.
@@ -153,7 +154,7 @@ def check_command(
     report = _run_checks(
         program, domain, universe, properties, mode, timeout, max_sat_calls, max_rules
     )
-    if output_format == "json":
+    if output_format is Format.JSON:
         emit_json(report.to_json())
     else:
         print_report(report)
@@ -190,7 +191,7 @@ def reduce_command(
     timeout: float | None,
     max_sat_calls: int | None,
     max_rules: int,
-    output_format: str,
+    output_format: Format,
     universe_kind: UniverseKind,
 ) -> int:
     """Compute D*, the least superset of the seed closed under the fact relations.
@@ -216,7 +217,7 @@ def reduce_command(
             max_rules,
         )
     relation_names = [f"{name}/{arity}" for name, arity in closure.relations]
-    if output_format == "json":
+    if output_format is Format.JSON:
         emit_json(
             {
                 "seed": symbols(closure.seed),

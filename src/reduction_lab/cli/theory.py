@@ -30,6 +30,7 @@ from reduction_lab.cli.options import (
     POSITIVE,
     SECONDS,
     AliasedOption,
+    Format,
     count,
     examples,
     format_option,
@@ -132,7 +133,7 @@ from reduction_lab.theory.verdicts import Mode, expectation_text
     show_default=True,
     help="With --scope: refuse (exit 2) a scope with more (Π, D) pairs, or programs.",
 )
-@format_option("text", "json")
+@format_option(Format.TEXT, Format.JSON)
 @click.pass_context
 def verify_command(
     ctx: click.Context,
@@ -146,7 +147,7 @@ def verify_command(
     executor: str | None,
     scope: str | None,
     max_pairs: int,
-    output_format: str,
+    output_format: Format,
 ) -> None:
     """Run the theory battery: every claim of the paper on seeded random samples (or, with
     --scope, on every (Π, D) of a scope), and exit 0 only if each verdict is the one the
@@ -158,7 +159,7 @@ def verify_command(
     total = sum(plan(claim, samples) for claim in chosen)
     where = Executor.parse(executor, workers)
     with progress_bar(
-        "verifying", total, show=sys.stderr.isatty() and output_format == "text"
+        "verifying", total, show=sys.stderr.isatty() and output_format is Format.TEXT
     ) as bar:
         results = run_battery(
             chosen,
@@ -175,7 +176,7 @@ def verify_command(
 def finish(
     ctx: click.Context,
     results: list[ClaimResult],
-    output_format: str,
+    output_format: Format,
     head: str = "",
     extra: dict[str, object] | None = None,
     tail: list[str] | None = None,
@@ -183,7 +184,7 @@ def finish(
     """Print the report (``head`` above the table, ``tail`` below it; ``extra`` JSON
     fields), one line on stderr per problem, and exit with the run's status."""
     status = exit_status(results)
-    if output_format == "json":
+    if output_format is Format.JSON:
         report = {**(extra or {}), "claims": [r.to_json() for r in results]}
         click.echo(json.dumps(report | {"exit_status": status}, indent=2))
     else:
@@ -204,7 +205,7 @@ def verify_scope(
     scope: str,
     max_pairs: int,
     time_limit: float | None,
-    output_format: str,
+    output_format: Format,
 ) -> None:
     """``verify --scope``: the enumerable claims decided on every input of the scope, the
     others listed as not enumerable; a usage error (exit 2) when the scope is unknown or

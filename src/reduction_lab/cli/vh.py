@@ -15,6 +15,7 @@ from reduction_lab.cli.group import main_group
 from reduction_lab.cli.options import (
     NON_NEGATIVE,
     POSITIVE,
+    Format,
     data_dir_option,
     examples,
     format_option,
@@ -171,14 +172,14 @@ def instances_command(
     help="Perturbed scripts per instance.",
 )
 @seed_option("the perturbations")
-@format_option("text", "json")
+@format_option(Format.TEXT, Format.JSON)
 @workers_option(jobs_alias=True)
 @data_dir_option("for the simulator's resource files")
 def agree_command(
     instances_file: Path,
     perturb: int,
     seed: int,
-    output_format: str,
+    output_format: Format,
     workers: int,
     data_dir: str | None,
 ) -> None:
@@ -198,7 +199,7 @@ def agree_command(
             processes=workers,
             data_dir=located,
         )
-    if output_format == "json":
+    if output_format is Format.JSON:
         click.echo(json.dumps(report.to_json(), indent=2))
     else:
         click.echo(report.to_text())

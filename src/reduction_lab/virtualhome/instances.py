@@ -26,6 +26,7 @@ from reduction_lab.jobs import Executor, interrupts_deferred, run
 from reduction_lab.virtualhome import data, files, simulator
 from reduction_lab.virtualhome.data import DataDir, Program
 from reduction_lab.virtualhome.scene import SceneGraph, graph_problem
+from reduction_lab.virtualhome.simulator import Prepared
 
 _VIEWS = ("initial", "final")
 
@@ -170,11 +171,11 @@ def _prepare(program: Program, scene: int, scene_graph: dict[str, Any], seed: in
         scene_graph,
         instance_seed(seed, scene, program.id),
     )
-    if preparation.status != "executable":
-        reason = preparation.status
-        if preparation.status == "not_executable":
+    if preparation.status is not Prepared.EXECUTABLE:
+        reason = str(preparation.status)
+        if preparation.status is Prepared.NOT_EXECUTABLE:
             reason = f"not executable: {failure_kind(preparation.message)}"
-        elif preparation.status == "error":
+        elif preparation.status is Prepared.ERROR:
             reason = f"preparation error: {preparation.message.split(':')[0]}"
         return Outcome(program.id, scene, None, reason)
     assert preparation.init_graph is not None and preparation.final_graph is not None

@@ -18,6 +18,7 @@ import sys
 import types
 from collections.abc import Iterator
 from dataclasses import dataclass
+from enum import StrEnum
 from pathlib import Path
 from typing import Any
 
@@ -48,11 +49,20 @@ class Execution:
     final_graph: dict[str, Any]
 
 
+class Prepared(StrEnum):
+    """What VirtualHome's ``check_script`` made of one program on one scene."""
+
+    EXECUTABLE = "executable"
+    UNPARSABLE = "unparsable"  # the script's lines are not VirtualHome's syntax
+    NOT_EXECUTABLE = "not_executable"  # the executor rejected a line
+    ERROR = "error"  # the preparation itself failed (its asserts, a missing key)
+
+
 @dataclass(frozen=True)
 class Preparation:
     """The outcome of VirtualHome's ``check_script`` for one program on one scene."""
 
-    status: str  # "executable", "unparsable", "not_executable" or "error"
+    status: Prepared
     message: str
     init_graph: dict[str, Any] | None
     final_graph: dict[str, Any] | None
@@ -317,10 +327,10 @@ def prepare(
             )
         )
     except Exception as error:  # the preparation's own asserts and KeyErrors
-        return Preparation("error", f"{type(error).__name__}: {error}", None, None, (), ())
+        return Preparation(Prepared.ERROR, f"{type(error).__name__}: {error}", None, None, (), ())
     if message is None:
         return Preparation(
-            "unparsable", "script cannot be parsed by VirtualHome", None, None, (), ()
+            Prepared.UNPARSABLE, "script cannot be parsed by VirtualHome", None, None, (), ()
         )
     lines = tuple(_format_line(line) for line in script)
     mapping = tuple(
@@ -328,14 +338,16 @@ def prepare(
     )
     if final_state is None or not graph_states or "is not executable" in message:
         return Preparation(
-            "not_executable",
+            Prepared.NOT_EXECUTABLE,
             message,
             graph_states[0] if graph_states else None,
             None,
             lines,
             mapping,
         )
-    return Preparation("executable", message, graph_states[0], graph_states[-1], lines, mapping)
+    return Preparation(
+        Prepared.EXECUTABLE, message, graph_states[0], graph_states[-1], lines, mapping
+    )
 
 
 def _format_line(script_line: Any) -> str:
