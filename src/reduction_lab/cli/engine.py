@@ -274,10 +274,11 @@ when there is one, as for every command that did its job)."""
 )
 @click.option(
     "--show",
-    "show",
+    "show_all",
     type=click.Choice(["shown", "all"]),
     default="shown",
     show_default=True,
+    callback=lambda _ctx, _param, value: value == "all",
     help="shown: each answer set as clingo prints it (#show), for an extended program; "
     "all: every atom. Auxiliary atoms (__rl_aux) are never printed.",
 )
@@ -305,7 +306,7 @@ def models_command(
     assignments: tuple[Assignment, ...],
     oracle: Oracle,
     number: int,
-    show: str,
+    show_all: bool,
     project: bool,
     optimal: bool,
     output_format: Format,
@@ -330,7 +331,7 @@ def models_command(
     best: tuple[int, ...] | None = None
     if optimal:
         best, full = optimal_answer_sets(ground_program, oracle)
-        answers = sorted(sorted(ground_program.project(a, show == "all")) for a in full)
+        answers = sorted(sorted(ground_program.project(a, show_all)) for a in full)
         if project:
             answers = projected_answer_sets(ground_program, full)
     elif project:
@@ -341,7 +342,7 @@ def models_command(
             ground_program,
             oracle,
             number or None,
-            show_all=show == "all",
+            show_all=show_all,
         )
     if output_format is Format.JSON:
         found: dict[str, Any] = {
