@@ -105,8 +105,7 @@ def search(
         return encode(_kept_skeleton(kept_parts, outcome.kept or frozenset(), goal))
 
     def soft_deadline() -> float:
-        now = time.perf_counter()
-        return deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * max(0.0, deadline - now))
+        return deadline - min(CERTIFY_RESERVE, CERTIFY_SHARE * _left(deadline))
 
     spent, widenings, reasons = attempt.spent, 0, attempt.reasons
     widen_strict: Attempt | None = None
@@ -114,8 +113,7 @@ def search(
         # the top rung first: the paper's search on the whole skeleton over D*, which most
         # skeletons satisfy; its plan wins, at the strict run's cost. Its widenings wait
         # until the goal-only plan is held: a wider grounding cannot be cut short
-        now = time.perf_counter()
-        share = now + STRICT_SHARE * max(0.0, deadline - now)
+        share = _share_of_left(deadline, STRICT_SHARE)
         result, strict_attempt = run.strict(attempt, ladder[:1], plan_skeleton, all_actions, share)
         if result.status == Status.SOLVED:
             return result
@@ -130,8 +128,7 @@ def search(
     # soft program over the items' objects can ground a far larger program)
     goal_ladder = run.ladder(condition.objects(), variant.reduction)
     goal_only = replace(attempt, domain=goal_ladder[0], widenings=0, outcome=None, spent=spent)
-    now = time.perf_counter()
-    cheap = min(soft_deadline(), now + FALLBACK_SHARE * max(0.0, deadline - now))
+    cheap = min(soft_deadline(), _share_of_left(deadline, FALLBACK_SHARE))
     fallback = run.strict(goal_only, goal_ladder, condition.skeleton(), all_actions, cheap)
     spent = fallback[1].spent
     if not kept_parts:
@@ -147,8 +144,7 @@ def search(
         run = replace(run, report=partial(_holding, report, held))
     if widen_strict is not None:
         # the whole skeleton over the wider levels of D* (admissible, not safe)
-        now = time.perf_counter()
-        share = now + STRICT_SHARE * max(0.0, deadline - now)
+        share = _share_of_left(deadline, STRICT_SHARE)
         widened = replace(widen_strict, spent=spent)
         result, strict_attempt = run.strict(widened, ladder, plan_skeleton, all_actions, share)
         if result.status == Status.SOLVED:
@@ -172,6 +168,16 @@ def search(
         standing = _standing(fallback, chosen_run[1], why)
         return _finish(standing, remaining, ruled_out, tmax, len(parts), widenings)
     return _finish(chosen_run, remaining, ruled_out, tmax, len(parts), widenings)
+
+
+def _left(deadline: float) -> float:
+    """The seconds left before ``deadline`` (a ``time.perf_counter()`` value), at least 0."""
+    return max(0.0, deadline - time.perf_counter())
+
+
+def _share_of_left(deadline: float, share: float) -> float:
+    """The deadline of a rung given ``share`` of the time left before ``deadline``."""
+    return time.perf_counter() + share * _left(deadline)
 
 
 def _holding(report: bounded.Report, held: PlanResult, progress: Progress) -> None:
