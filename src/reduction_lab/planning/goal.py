@@ -31,11 +31,9 @@ from reduction_lab.skeletons.language import (
     skeleton_from_script,
 )
 from reduction_lab.virtualhome.instances import Instance
-from reduction_lab.virtualhome.scene import SceneGraph, as_scene
+from reduction_lab.virtualhome.scene import Relation, SceneGraph, as_scene
 from reduction_lab.virtualhome.scripts import ScriptLine, parse_script
-from reduction_lab.virtualhome.world_model import WorldState
-
-_RELATION_FLUENT = {"INSIDE": "in", "ON": "on", "CLOSE": "close", "FACING": "facing"}
+from reduction_lab.virtualhome.world_model import FLUENT_RELATIONS, WorldState
 
 
 @dataclass(frozen=True)
@@ -94,11 +92,11 @@ def state_terms(graph: SceneGraph | Mapping[str, Any] | WorldState) -> frozenset
     state = graph if isinstance(graph, WorldState) else WorldState.from_graph(graph)
     terms = {f"state({n},{s.lower()})" for n, s in state.states}
     for source, kind, target in state.relations:
-        if kind in _RELATION_FLUENT:
-            terms.add(f"{_RELATION_FLUENT[kind]}({source},{target})")
-        elif kind == "HOLDS_RH":
+        if kind in FLUENT_RELATIONS:
+            terms.add(f"{Relation(kind).fluent}({source},{target})")
+        elif kind == Relation.HOLDS_RH:
             terms.add(f"holds({source},rh,{target})")
-        elif kind == "HOLDS_LH":
+        elif kind == Relation.HOLDS_LH:
             terms.add(f"holds({source},lh,{target})")
     return frozenset(terms)
 
@@ -117,18 +115,19 @@ def goal_condition(instance: Instance) -> GoalCondition:
     }
     # a state both added and removed cannot be; VirtualHome's states are exclusive pairs
     held: set[int] = set()
+    placed = (Relation.INSIDE, Relation.ON)
     for source, kind, target in after.relations - before.relations:
-        if kind in ("HOLDS_RH", "HOLDS_LH") and source == character:
+        if kind in (Relation.HOLDS_RH, Relation.HOLDS_LH) and source == character:
             held.add(target)
-        elif kind in ("INSIDE", "ON") and target not in rooms and character not in (source, target):
-            positive.add(f"{_RELATION_FLUENT[kind]}({source},{target})")
-        elif kind == "INSIDE" and source == character and target in rooms:
+        elif kind in placed and target not in rooms and character not in (source, target):
+            positive.add(f"{Relation(kind).fluent}({source},{target})")
+        elif kind == Relation.INSIDE and source == character and target in rooms:
             positive.add(f"in({source},{target})")
-        elif kind == "ON" and source == character:
+        elif kind == Relation.ON and source == character:
             positive.add(f"on({source},{target})")
     for source, kind, target in before.relations - after.relations:
-        if kind in ("INSIDE", "ON") and target not in rooms and character not in (source, target):
-            negative.add(f"{_RELATION_FLUENT[kind]}({source},{target})")
+        if kind in placed and target not in rooms and character not in (source, target):
+            negative.add(f"{Relation(kind).fluent}({source},{target})")
     return GoalCondition(character, frozenset(positive), frozenset(negative), frozenset(held))
 
 

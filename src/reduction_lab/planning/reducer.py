@@ -37,7 +37,7 @@ from typing import Any
 from clingo import Number, Symbol
 
 from reduction_lab.reductions.domain_closure import closed_under
-from reduction_lab.virtualhome.scene import SceneGraph, as_scene
+from reduction_lab.virtualhome.scene import Relation, SceneGraph, as_scene
 
 LEVELS = (0, 1, 2, 3)
 FULL = 3  # the level that does not reduce
@@ -75,19 +75,20 @@ def relation_pairs(
         )
 
     pairs: set[tuple[int, int]] = set()
+    holds = (Relation.HOLDS_RH, Relation.HOLDS_LH)
     for edge in scene.edges:
-        a, b, kind = edge.from_id, edge.to_id, edge.relation.upper()
+        a, b, kind = edge.from_id, edge.to_id, edge.kind
         if a not in scene or b not in scene:
             continue
-        if kind in ("INSIDE", "ON") or (kind in ("HOLDS_RH", "HOLDS_LH") and a in character):
+        if kind in (Relation.INSIDE, Relation.ON) or (kind in holds and a in character):
             pairs.add((a, b))
-        if kind == "ON" and props(b) & {"SITTABLE", "LIEABLE"}:
+        if kind is Relation.ON and props(b) & {"SITTABLE", "LIEABLE"}:
             pairs.add((b, a))
         if level < 1:
             continue
-        if (kind == "CLOSE" and a in character) or (kind == "CLOSE" and holdable(a)):
+        if kind is Relation.CLOSE and (a in character or holdable(a)):
             pairs.add((a, b))
-        if kind == "INSIDE" and "CAN_OPEN" in props(b) and not scene.node(b).is_room:
+        if kind is Relation.INSIDE and "CAN_OPEN" in props(b) and not scene.node(b).is_room:
             pairs.add((b, a))
     return frozenset(pairs)
 
@@ -97,7 +98,7 @@ def neighbours(graph: SceneGraph | Mapping[str, Any], of: Iterable[int]) -> froz
     members = set(of)
     found: set[int] = set()
     for edge in as_scene(graph).edges:
-        if edge.relation.upper() in ("CLOSE", "FACING"):
+        if edge.kind in (Relation.CLOSE, Relation.FACING):
             a, b = edge.from_id, edge.to_id
             if a in members:
                 found.add(b)

@@ -44,7 +44,7 @@ from reduction_lab.skeletons.sources.rough import (
     scene_classes,
 )
 from reduction_lab.virtualhome.affordances import SceneAffordances
-from reduction_lab.virtualhome.scene import SceneGraph, as_scene
+from reduction_lab.virtualhome.scene import Relation, SceneGraph, as_scene
 from reduction_lab.virtualhome.scripts import ACTION_ARITY, ScriptLine, ScriptObject
 
 # The text embedded for each VirtualHome action (its readable name).
@@ -247,7 +247,7 @@ class SceneIndex:
         rooms = set(scene.rooms())
         room_of: dict[int, int] = {}
         for edge in scene.edges:
-            if edge.relation == "INSIDE" and edge.to_id in rooms:
+            if edge.kind is Relation.INSIDE and edge.to_id in rooms:
                 room_of.setdefault(edge.from_id, edge.to_id)
         for room in rooms:
             room_of[room] = room

@@ -22,10 +22,11 @@ from reduction_lab.errors import ReductionLabError
 from reduction_lab.virtualhome import files, simulator, world_model
 from reduction_lab.virtualhome.data import DataDir
 from reduction_lab.virtualhome.instances import Instance
+from reduction_lab.virtualhome.scene import Relation
 from reduction_lab.virtualhome.scripts import ScriptLine, format_script, parse_script, to_node_ids
 
 # Relations compared exactly, and the character's states SITTING/LYING with the rest.
-EXACT_RELATIONS = ("INSIDE", "ON", "HOLDS_RH", "HOLDS_LH")
+EXACT_RELATIONS = (Relation.INSIDE, Relation.ON, Relation.HOLDS_RH, Relation.HOLDS_LH)
 
 
 @dataclass(frozen=True)
@@ -168,7 +169,8 @@ def compare(replay: world_model.Replay, expected: world_model.WorldState) -> str
         if ours != theirs:
             return _difference(f"{kind} differs", ours, theirs)
 
-    for kind, uncertain in (("CLOSE", replay.uncertain_close), ("FACING", replay.uncertain_facing)):
+    loose = ((Relation.CLOSE, replay.uncertain_close), (Relation.FACING, replay.uncertain_facing))
+    for kind, uncertain in loose:
         ours = frozenset(r for r in model.restricted([kind]) if (r[0], r[2]) not in uncertain)
         theirs = frozenset(r for r in expected.restricted([kind]) if (r[0], r[2]) not in uncertain)
         if ours != theirs:

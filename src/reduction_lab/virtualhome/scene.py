@@ -26,11 +26,41 @@ from __future__ import annotations
 
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
+from enum import StrEnum
 from functools import cached_property
 from typing import Any
 
 CHARACTER_CLASS = "character"
 ROOM_CATEGORY = "Rooms"
+
+
+class Relation(StrEnum):
+    """The relation types of VirtualHome's executor (``simulation/evolving_graph/
+    environment.py``'s ``Relation``), as scene graphs spell them.
+
+    >>> Relation.INSIDE.fluent, Relation.HOLDS_RH.fluent, Relation.of_fluent("on")
+    ('in', 'holds_rh', <Relation.ON: 'ON'>)
+    """
+
+    ON = "ON"
+    INSIDE = "INSIDE"
+    BETWEEN = "BETWEEN"
+    CLOSE = "CLOSE"
+    FACING = "FACING"
+    HOLDS_RH = "HOLDS_RH"
+    HOLDS_LH = "HOLDS_LH"
+    SITTING = "SITTING"
+
+    @property
+    def fluent(self) -> str:
+        """The world model's name of the relation (``relation(in,5,2)``, the fluent
+        ``in(5,2)``): the type in lower case, INSIDE as ``in`` as the paper writes it."""
+        return "in" if self is Relation.INSIDE else self.value.lower()
+
+    @staticmethod
+    def of_fluent(name: str) -> Relation:
+        """The relation a world-model name stands for (``in`` is INSIDE)."""
+        return Relation.INSIDE if name == "in" else Relation(name.upper())
 
 
 @dataclass(frozen=True)
@@ -83,6 +113,14 @@ class Edge:
     from_id: int
     relation: str
     to_id: int
+
+    @property
+    def kind(self) -> Relation | None:
+        """The relation's type, ``None`` for one VirtualHome's executor does not know."""
+        try:
+            return Relation(self.relation.upper())
+        except ValueError:
+            return None
 
     @staticmethod
     def from_json(record: Mapping[str, Any]) -> Edge:

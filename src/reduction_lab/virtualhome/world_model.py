@@ -21,28 +21,28 @@ from typing import Any
 import clingo
 
 from reduction_lab.errors import ReductionLabError
-from reduction_lab.virtualhome.scene import SceneGraph, as_scene
+from reduction_lab.virtualhome.scene import Relation, SceneGraph, as_scene
 from reduction_lab.virtualhome.scripts import ScriptLine
 
 ENCODINGS = ("domain", "step", "replay")
 
-# Graph relation type -> name in relation/3 facts (the paper writes relation(in,5,2)).
-RELATION_NAMES: Mapping[str, str] = {
-    "INSIDE": "in",
-    "ON": "on",
-    "CLOSE": "close",
-    "FACING": "facing",
-    "BETWEEN": "between",
-    "HOLDS_RH": "holds_rh",
-    "HOLDS_LH": "holds_lh",
-}
-# Fluent name -> graph relation type, for reading a state back as a graph.
-FLUENT_RELATIONS: Mapping[str, str] = {
-    "in": "INSIDE",
-    "on": "ON",
-    "close": "CLOSE",
-    "facing": "FACING",
-}
+MODELLED = frozenset(
+    (
+        Relation.INSIDE,
+        Relation.ON,
+        Relation.CLOSE,
+        Relation.FACING,
+        Relation.BETWEEN,
+        Relation.HOLDS_RH,
+        Relation.HOLDS_LH,
+    )
+)
+"""The relations given to the world model as ``relation/3`` facts (SITTING is not read by
+any action it models)."""
+FLUENT_RELATIONS = frozenset((Relation.INSIDE, Relation.ON, Relation.CLOSE, Relation.FACING))
+"""The relations the world model keeps as fluents ``in(X,Y)``, ``on``, ``close``,
+``facing`` (HOLDS is the fluent ``holds(C,H,O)``; BETWEEN is static)."""
+_FLUENT_NAMES = frozenset(relation.fluent for relation in FLUENT_RELATIONS)
 _IDENTIFIER = re.compile(r"^[a-z][A-Za-z0-9_]*$")
 
 
@@ -61,7 +61,7 @@ class WorldState:
         relations = frozenset(
             (e.from_id, e.relation.upper(), e.to_id)
             for e in scene.edges
-            if e.relation.upper() != "BETWEEN"
+            if e.kind is not Relation.BETWEEN
         )
         return WorldState(states, relations)
 
@@ -163,12 +163,11 @@ def graph_facts(
         source, target = edge.from_id, edge.to_id
         if source not in kept or target not in kept:
             continue
-        kind = edge.relation.upper()
-        relation = RELATION_NAMES.get(kind)
-        if relation is None:
+        kind = edge.kind
+        if kind not in MODELLED:
             continue
-        facts.append(f"relation({relation},{source},{target}).")
-        if kind != "BETWEEN":
+        facts.append(f"relation({kind.fluent},{source},{target}).")
+        if kind is not Relation.BETWEEN:
             relations.add((source, kind, target))
     return GraphFacts("\n".join(facts) + "\n", frozenset(states), frozenset(relations))
 
@@ -206,16 +205,6 @@ _REPLAY_SHOW = """
 #show settable/2.
 #show h(F,T) : h(F,T), horizon(T).
 """
-
-_RELATION_KIND = {
-    "in": "INSIDE",
-    "on": "ON",
-    "close": "CLOSE",
-    "facing": "FACING",
-    "holds_rh": "HOLDS_RH",
-    "holds_lh": "HOLDS_LH",
-    "between": "BETWEEN",
-}
 
 
 def replay(
@@ -271,7 +260,11 @@ def replay(
                 violations.append(Violation(step.number - 1, str(action), str(reason)))
             elif name == "changeable":
                 changeable.add(
-                    (arguments[1].number, _RELATION_KIND[arguments[0].name], arguments[2].number)
+                    (
+                        arguments[1].number,
+                        Relation.of_fluent(arguments[0].name),
+                        arguments[2].number,
+                    )
                 )
             elif name == "settable":
                 settable.add((arguments[0].number, arguments[1].name.upper()))
@@ -292,8 +285,9 @@ def _read_fluent(
         return
     if fluent.name == "state":
         states.add((arguments[0].number, arguments[1].name.upper()))
-    elif fluent.name in FLUENT_RELATIONS:
-        relations.add((arguments[0].number, FLUENT_RELATIONS[fluent.name], arguments[1].number))
+    elif fluent.name in _FLUENT_NAMES:
+        relation = Relation.of_fluent(fluent.name)
+        relations.add((arguments[0].number, relation, arguments[1].number))
     elif fluent.name == "holds":
-        hand = "HOLDS_RH" if arguments[1].name == "rh" else "HOLDS_LH"
+        hand = Relation.HOLDS_RH if arguments[1].name == "rh" else Relation.HOLDS_LH
         relations.add((arguments[0].number, hand, arguments[2].number))
