@@ -20,6 +20,7 @@ from typing import TypeVar
 from reduction_lab import records
 
 T = TypeVar("T")
+S = TypeVar("S")
 Record = records.Record
 
 RUN = records.RUN
@@ -34,6 +35,22 @@ def timed(function: Callable[[], T], repeat: int = 1) -> tuple[T, float]:
     for _ in range(repeat):
         start = time.perf_counter()
         result = function()
+        best = min(best, time.perf_counter() - start)
+    return result, best
+
+
+def timed_fresh(
+    make: Callable[[], S], function: Callable[[S], T], repeat: int = 1
+) -> tuple[T, float]:
+    """:func:`timed` of ``function(make())``, a new ``make()`` for each run, untimed: no
+    run finds what an earlier one cached on its input (the engine keeps a program's rule
+    plans), so each is timed as a user's first call is."""
+    best = float("inf")
+    result: T
+    for _ in range(repeat):
+        value = make()
+        start = time.perf_counter()
+        result = function(value)
         best = min(best, time.perf_counter() - start)
     return result, best
 

@@ -24,6 +24,7 @@ import sys
 import tempfile
 import time
 from collections.abc import Sequence
+from functools import partial
 from pathlib import Path
 
 import clingo
@@ -38,6 +39,7 @@ from common import (
     read_jsonl_gz,
     run_record,
     timed,
+    timed_fresh,
     write_jsonl_gz,
 )
 
@@ -157,10 +159,12 @@ def clingo_text(text: str, repeat: int = 3) -> float:
 
 def measure(family: str, size: int, text: str) -> Record:
     """One row's measurements: seconds and ground rules of each way of grounding."""
-    program = parse_program(text)
     _atoms, base_seconds = timed(lambda: clingo_baseline(text), repeat=3)
     text_seconds = clingo_text(text)
-    guarded, clingo_seconds = timed(lambda: ground(program, mode=GroundingMode.CLINGO), repeat=3)
+    parsed = partial(parse_program, text)  # each run grounds a program of its own
+    guarded, clingo_seconds = timed_fresh(
+        parsed, partial(ground, mode=GroundingMode.CLINGO), repeat=3
+    )
     _components, graph_seconds = timed(
         lambda: strongly_connected_components(dependency_graph(guarded))
     )
@@ -176,8 +180,8 @@ def measure(family: str, size: int, text: str) -> Record:
         "exact_s": None,
     }
     try:
-        exact, exact_seconds = timed(
-            lambda: ground(program, mode=GroundingMode.EXACT, max_rules=EXACT_LIMIT)
+        exact, exact_seconds = timed_fresh(
+            parsed, partial(ground, mode=GroundingMode.EXACT, max_rules=EXACT_LIMIT)
         )
         record |= {"exact_rules": len(exact), "exact_s": exact_seconds}
     except GroundingLimitError:
