@@ -11,10 +11,12 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
+from functools import partial
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).parent))
+from clingo import Symbol
 from common import (
     Record,
     add_record_options,
@@ -22,12 +24,13 @@ from common import (
     measurements,
     read_jsonl_gz,
     run_record,
-    timed,
+    timed_fresh,
     write_jsonl_gz,
 )
 
 from reduction_lab.dependency_graph import dependency_graph, strongly_connected_components
 from reduction_lab.generators import random_program
+from reduction_lab.ground_program import GroundProgram
 from reduction_lab.grounding import ground
 from reduction_lab.loops import count_loops
 from reduction_lab.semantics import AnswerSetSolver, clingo_answer_sets
@@ -68,16 +71,20 @@ def loops_of(program) -> tuple[int, bool]:
     return total, complete
 
 
-def measure(name: str, program) -> Record:
-    """One program's measurements: enumeration seconds of both, SAT calls, loops."""
-    answers_clingo, clingo_seconds = timed(lambda: list(clingo_answer_sets(program)), repeat=3)
+def measure(name: str, make: Callable[[], GroundProgram]) -> Record:
+    """One program's measurements: enumeration seconds of both, SAT calls, loops; each
+    run on a ground program made for it by ``make`` (untimed), as a user's first call."""
+    answers_clingo, clingo_seconds = timed_fresh(
+        make, lambda program: list(clingo_answer_sets(program)), repeat=3
+    )
 
-    def by_sat():
+    def by_sat(program: GroundProgram) -> tuple[list[frozenset[Symbol]], int, int]:
         with AnswerSetSolver(program) as solver:
             return list(solver.answer_sets()), solver.loop_formulas_added, solver.sat_calls
 
-    (answers_sat, added, calls), sat_seconds = timed(by_sat, repeat=3)
+    (answers_sat, added, calls), sat_seconds = timed_fresh(make, by_sat, repeat=3)
     assert sorted(map(sorted, answers_sat)) == sorted(map(sorted, answers_clingo))
+    program = make()
     loops, complete = loops_of(program)
     return {
         "program": name,
@@ -135,16 +142,21 @@ def main() -> None:
     quick = arguments.quick
     records = [run_record("engine_answer_sets.py")]
     for n in [4, 8, 12] if quick else [4, 8, 12, 16, 20]:
-        records.append(measure(f"complete loop n={n}", ground(parse_program(complete_loop(n)))))
+        records.append(
+            measure(f"complete loop n={n}", partial(ground, parse_program(complete_loop(n))))
+        )
     for n in [8, 16] if quick else [8, 16, 32, 64]:
-        program = ground(parse_program(ring_with_choices(n)))
-        records.append(measure(f"ring with choices n={n}", program))
+        records.append(
+            measure(
+                f"ring with choices n={n}", partial(ground, parse_program(ring_with_choices(n)))
+            )
+        )
     for seed in range(2 if quick else 6):
-        program = ground(random_program(seed, "positive", max_rules=8, max_constants=4))
-        records.append(measure(f"random positive seed={seed}", program))
+        positive = random_program(seed, "positive", max_rules=8, max_constants=4)
+        records.append(measure(f"random positive seed={seed}", partial(ground, positive)))
     for seed in range(2 if quick else 4):
-        program = ground(random_program(seed, "negative", max_rules=8, max_constants=4))
-        records.append(measure(f"random negative seed={seed}", program))
+        negative = random_program(seed, "negative", max_rules=8, max_constants=4)
+        records.append(measure(f"random negative seed={seed}", partial(ground, negative)))
     if arguments.records:
         write_jsonl_gz(arguments.records, records)
     print(table(records))
