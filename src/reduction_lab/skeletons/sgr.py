@@ -31,6 +31,7 @@ from __future__ import annotations
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from enum import StrEnum
 from typing import Any
 
 from reduction_lab.errors import ReductionLabError
@@ -100,18 +101,23 @@ REPLACEMENT_ACTIONS = tuple(a for a in ACTION_ARITY if a != "LOOKAT_MEDIUM")
 _BY_KEY = {re.sub(r"[^A-Z]", "", a): a for a in REPLACEMENT_ACTIONS} | {a: a for a in ACTION_ARITY}
 
 
+class CorrectionKind(StrEnum):
+    """What SGR changed in a step of the initial plan."""
+
+    ACTION = "action"  # the action replaced by the closest valid one
+    OBJECT = "object"  # an object class replaced by the closest one in the scene
+    SPELLING = "spelling"  # an action written differently, e.g. SWITCH_ON
+    EXTRA_OBJECTS = "extra_objects"  # objects beyond the action's arity cut
+    DROP = "drop"  # a step with too few objects left out
+
+
 @dataclass(frozen=True)
 class Correction:
-    """One change SGR made to step ``step`` of the initial plan.
-
-    ``kind``: ``action`` or ``object`` (a term replaced by the closest valid one, with
-    its cosine ``similarity``), ``spelling`` (an action written differently, e.g.
-    ``SWITCH_ON``), ``extra_objects`` (objects beyond the action's arity cut), or
-    ``drop`` (a step with too few objects left out).
-    """
+    """One change SGR made to step ``step`` of the initial plan (an ``action`` or
+    ``object`` replacement has the cosine ``similarity`` of the replacement)."""
 
     step: int
-    kind: str
+    kind: CorrectionKind
     original: str
     replacement: str
     similarity: float | None = None
@@ -204,7 +210,9 @@ def refine(
                 continue
             match = closest(backend, obj.name, object_names)
             corrections.append(
-                Correction(index, "object", obj.name, match.candidate, match.similarity)
+                Correction(
+                    index, CorrectionKind.OBJECT, obj.name, match.candidate, match.similarity
+                )
             )
             objects.append(RoughObject(match.candidate, obj.number))
         action = valid_action(step.action)
@@ -212,18 +220,22 @@ def refine(
             same_arity = [a for a in REPLACEMENT_ACTIONS if ACTION_ARITY[a] == len(objects)]
             match = closest(backend, step.action, same_arity or REPLACEMENT_ACTIONS, ACTION_TEXT)
             action = match.candidate
-            corrections.append(Correction(index, "action", step.action, action, match.similarity))
+            corrections.append(
+                Correction(index, CorrectionKind.ACTION, step.action, action, match.similarity)
+            )
         elif action != step.action:
-            corrections.append(Correction(index, "spelling", step.action, action))
+            corrections.append(Correction(index, CorrectionKind.SPELLING, step.action, action))
         arity = ACTION_ARITY[action]
         if len(objects) < arity:
             corrections.append(
-                Correction(index, "drop", RoughStep(action, tuple(objects)).format(), "")
+                Correction(
+                    index, CorrectionKind.DROP, RoughStep(action, tuple(objects)).format(), ""
+                )
             )
             continue
         if len(objects) > arity:
             cut = " ".join(o.format() for o in objects[arity:])
-            corrections.append(Correction(index, "extra_objects", cut, ""))
+            corrections.append(Correction(index, CorrectionKind.EXTRA_OBJECTS, cut, ""))
             objects = objects[:arity]
         refined.append(RoughStep(action, tuple(objects)))
         origin.append(index)
@@ -345,7 +357,9 @@ def ground(
     if margin is None:
         return SGRResult(resolve(refined, scene), refined, corrections, backend.name, origin)
     index = SceneIndex.of(scene)
-    replaced = {c.step for c in corrections if c.kind in ("object", "action")}
+    replaced = {
+        c.step for c in corrections if c.kind in (CorrectionKind.OBJECT, CorrectionKind.ACTION)
+    }
     touched = [i in replaced for i in origin]
     affordances = SceneAffordances.of(scene)
     fitted = feasibility.fit(
@@ -353,7 +367,7 @@ def ground(
     )
     lines, by_node = resolve_admitted(fitted.steps, index, fitted)
     drops = tuple(
-        Correction(i, "drop", RoughStep(r.action, r.objects).format(), "")
+        Correction(i, CorrectionKind.DROP, RoughStep(r.action, r.objects).format(), "")
         for i, r in zip(origin, refined, strict=True)
         if i in fitted.dropped
     )
@@ -392,7 +406,7 @@ def ground_unrefined(
             or any(o.name not in classes for o in step.objects)
             or len(step.objects) != ACTION_ARITY[action]
         ):
-            corrections.append(Correction(index, "drop", step.format(), ""))
+            corrections.append(Correction(index, CorrectionKind.DROP, step.format(), ""))
             continue
         kept.append(RoughStep(action, step.objects))
         origin.append(index)

@@ -29,12 +29,18 @@ from reduction_lab.errors import ReductionLabError
 from reduction_lab.skeletons import embeddings as em
 from reduction_lab.skeletons import sgr
 from reduction_lab.skeletons import sources as ss
+from reduction_lab.skeletons.sources.rough import CorruptionKind
 from reduction_lab.virtualhome import data, environment, instances
 from reduction_lab.virtualhome.data import DataDir
 from reduction_lab.virtualhome.scene import SceneGraph
 from reduction_lab.virtualhome.scripts import parse_script
 
-TERM_KINDS = ("misname:compound", "misname:plural", "misname:synonym", "action_synonym")
+TERM_KINDS = (
+    CorruptionKind.MISNAME_COMPOUND,
+    CorruptionKind.MISNAME_PLURAL,
+    CorruptionKind.MISNAME_SYNONYM,
+    CorruptionKind.ACTION_SYNONYM,
+)
 
 
 def scene_program_instances(
@@ -113,7 +119,7 @@ def accuracy(
                 terms[corruption.kind][1] += 1
                 got = replaced.get((corruption.step, corruption.corrupted))
                 terms[corruption.kind][0] += got == corruption.original
-            elif corruption.kind == "hallucinate":
+            elif corruption.kind is CorruptionKind.HALLUCINATE:
                 hallucinated += 1
         for line, step in zip(result.lines, result.steps, strict=True):
             source_line = plan.origin[step]

@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 from collections.abc import Iterable, Mapping
 from dataclasses import asdict, dataclass
+from enum import StrEnum
 from typing import Any, Protocol
 
 from reduction_lab.virtualhome.instances import Instance
@@ -102,11 +103,23 @@ def scene_classes(graph: SceneGraph | Mapping[str, Any]) -> frozenset[str]:
     return as_scene(graph).class_names()
 
 
+class CorruptionKind(StrEnum):
+    """The errors the synthetic noise model makes (``docs/sgr.md``)."""
+
+    SWAP = "swap"  # two neighbouring steps exchanged
+    HALLUCINATE = "hallucinate"  # a step made up
+    MISNAME_COMPOUND = "misname:compound"  # an object class without its underscores
+    MISNAME_PLURAL = "misname:plural"
+    MISNAME_SYNONYM = "misname:synonym"
+    ACTION_SYNONYM = "action_synonym"  # an action named by a synonym (SHUT for CLOSE)
+    DROP_PREPARATORY = "drop_preparatory"  # a preparatory step (a walk, a find) left out
+
+
 @dataclass(frozen=True)
 class Corruption:
     """One error the noise model made: its kind, the output step, what it changed."""
 
-    kind: str
+    kind: CorruptionKind
     step: int
     original: str
     corrupted: str

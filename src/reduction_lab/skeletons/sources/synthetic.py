@@ -15,6 +15,7 @@ from typing import Any
 from reduction_lab.errors import ReductionLabError
 from reduction_lab.skeletons.sources.rough import (
     Corruption,
+    CorruptionKind,
     InitialPlan,
     RoughObject,
     RoughStep,
@@ -255,7 +256,9 @@ def corrupt(
         if rng.random() < model.swap:
             steps[i], steps[i + 1] = steps[i + 1], steps[i]
             origin[i], origin[i + 1] = origin[i + 1], origin[i]
-            corruptions.append(Corruption("swap", i, steps[i + 1].format(), steps[i].format()))
+            corruptions.append(
+                Corruption(CorruptionKind.SWAP, i, steps[i + 1].format(), steps[i].format())
+            )
             i += 2
         else:
             i += 1
@@ -274,7 +277,9 @@ def corrupt(
         steps, origin = out_steps, out_origin
     for index, source in enumerate(origin):
         if source is None:
-            corruptions.append(Corruption("hallucinate", index, "", steps[index].format()))
+            corruptions.append(
+                Corruption(CorruptionKind.HALLUCINATE, index, "", steps[index].format())
+            )
 
     renamed: dict[str, tuple[str, str]] = {}
     for name in sorted({o.name for s in steps for o in s.objects if o.name in valid}):
@@ -288,7 +293,9 @@ def corrupt(
         for obj in step.objects:
             if obj.name in renamed:
                 kind, new = renamed[obj.name]
-                corruptions.append(Corruption(f"misname:{kind}", index, obj.name, new))
+                corruptions.append(
+                    Corruption(CorruptionKind(f"misname:{kind}"), index, obj.name, new)
+                )
                 obj = RoughObject(new, obj.number)
             objects.append(obj)
         steps[index] = RoughStep(step.action, tuple(objects))
@@ -296,10 +303,10 @@ def corrupt(
     for index, step in enumerate(steps):
         if step.action in ACTION_SYNONYMS and rng.random() < model.action_synonym:
             new = rng.choice(ACTION_SYNONYMS[step.action])
-            corruptions.append(Corruption("action_synonym", index, step.action, new))
+            corruptions.append(Corruption(CorruptionKind.ACTION_SYNONYM, index, step.action, new))
             steps[index] = RoughStep(new, step.objects)
 
-    corruptions += [Corruption("drop_preparatory", -1, text, "") for text in dropped]
+    corruptions += [Corruption(CorruptionKind.DROP_PREPARATORY, -1, text, "") for text in dropped]
     return tuple(steps), tuple(origin), tuple(corruptions)
 
 
