@@ -33,7 +33,7 @@ import clingo
 from clingo import Symbol, SymbolType, ast
 
 from reduction_lab.errors import DomainError, ProgramSyntaxError
-from reduction_lab.syntax import Program, check_characters
+from reduction_lab.syntax import Program, check_characters, plain_fact_arguments
 
 _T = ast.ASTType
 
@@ -150,9 +150,12 @@ def evaluate_ground_terms(program: Program, terms: Iterable[str]) -> list[list[S
 
 def herbrand_universe(program: Program) -> frozenset[Symbol]:
     """HU(Π): the constants of the program, as documented in this module."""
-    texts = sorted({str(term) for rule in program.rules for term in _rule_terms(rule)})
+    texts: set[str] = set()
+    for rule in program.rules:
+        arguments = plain_fact_arguments(rule)
+        texts.update(map(str, _rule_terms(rule)) if arguments is None else arguments)
     universe: set[Symbol] = set()
-    for values in evaluate_ground_terms(program, texts):
+    for values in evaluate_ground_terms(program, sorted(texts)):
         for value in values:
             universe.update(constants_of(value))
     return frozenset(universe)

@@ -51,7 +51,7 @@ from reduction_lab.limits import (
     StatementLimit,
     StatementLimitPassed,
 )
-from reduction_lab.syntax import Program
+from reduction_lab.syntax import Program, plain_fact_arguments
 
 __all__ = [
     "Universe",
@@ -143,7 +143,10 @@ def creates_values(program: Program) -> bool:
 
     finder = Finder()
     for rule in program.rules:
-        finder(rule)
+        if plain_fact_arguments(rule) is None:  # a plain fact's constants make no values
+            finder(rule)
+            if found:
+                return True
     for definition in program.definitions:
         finder(definition.value)
     return found
@@ -226,7 +229,8 @@ def reached_terms(program: Program, max_rules: int = DEFAULT_MAX_GROUND_RULES) -
     """
     lines = [str(definition) for definition in program.definitions]
     for rule in program.rules:
-        lines += _relaxed_rules(rule)
+        # a plain fact is its own relaxation, and has no variables
+        lines += [str(rule)] if plain_fact_arguments(rule) is not None else _relaxed_rules(rule)
     messages: list[str] = []
     control = clingo.Control(["--warn=none"], logger=lambda _code, text: messages.append(text))
     control.register_observer(StatementLimit(STATEMENTS_PER_RULE * max_rules))

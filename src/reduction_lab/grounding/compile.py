@@ -32,7 +32,7 @@ from clingo import Symbol, SymbolType, ast
 from reduction_lab.ground_program import GroundingMode
 from reduction_lab.grounding.plan import RulePlan
 from reduction_lab.herbrand import is_constant
-from reduction_lab.syntax import Program, location_of
+from reduction_lab.syntax import Program, location_of, plain_fact_arguments
 from reduction_lab.unsupported import Construct, refusal
 
 __all__ = [
@@ -140,7 +140,10 @@ def is_function_free(program: Program) -> bool:
 
     finder = Finder()
     for rule in program.rules:
-        finder(rule)
+        if plain_fact_arguments(rule) is None:  # a plain fact has constant arguments only
+            finder(rule)
+            if compound:
+                return False
     # #const values may be compound too.
     for definition in program.definitions:
         if definition.value.ast_type == _T.Function and definition.value.arguments:

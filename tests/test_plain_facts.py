@@ -1,0 +1,89 @@
+"""The analyses of a program read its plain facts from their text: the same results as
+walking every syntax tree.
+
+``syntax.plain_fact_arguments`` lets HU(Π), function-freeness, value creation and the
+positive relaxation skip the ``clingo.ast`` walk of a fact ``p(c1,...,ck).``; each test
+runs an analysis with that shortcut and with it disabled (every rule walked) and
+compares."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+import pytest
+from hypothesis import example, given, seed, settings
+from hypothesis import strategies as st
+
+from reduction_lab import herbrand, universe
+from reduction_lab.generators import program_texts
+from reduction_lab.grounding import compile as compiled
+from reduction_lab.syntax import parse_program, plain_fact_arguments
+
+TRICKY = (
+    # constants, numbers, 0-ary facts, primes in names
+    "e(1,2). obj(o1). p. a'(b). q(X) :- e(X,Y), obj(Y).",
+    # a #const standing for a constant, a number and a compound term
+    "#const n=3. #const m=f(1). w(n). v(m). u(k). r(X) :- w(X).",
+    # not plain: negative numbers, strings, intervals, pools, compound arguments, -p
+    's(-1). t(1..3). u("x,y"). x(a;b). v(f(a)). -n(a). h(at(o,l),0). p(X+1) :- s(X).',
+    # arithmetic only in rules
+    "num(1). num(X+1) :- num(X), X < 4. big(X) :- num(X), X > 2.",
+    # facts only
+    "e(a,b). e(b,c). e(c,a).",
+)
+
+
+@contextmanager
+def walked() -> Iterator[None]:
+    """Every rule walked: the shortcut reports no rule as a plain fact."""
+    patch = pytest.MonkeyPatch()
+    for module in (herbrand, universe, compiled):
+        patch.setattr(module, "plain_fact_arguments", lambda _rule: None)
+    try:
+        yield
+    finally:
+        patch.undo()
+
+
+def analyses(text: str) -> tuple[object, ...]:
+    program = parse_program(text)
+    values = universe.creates_values(program)
+    return (
+        herbrand.herbrand_universe(program),
+        compiled.is_function_free(program),
+        values,
+        universe.reached_terms(program) if values else None,
+    )
+
+
+def test_the_shortcut_sees_only_plain_facts() -> None:
+    rules = parse_program(TRICKY[0] + " " + TRICKY[2]).rules
+    kinds = {str(rule): plain_fact_arguments(rule) for rule in rules}
+    assert kinds["e(1,2)."] == ("1", "2")
+    assert kinds["obj(o1)."] == ("o1",)
+    assert kinds["p."] == ()
+    assert kinds["a'(b)."] == ("b",)
+    assert kinds["x(a)."] == ("a",) and kinds["x(b)."] == ("b",)  # a pool, expanded
+    for text in ("s(-1).", "t((1..3)).", 'u("x,y").', "v(f(a)).", "-n(a).", "h(at(o,l),0)."):
+        assert kinds[text] is None, text
+    assert kinds["q(X) :- e(X,Y); obj(Y)."] is None  # clingo prints bodies with ";"
+
+
+@pytest.mark.parametrize("text", TRICKY)
+def test_tricky_programs_give_the_same_analyses(text: str) -> None:
+    fast = analyses(text)
+    with walked():
+        assert analyses(text) == fast
+
+
+@seed(4711)
+@settings(max_examples=60, deadline=None)
+@given(program_texts(max_rules=6), st.sampled_from(["", "n(1). n(2). m(f(1)). k(-2)."]))
+@example("p(a). q(X) :- p(X).", "")
+@example("p(1). p(X+1) :- p(X), X < 3.", "")
+def test_generated_programs_give_the_same_analyses(text: str, facts: str) -> None:
+    program_text = f"{facts} {text}"
+    fast = analyses(program_text)
+    with walked():
+        assert analyses(program_text) == fast
