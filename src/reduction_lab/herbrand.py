@@ -33,7 +33,7 @@ import clingo
 from clingo import Symbol, SymbolType, ast
 
 from reduction_lab.errors import DomainError, ProgramSyntaxError
-from reduction_lab.syntax import Program, check_characters, plain_fact_arguments
+from reduction_lab.syntax import Program, check_characters, plain_fact_arguments, variable_names
 
 _T = ast.ASTType
 
@@ -55,17 +55,8 @@ def constants_of(symbol: Symbol) -> Iterable[Symbol]:
 
 
 def has_variable(term: ast.AST) -> bool:
-    """Whether an AST node contains a variable."""
-    found = False
-
-    class Finder(ast.Transformer):
-        def visit_Variable(self, node: ast.AST) -> ast.AST:
-            nonlocal found
-            found = True
-            return node
-
-    Finder()(term)
-    return found
+    """Whether an AST node contains a variable (``_`` too)."""
+    return bool(variable_names(term))
 
 
 def _constant_terms(term: ast.AST) -> Iterable[ast.AST]:

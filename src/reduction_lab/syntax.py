@@ -147,6 +147,25 @@ _PLAIN_FACT = re.compile(
 )
 
 
+_STRING_CONSTANT = re.compile(r'"(?:[^"\\]|\\.)*"')
+_VARIABLE = re.compile(r"(?<![A-Za-z0-9_'])(?:_*[A-Z][A-Za-z0-9_']*|_(?![A-Za-z0-9_']))")
+
+
+def variable_names(node: ast.AST) -> list[str]:
+    """The variables of a syntax-tree node, ``_`` included, in order of first occurrence.
+
+    Read from clingo's rendering of the node (one call, where a walk of the tree costs a
+    cffi call per attribute): a variable is a token ``_*[A-Z]['A-Za-z0-9_]*`` or ``_``, as
+    clingo's lexer reads one, outside string constants.
+
+    >>> rule = parse_program('p(X,"Y") :- q(X,_,Z_1), not r(a_B).').rules[0]
+    >>> variable_names(rule)
+    ['X', '_', 'Z_1']
+    """
+    text = _STRING_CONSTANT.sub('""', str(node))
+    return list(dict.fromkeys(_VARIABLE.findall(text)))
+
+
 def plain_fact_arguments(rule: ast.AST) -> tuple[str, ...] | None:
     """The arguments, as clingo text, of a fact ``p(c1,...,ck).`` whose arguments are
     constants or non-negative integers; ``None`` for any other rule.

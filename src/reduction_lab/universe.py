@@ -51,7 +51,7 @@ from reduction_lab.limits import (
     StatementLimit,
     StatementLimitPassed,
 )
-from reduction_lab.syntax import Program, plain_fact_arguments
+from reduction_lab.syntax import Program, plain_fact_arguments, variable_names
 
 __all__ = [
     "Universe",
@@ -125,7 +125,7 @@ def creates_values(program: Program) -> bool:
 
         def _operation(self, node: ast.AST) -> ast.AST:
             nonlocal found
-            found = found or _has_variable(node)
+            found = found or bool(_variables([node]))
             return node
 
         visit_BinaryOperation = _operation
@@ -152,32 +152,10 @@ def creates_values(program: Program) -> bool:
     return found
 
 
-def _has_variable(node: ast.AST) -> bool:
-    found = False
-
-    class Finder(ast.Transformer):
-        def visit_Variable(self, variable: ast.AST) -> ast.AST:
-            nonlocal found
-            found = found or variable.name != "_"
-            return variable
-
-    Finder()(node)
-    return found
-
-
 def _variables(nodes: list[ast.AST]) -> list[str]:
-    names: list[str] = []
-
-    class Collector(ast.Transformer):
-        def visit_Variable(self, variable: ast.AST) -> ast.AST:
-            if variable.name != "_" and variable.name not in names:
-                names.append(variable.name)
-            return variable
-
-    collector = Collector()
-    for node in nodes:
-        collector(node)
-    return names
+    """The named variables of ``nodes`` (not ``_``), in order of first occurrence."""
+    names = [name for node in nodes for name in variable_names(node) if name != "_"]
+    return list(dict.fromkeys(names))
 
 
 def _positive(literals: list[ast.AST]) -> list[str]:

@@ -1,10 +1,10 @@
-"""The analyses of a program read its plain facts from their text: the same results as
-walking every syntax tree.
+"""The analyses of a program read plain facts and variables from clingo's rendering of
+the syntax tree: the same results as walking the tree.
 
 ``syntax.plain_fact_arguments`` lets HU(Π), function-freeness, value creation and the
-positive relaxation skip the ``clingo.ast`` walk of a fact ``p(c1,...,ck).``; each test
-runs an analysis with that shortcut and with it disabled (every rule walked) and
-compares."""
+positive relaxation skip the ``clingo.ast`` walk of a fact ``p(c1,...,ck).``: the tests
+run each analysis with that shortcut and with it disabled (every rule walked) and
+compare. ``syntax.variable_names`` is held to a walk that visits every ``Variable``."""
 
 from __future__ import annotations
 
@@ -12,13 +12,14 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 
 import pytest
+from clingo import ast
 from hypothesis import example, given, seed, settings
 from hypothesis import strategies as st
 
 from reduction_lab import herbrand, universe
 from reduction_lab.generators import program_texts
 from reduction_lab.grounding import compile as compiled
-from reduction_lab.syntax import parse_program, plain_fact_arguments
+from reduction_lab.syntax import parse_program, plain_fact_arguments, variable_names
 
 TRICKY = (
     # constants, numbers, 0-ary facts, primes in names
@@ -87,3 +88,43 @@ def test_generated_programs_give_the_same_analyses(text: str, facts: str) -> Non
     fast = analyses(program_text)
     with walked():
         assert analyses(program_text) == fast
+
+
+def walked_variables(node: ast.AST) -> list[str]:
+    """The variables of ``node`` by a walk of its tree, in the order visited."""
+    names: list[str] = []
+
+    class Collector(ast.Transformer):
+        def visit_Variable(self, variable: ast.AST) -> ast.AST:
+            if variable.name not in names:
+                names.append(variable.name)
+            return variable
+
+    Collector()(node)
+    return names
+
+
+VARIABLE_CASES = (
+    'p(X,"Y") :- q(X,_,Z_1), not r(a_B).',
+    'p(X) :- q(X, "a\\"B\\" C"), r(Y).',
+    "a :- #count { X,Y : p(X,Y) } > N, n(N), _X = 1.",
+    "{ q(X) : p(X,Y), not r(Y) } 2 :- s(Z), Z' = Z + 1, t(Z').",
+    "p(X+1) :- p(X), X < 3, not q(f(X,Y)), r(Y).",
+    "-p(X) :- q(X), X != a.",
+    "p(1..N) :- n(N).",
+    "p(a).",
+)
+
+
+@pytest.mark.parametrize("text", VARIABLE_CASES)
+def test_variable_names_are_the_walks(text: str) -> None:
+    for rule in parse_program(text).rules:
+        assert sorted(variable_names(rule)) == sorted(walked_variables(rule)), str(rule)
+
+
+@seed(1213)
+@settings(max_examples=60, deadline=None)
+@given(program_texts(max_rules=6))
+def test_variable_names_of_generated_rules_are_the_walks(text: str) -> None:
+    for rule in parse_program(text).rules:
+        assert sorted(variable_names(rule)) == sorted(walked_variables(rule)), str(rule)
