@@ -28,6 +28,9 @@ TRICKY = (
     "#const n=3. #const m=f(1). w(n). v(m). u(k). r(X) :- w(X).",
     # not plain: negative numbers, strings, intervals, pools, compound arguments, -p
     's(-1). t(1..3). u("x,y"). x(a;b). v(f(a)). -n(a). h(at(o,l),0). p(X+1) :- s(X).',
+    # tuples, the empty one too, and a #const inside a compound term
+    "#const n=2. t((a,b)). e(()). g(f(n),(1,())). r(X) :- t(X).",
+    "e(()). p(a).",
     # arithmetic only in rules
     "num(1). num(X+1) :- num(X), X < 4. big(X) :- num(X), X > 2.",
     # facts only
