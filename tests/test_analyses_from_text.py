@@ -1,10 +1,10 @@
 """The analyses of a program read plain facts and variables from clingo's rendering of
 the syntax tree: the same results as walking the tree.
 
-``syntax.plain_fact_arguments`` lets HU(Π), function-freeness, value creation and the
+``syntax_rendering.plain_fact_arguments`` lets HU(Π), function-freeness, value creation and the
 positive relaxation skip the ``clingo.ast`` walk of a fact ``p(c1,...,ck).``: the tests
 run each analysis with that shortcut and with it disabled (every rule walked) and
-compare. ``syntax.variable_names`` is held to a walk that visits every ``Variable``."""
+compare. ``syntax_rendering.variable_names`` is held to a walk that visits every ``Variable``."""
 
 from __future__ import annotations
 
@@ -19,7 +19,8 @@ from hypothesis import strategies as st
 from reduction_lab import herbrand, universe
 from reduction_lab.generators import program_texts
 from reduction_lab.grounding import compile as compiled
-from reduction_lab.syntax import parse_program, plain_fact_arguments, variable_names
+from reduction_lab.syntax import parse_program
+from reduction_lab.syntax_rendering import plain_fact_arguments, variable_names
 
 TRICKY = (
     # constants, numbers, 0-ary facts, primes in names

@@ -33,7 +33,8 @@ import clingo
 from clingo import Symbol, SymbolType, ast
 
 from reduction_lab.errors import DomainError, ProgramSyntaxError
-from reduction_lab.syntax import Program, check_characters, plain_fact_arguments, variable_names
+from reduction_lab.syntax import Program, check_characters
+from reduction_lab.syntax_rendering import plain_fact_arguments, variable_names
 
 _T = ast.ASTType
 

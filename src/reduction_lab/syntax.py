@@ -141,50 +141,6 @@ class Program:
         return self.text()
 
 
-_PLAIN_FACT = re.compile(
-    r"[a-z][A-Za-z0-9_']*"
-    r"(?:\((?P<arguments>(?:[a-z][A-Za-z0-9_']*|[0-9]+)(?:,(?:[a-z][A-Za-z0-9_']*|[0-9]+))*)\))?\."
-)
-
-
-_STRING_CONSTANT = re.compile(r'"(?:[^"\\]|\\.)*"')
-_VARIABLE = re.compile(r"(?<![A-Za-z0-9_'])(?:_*[A-Z][A-Za-z0-9_']*|_(?![A-Za-z0-9_']))")
-
-
-def variable_names(node: ast.AST) -> list[str]:
-    """The variables of a syntax-tree node, ``_`` included, in order of first occurrence.
-
-    Read from clingo's rendering of the node (one call, where a walk of the tree costs a
-    cffi call per attribute): a variable is a token ``_*[A-Z]['A-Za-z0-9_]*`` or ``_``, as
-    clingo's lexer reads one, outside string constants.
-
-    >>> rule = parse_program('p(X,"Y") :- q(X,_,Z_1), not r(a_B).').rules[0]
-    >>> variable_names(rule)
-    ['X', '_', 'Z_1']
-    """
-    text = _STRING_CONSTANT.sub('""', str(node))
-    return list(dict.fromkeys(_VARIABLE.findall(text)))
-
-
-def plain_fact_arguments(rule: ast.AST) -> tuple[str, ...] | None:
-    """The arguments, as clingo text, of a fact ``p(c1,...,ck).`` whose arguments are
-    constants or non-negative integers; ``None`` for any other rule.
-
-    Most of a program's statements are such facts (an instance's data). The analyses of a
-    program (HU(Π), function-freeness, whether terms create values, the positive
-    relaxation) read them from clingo's rendering of the rule, one call, instead of walking
-    its syntax tree through ``clingo.ast``, a cffi call per attribute.
-
-    >>> [plain_fact_arguments(r) for r in parse_program("e(1,2). p. q(X) :- e(X,1).").rules]
-    [('1', '2'), (), None]
-    """
-    match = _PLAIN_FACT.fullmatch(str(rule))
-    if match is None:
-        return None
-    arguments = match.group("arguments")
-    return tuple(arguments.split(",")) if arguments else ()
-
-
 def location_of(node: ast.AST) -> SourceLocation:
     """The begin position of an AST node."""
     begin = node.location.begin

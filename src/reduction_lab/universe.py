@@ -51,7 +51,8 @@ from reduction_lab.limits import (
     StatementLimit,
     StatementLimitPassed,
 )
-from reduction_lab.syntax import Program, plain_fact_arguments, variable_names
+from reduction_lab.syntax import Program
+from reduction_lab.syntax_rendering import plain_fact_arguments, variable_names
 
 __all__ = [
     "Universe",

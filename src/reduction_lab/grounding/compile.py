@@ -32,7 +32,8 @@ from clingo import Symbol, SymbolType, ast
 from reduction_lab.ground_program import GroundingMode
 from reduction_lab.grounding.plan import RulePlan
 from reduction_lab.herbrand import is_constant
-from reduction_lab.syntax import Program, location_of, plain_fact_arguments
+from reduction_lab.syntax import Program, location_of
+from reduction_lab.syntax_rendering import plain_fact_arguments
 from reduction_lab.unsupported import Construct, refusal
 
 __all__ = [
