@@ -25,6 +25,7 @@ from dataclasses import dataclass
 from clingo import ast
 
 from reduction_lab.syntax import location_of
+from reduction_lab.syntax_rendering import variable_names
 from reduction_lab.unsupported import Construct, refusal
 
 __all__ = ["Element", "RulePlan", "plan_rule"]
@@ -107,18 +108,8 @@ def _replace_terms(
 
 
 def _variables(nodes: Iterable[ast.AST]) -> list[str]:
-    names: list[str] = []
-
-    class Collector(ast.Transformer):
-        def visit_Variable(self, term: ast.AST) -> ast.AST:
-            if term.name not in names:
-                names.append(term.name)
-            return term
-
-    collector = Collector()
-    for node in nodes:
-        collector(node)
-    return names
+    """The variables of ``nodes`` (``_`` too), in order of first occurrence."""
+    return list(dict.fromkeys(name for node in nodes for name in variable_names(node)))
 
 
 def _split_body(
