@@ -1,15 +1,17 @@
 """The analyses of a program read plain facts and variables from clingo's rendering of
 the syntax tree: the same results as walking the tree.
 
-``syntax_rendering.plain_fact_arguments`` lets HU(Π), function-freeness, value creation and the
-positive relaxation skip the ``clingo.ast`` walk of a fact ``p(c1,...,ck).``: the tests
-run each analysis with that shortcut and with it disabled (every rule walked) and
-compare. ``syntax_rendering.variable_names`` is held to a walk that visits every ``Variable``."""
+``syntax_rendering.plain_fact_arguments`` lets HU(Π), function-freeness, value creation, the
+positive relaxation and the rule plans skip the ``clingo.ast`` walk of a fact
+``p(c1,...,ck).``: the tests run each analysis with that shortcut and with it disabled
+(every rule walked) and compare. ``syntax_rendering.variable_names`` is held to a walk that
+visits every ``Variable``."""
 
 from __future__ import annotations
 
 from collections.abc import Iterator
 from contextlib import contextmanager
+from dataclasses import replace
 
 import pytest
 from clingo import ast
@@ -19,6 +21,7 @@ from hypothesis import strategies as st
 from reduction_lab import herbrand, universe
 from reduction_lab.generators import program_texts
 from reduction_lab.grounding import compile as compiled
+from reduction_lab.grounding import plan as planned
 from reduction_lab.syntax import parse_program
 from reduction_lab.syntax_rendering import plain_fact_arguments, variable_names
 
@@ -43,7 +46,7 @@ TRICKY = (
 def walked() -> Iterator[None]:
     """Every rule walked: the shortcut reports no rule as a plain fact."""
     patch = pytest.MonkeyPatch()
-    for module in (herbrand, universe, compiled):
+    for module in (herbrand, universe, compiled, planned):
         patch.setattr(module, "plain_fact_arguments", lambda _rule: None)
     try:
         yield
@@ -54,11 +57,13 @@ def walked() -> Iterator[None]:
 def analyses(text: str) -> tuple[object, ...]:
     program = parse_program(text)
     values = universe.creates_values(program)
+    plans = [planned.plan_rule(index, rule) for index, rule in enumerate(program.rules)]
     return (
         herbrand.herbrand_universe(program),
         compiled.is_function_free(program),
         values,
         universe.reached_terms(program) if values else None,
+        [repr(replace(plan, source=str(plan.source), head=str(plan.head))) for plan in plans],
     )
 
 

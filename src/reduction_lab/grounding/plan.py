@@ -25,7 +25,7 @@ from dataclasses import dataclass
 from clingo import ast
 
 from reduction_lab.syntax import location_of
-from reduction_lab.syntax_rendering import variable_names
+from reduction_lab.syntax_rendering import plain_fact_arguments, variable_names
 from reduction_lab.unsupported import Construct, refusal
 
 __all__ = ["Element", "RulePlan", "plan_rule"]
@@ -135,6 +135,8 @@ def _check_no_anonymous_in_negative(literals: Iterable[ast.AST]) -> None:
 
 def plan_rule(index: int, rule: ast.AST) -> RulePlan:
     """The ``index``-th rule of Π prepared for instantiation."""
+    if plain_fact_arguments(rule) is not None:  # a fact of constants: nothing to rewrite
+        return RulePlan(index, rule, (), (), (), rule.head.atom, False, (), (), (), (), None, None)
     fresh = _Fresh(f"RL__{index}_")
     head = rule.head
     _check_no_anonymous_in_negative(rule.body)
