@@ -29,10 +29,10 @@ _STRING_CONSTANT = re.compile(r'"(?:[^"\\]|\\.)*"')
 _VARIABLE = re.compile(r"(?<![A-Za-z0-9_'])(?:_*[A-Z][A-Za-z0-9_']*|_(?![A-Za-z0-9_']))")
 
 
-def variable_names(node: ast.AST) -> list[str]:
-    """The variables of a syntax-tree node, ``_`` included, in order of first occurrence.
+def variable_names(*nodes: ast.AST) -> list[str]:
+    """The variables of syntax-tree nodes, ``_`` included, in order of first occurrence.
 
-    Read from clingo's rendering of the node (one call, where a walk of the tree costs a
+    Read from clingo's rendering of each node (one call, where a walk of the tree costs a
     cffi call per attribute): a variable is a token ``_*[A-Z]['A-Za-z0-9_]*`` or ``_``, as
     clingo's lexer reads one, outside string constants.
 
@@ -41,8 +41,8 @@ def variable_names(node: ast.AST) -> list[str]:
     >>> variable_names(rule)
     ['X', '_', 'Z_1']
     """
-    text = _STRING_CONSTANT.sub('""', str(node))
-    return list(dict.fromkeys(_VARIABLE.findall(text)))
+    texts = (_STRING_CONSTANT.sub('""', str(node)) for node in nodes)
+    return list(dict.fromkeys(name for text in texts for name in _VARIABLE.findall(text)))
 
 
 def plain_fact_arguments(rule: ast.AST) -> tuple[str, ...] | None:

@@ -155,8 +155,7 @@ def creates_values(program: Program) -> bool:
 
 def _variables(nodes: list[ast.AST]) -> list[str]:
     """The named variables of ``nodes`` (not ``_``), in order of first occurrence."""
-    names = [name for node in nodes for name in variable_names(node) if name != "_"]
-    return list(dict.fromkeys(names))
+    return [name for name in variable_names(*nodes) if name != "_"]
 
 
 def _positive(literals: list[ast.AST]) -> list[str]:

@@ -107,11 +107,6 @@ def _replace_terms(
     return Replacer()(node)
 
 
-def _variables(nodes: Iterable[ast.AST]) -> list[str]:
-    """The variables of ``nodes`` (``_`` too), in order of first occurrence."""
-    return list(dict.fromkeys(name for node in nodes for name in variable_names(node)))
-
-
 def _split_body(
     literals: Iterable[ast.AST],
 ) -> tuple[list[ast.AST], list[ast.AST], list[str]]:
@@ -129,7 +124,7 @@ def _split_body(
 
 def _check_no_anonymous_in_negative(literals: Iterable[ast.AST]) -> None:
     for literal in literals:
-        if literal.sign != ast.Sign.NoSign and "_" in _variables([literal.atom]):
+        if literal.sign != ast.Sign.NoSign and "_" in variable_names(literal.atom):
             raise refusal(Construct.ANONYMOUS_IN_NEGATIVE, location_of(literal))
 
 
@@ -156,7 +151,7 @@ def plan_rule(index: int, rule: ast.AST) -> RulePlan:
         )
         lower, upper = _bounds(head, left, right)
         global_nodes = [*body, *(term for term in (left, right) if term is not None)]
-        global_variables = _variables(global_nodes)
+        global_variables = variable_names(*global_nodes)
         for element in head.elements:
             _check_no_anonymous_in_negative(element.condition)
             local_bindings: list[str] = []
@@ -170,7 +165,7 @@ def plan_rule(index: int, rule: ast.AST) -> RulePlan:
                 for c in element.condition
             ]
             c_positive, c_negative, c_builtins = _split_body(condition)
-            local = [v for v in _variables([atom, *condition]) if v not in global_variables]
+            local = [v for v in variable_names(atom, *condition) if v not in global_variables]
             interval_locals = {b.split(" = ", 1)[0] for b in local_bindings}
             elements.append(
                 Element(
@@ -194,7 +189,7 @@ def plan_rule(index: int, rule: ast.AST) -> RulePlan:
             else None
         )
         choice = False
-        variables = _variables([*(x for x in [head_atom] if x is not None), *body])
+        variables = variable_names(*(x for x in [head_atom] if x is not None), *body)
     interval_variables = {binding.split(" = ", 1)[0] for binding in bindings}
     return RulePlan(
         index=index,
